@@ -1,0 +1,36 @@
+cmake_minimum_required(VERSION 3.25)
+project(VeloBench VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# Build types: Release (benchmarks), Debug (plain), Asan (Debug + AddressSanitizer + UBSan).
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+set(CMAKE_CXX_FLAGS_ASAN "-O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined")
+set(CMAKE_EXE_LINKER_FLAGS_ASAN "-fsanitize=address,undefined")
+set(CMAKE_SHARED_LINKER_FLAGS_ASAN "-fsanitize=address,undefined")
+
+add_compile_options(-Wall -Wextra)
+
+# The scalar backend is compiled without auto-vectorisation by default so that it
+# measures scalar code, as the paper's scalar backend does; the choice is recorded
+# in every result (see kernels/simd/BackendFlags.h.in).
+option(VELOBENCH_SCALAR_AUTOVEC "Let the compiler auto-vectorise the scalar backend" OFF)
+
+include(cmake/Dependencies.cmake)
+
+add_subdirectory(events)
+add_subdirectory(kernels)
+add_subdirectory(topology)
+add_subdirectory(harness)
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,68 @@
+#pragma once
+// Bounds-checked little-endian reader over a byte buffer. Parsers read through it so
+// that a truncated or corrupted file raises an InputError naming the byte offset,
+// never a read past the end.
+#include <cstdint>
+#include <cstring>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "events/Error.h"
+
+namespace velobench {
+
+class ByteReader {
+public:
+  ByteReader(std::span<const std::uint8_t> bytes, std::string file, std::size_t baseOffset = 0)
+      : m_bytes(bytes), m_file(std::move(file)), m_base(baseOffset) {}
+
+  std::size_t offset() const { return m_pos; }
+  std::size_t fileOffset() const { return m_base + m_pos; }
+  std::size_t remaining() const { return m_bytes.size() - m_pos; }
+  bool atEnd() const { return m_pos == m_bytes.size(); }
+
+  template <typename T>
+  T read(const char* what) {
+    require(sizeof(T), what);
+    T value;
+    std::memcpy(&value, m_bytes.data() + m_pos, sizeof(T));
+    m_pos += sizeof(T);
+    return value;
+  }
+
+  template <typename T>
+  void readArray(std::vector<T>& out, std::size_t count, const char* what) {
+    if (count > remaining() / sizeof(T)) fail(std::string("truncated ") + what);
+    out.resize(count);
+    if (count) std::memcpy(out.data(), m_bytes.data() + m_pos, count * sizeof(T));
+    m_pos += count * sizeof(T);
+  }
+
+  void skip(std::size_t n, const char* what) {
+    require(n, what);
+    m_pos += n;
+  }
+
+  void require(std::size_t n, const char* what) const {
+    if (n > remaining()) fail(std::string("truncated ") + what);
+  }
+
+  [[noreturn]] void fail(const std::string& what) const {
+    throwInputError(m_file, what + " at byte offset " + std::to_string(fileOffset()));
+  }
+
+private:
+  std::span<const std::uint8_t> m_bytes;
+  std::string m_file;
+  std::size_t m_base;
+  std::size_t m_pos = 0;
+};
+
+std::vector<std::uint8_t> readWholeFile(const std::string& path);
+
+// Writes `bytes` to `path` through a temporary file in the same folder and a rename,
+// so that a reader never sees a half-written file.
+void writeFileAtomically(const std::string& path, std::span<const std::uint8_t> bytes);
+
+}  // namespace velobench

@@ -1,0 +1,206 @@
+#include "events/Digitiser.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+#include <unordered_map>
+
+#include "events/SuperPixel.h"
+
+namespace velobench {
+
+namespace {
+
+using Shape = Digitiser::Shape;
+
+Shape normalised(Shape s) {
+  int minC = s[0][0], minR = s[0][1];
+  for (auto& p : s) {
+    minC = std::min(minC, p[0]);
+    minR = std::min(minR, p[1]);
+  }
+  for (auto& p : s) {
+    p[0] -= minC;
+    p[1] -= minR;
+  }
+  std::sort(s.begin(), s.end());
+  return s;
+}
+
+// All fixed shapes of up to maxN pixels that are 4-connected, plus the 8-connected (diagonal)
+// ones up to diagonalN pixels; real VELO clusters are 8-connected but rarely diagonal.
+std::vector<std::set<Shape>> enumerateShapes(int maxN, int diagonalN) {
+  std::vector<std::set<Shape>> bySize(maxN + 1);
+  bySize[1].insert(Shape{{0, 0}});
+  for (int n = 1; n < maxN; ++n) {
+    const bool diagonal = n + 1 <= diagonalN;
+    for (const auto& s : bySize[n]) {
+      std::set<std::array<int, 2>> cells(s.begin(), s.end());
+      for (const auto& p : s)
+        for (int dc = -1; dc <= 1; ++dc)
+          for (int dr = -1; dr <= 1; ++dr) {
+            if ((dc == 0 && dr == 0) || (!diagonal && dc != 0 && dr != 0)) continue;
+            const std::array<int, 2> q{p[0] + dc, p[1] + dr};
+            if (cells.count(q)) continue;
+            Shape grown = s;
+            grown.push_back(q);
+            bySize[n + 1].insert(normalised(std::move(grown)));
+          }
+    }
+  }
+  return bySize;
+}
+
+int mod(int v, int n) { return ((v % n) + n) % n; }
+
+}  // namespace
+
+Digitiser::Digitiser(const VeloGeometry& geometry, DigitiserOptions options)
+    : m_geometry(geometry), m_options(options) {
+  const int maxN = std::max(1, options.maxPixelsPerCluster);
+  const auto shapes = enumerateShapes(maxN, std::min(maxN, 4));
+  m_shapes.assign(maxN + 1, {});
+  for (int n = 1; n <= maxN; ++n) {
+    m_shapes[n].assign(n * n, -1);
+    std::vector<std::array<int, 3>> bestKey(n * n, {1 << 30, 0, 0});
+    for (const auto& s : shapes[n]) {
+      int sc = 0, sr = 0, w = 0, h = 0;
+      for (auto& p : s) {
+        sc += p[0];
+        sr += p[1];
+        w = std::max(w, p[0] + 1);
+        h = std::max(h, p[1] + 1);
+      }
+      // Most compact first: smallest bounding box, then the squarest, then taller (real VELO
+      // clusters spread more along rows of 55 um than across the wider chip-border columns).
+      const std::array<int, 3> key{w * h, std::abs(w - h), w};
+      const int slot = mod(sc, n) * n + mod(sr, n);
+      if (key < bestKey[slot]) {
+        bestKey[slot] = key;
+        if (m_shapes[n][slot] < 0) {
+          m_shapes[n][slot] = static_cast<int>(m_shapeStore.size());
+          m_shapeStore.push_back(s);
+        } else {
+          m_shapeStore[m_shapes[n][slot]] = s;
+        }
+      }
+    }
+  }
+}
+
+const Digitiser::Shape* Digitiser::shapeFor(int n, int a, int b) const {
+  if (n < 1 || n >= static_cast<int>(m_shapes.size())) return nullptr;
+  const int idx = m_shapes[n][mod(a, n) * n + mod(b, n)];
+  return idx < 0 ? nullptr : &m_shapeStore[idx];
+}
+
+int Digitiser::findSensor(int module, Point3 g) const {
+  int best = -1;
+  float bestDz = 0.05f;  // mm: clusters lie in their sensor plane
+  for (int k = 0; k < kSensorsPerModule; ++k) {
+    const int s = firstSensorOfModule(module) + k;
+    const Point3 l = m_geometry.globalToLocal(s, g);
+    const float xMin = m_geometry.columnLocalX(0) - 0.5f * m_geometry.columnPitch(0);
+    const float xMax = m_geometry.columnLocalX(kSensorColumns - 1) + 0.5f * m_geometry.columnPitch(kSensorColumns - 1);
+    if (l.x < xMin || l.x > xMax || l.y < 0.f || l.y > kSensorRows * kPixelSize) continue;
+    if (std::abs(l.z) < bestDz) {
+      bestDz = std::abs(l.z);
+      best = s;
+    }
+  }
+  return best;
+}
+
+void Digitiser::digitise(Event& ev, DigitiserStats* stats) const {
+  const auto& c = ev.truth.clusters;
+  // pixel channel -> MC cluster; std::map keeps channels sorted for the links and the SPs.
+  std::map<std::uint32_t, std::uint32_t> pixelOwner;
+  DigitiserStats local;
+  for (int m = 0; m < kNumModules; ++m) {
+    for (std::uint32_t i = c.modulePrefix[m]; i < c.modulePrefix[m + 1]; ++i) {
+      ++local.clusters;
+      const Point3 g{c.x[i], c.y[i], c.z[i]};
+      const int s = findSensor(m, g);
+      if (s < 0) {
+        ++local.outsideSensors;
+        continue;
+      }
+      const Point3 l = m_geometry.globalToLocal(s, g);
+      const float meanCol = m_geometry.columnOfLocalX(l.x);
+      const float meanRow = VeloGeometry::rowOfLocalY(l.y);
+      // Smallest n whose 1/n centroid grid gives the position back; else the closest one.
+      int bestN = 1, bestSc = 0, bestSr = 0;
+      float bestErr = 1e30f;
+      for (int n = 1; n < static_cast<int>(m_shapes.size()); ++n) {
+        const int sc = static_cast<int>(std::lround(meanCol * n));
+        const int sr = static_cast<int>(std::lround(meanRow * n));
+        if (!shapeFor(n, sc, sr)) continue;
+        const float ex = m_geometry.localXOfColumn(static_cast<float>(sc) / n) - l.x;
+        const float ey = VeloGeometry::localYOfRow(static_cast<float>(sr) / n) - l.y;
+        const float err = std::hypot(ex, ey);
+        if (err < bestErr - 1e-6f) {
+          bestErr = err;
+          bestN = n;
+          bestSc = sc;
+          bestSr = sr;
+        }
+        if (err <= m_options.positionToleranceMm) break;
+      }
+      const Shape& shape = *shapeFor(bestN, bestSc, bestSr);
+      int sumC = 0, sumR = 0;
+      for (auto& p : shape) {
+        sumC += p[0];
+        sumR += p[1];
+      }
+      const int dc = (bestSc - sumC) / bestN, dr = (bestSr - sumR) / bestN;
+      for (auto& p : shape) {
+        const int col = std::clamp(p[0] + dc, 0, kSensorColumns - 1);
+        const int row = std::clamp(p[1] + dr, 0, kSensorRows - 1);
+        const auto id = channelId(s, col, row);
+        if (!pixelOwner.emplace(id, i).second) ++local.pixelCollisions;
+      }
+    }
+  }
+
+  std::array<std::vector<std::uint32_t>, kNumSensors> words;
+  {
+    // SP key (sensor, spCol, spRow) -> mask, in channel order so SP words come out sorted.
+    std::map<std::uint32_t, std::uint8_t> sps;
+    for (const auto& [id, owner] : pixelOwner) {
+      const int col = channelColumn(id), row = channelRow(id);
+      const std::uint32_t key = (std::uint32_t(channelSensor(id)) << 16) | (std::uint32_t(col / 2) << 6) | std::uint32_t(row / 4);
+      sps[key] |= std::uint8_t(1u << ((col & 1) * 4 + (row & 3)));
+    }
+    for (const auto& [key, mask] : sps) {
+      const int s = int(key >> 16), spc = int((key >> 6) & 0x3FF), spr = int(key & 0x3F);
+      bool isolated = true;
+      for (int a = -1; a <= 1 && isolated; ++a)
+        for (int b = -1; b <= 1; ++b) {
+          if ((a == 0 && b == 0) || spc + a < 0 || spr + b < 0 || spc + a >= kSpColumns || spr + b >= kSpRows) continue;
+          if (sps.count((std::uint32_t(s) << 16) | (std::uint32_t(spc + a) << 6) | std::uint32_t(spr + b))) {
+            isolated = false;
+            break;
+          }
+        }
+      words[s].push_back(encodeSuperPixel({mask, std::uint8_t(spr), std::uint16_t(spc), isolated}));
+      ++local.superPixels;
+      local.isolatedSuperPixels += isolated;
+    }
+  }
+  ev.banks = makeRawBanks(words);
+  ev.truth.pixelLinks.clear();
+  ev.truth.pixelLinks.reserve(pixelOwner.size());
+  for (const auto& [id, owner] : pixelOwner) ev.truth.pixelLinks.push_back({id, owner});
+  local.pixels = pixelOwner.size();
+  if (stats) {
+    stats->clusters += local.clusters;
+    stats->outsideSensors += local.outsideSensors;
+    stats->pixels += local.pixels;
+    stats->pixelCollisions += local.pixelCollisions;
+    stats->superPixels += local.superPixels;
+    stats->isolatedSuperPixels += local.isolatedSuperPixels;
+  }
+}
+
+}  // namespace velobench

@@ -1,0 +1,286 @@
+#include "events/EventFile.h"
+
+#include <algorithm>
+#include <cstring>
+#include <filesystem>
+
+#include "events/ByteReader.h"
+#include "events/Crc32.h"
+#include "events/Digitiser.h"
+#include "events/MdfReader.h"
+#include "events/VelopixJson.h"
+
+namespace velobench {
+
+namespace {
+constexpr std::uint32_t kRecordMagic = 0x56455645;  // "EVEV"
+constexpr std::size_t kFileHeaderSize = 32;
+constexpr std::size_t kRecordHeaderSize = 24;
+constexpr std::size_t kIndexEntrySize = 24;
+
+class ByteWriter {
+public:
+  explicit ByteWriter(std::vector<std::uint8_t>& out) : m_out(out) {}
+  template <typename T>
+  void put(const T& v) {
+    const auto* p = reinterpret_cast<const std::uint8_t*>(&v);
+    m_out.insert(m_out.end(), p, p + sizeof(T));
+  }
+  template <typename T>
+  void putArray(const std::vector<T>& v) {
+    const auto* p = reinterpret_cast<const std::uint8_t*>(v.data());
+    m_out.insert(m_out.end(), p, p + v.size() * sizeof(T));
+  }
+  void pad4() {
+    while (m_out.size() % 4) m_out.push_back(0);
+  }
+
+private:
+  std::vector<std::uint8_t>& m_out;
+};
+}  // namespace
+
+std::vector<std::uint8_t> encodeEventPayload(const Event& ev) {
+  std::vector<std::uint8_t> out;
+  ByteWriter w(out);
+  w.put<std::uint64_t>(ev.number);
+  w.put<std::uint32_t>(static_cast<std::uint32_t>(ev.banks.words.size()));
+  for (auto o : ev.banks.offset) w.put<std::uint32_t>(o);
+  for (auto v : ev.banks.version) w.put<std::uint8_t>(v);
+  w.pad4();
+  w.putArray(ev.banks.words);
+  if (ev.hasTruth) {
+    const auto& c = ev.truth.clusters;
+    w.put<std::uint32_t>(static_cast<std::uint32_t>(c.size()));
+    for (auto v : c.modulePrefix) w.put<std::uint32_t>(v);
+    w.putArray(c.x);
+    w.putArray(c.y);
+    w.putArray(c.z);
+    w.put<std::uint32_t>(c.t.empty() ? 0u : 1u);
+    if (!c.t.empty()) w.putArray(c.t);
+    w.put<std::uint32_t>(static_cast<std::uint32_t>(ev.truth.particles.size()));
+    for (const auto& p : ev.truth.particles) {
+      w.put<std::int64_t>(p.key);
+      w.put<std::int32_t>(p.pid);
+      for (float f : {p.p, p.pt, p.eta, p.phi, p.charge}) w.put<float>(f);
+      w.put<std::uint32_t>(p.flags);
+      w.put<std::uint32_t>(static_cast<std::uint32_t>(p.clusters.size()));
+      w.putArray(p.clusters);
+    }
+    w.put<std::uint32_t>(static_cast<std::uint32_t>(ev.truth.pixelLinks.size()));
+    for (const auto& l : ev.truth.pixelLinks) {
+      w.put<std::uint32_t>(l.channel);
+      w.put<std::uint32_t>(l.mcCluster);
+    }
+  }
+  return out;
+}
+
+Event decodeEventPayload(std::span<const std::uint8_t> payload, const std::string& name, bool hasTruth, std::size_t base) {
+  ByteReader in(payload, name, base);
+  Event ev;
+  ev.number = in.read<std::uint64_t>("event number");
+  const auto nWords = in.read<std::uint32_t>("bank word count");
+  for (auto& o : ev.banks.offset) o = in.read<std::uint32_t>("bank offsets");
+  for (auto& v : ev.banks.version) v = in.read<std::uint8_t>("bank versions");
+  in.skip((4 - (in.offset() % 4)) % 4, "padding");
+  in.readArray(ev.banks.words, nWords, "bank words");
+  for (int s = 0; s < kNumSensors; ++s)
+    if (ev.banks.offset[s] > ev.banks.offset[s + 1]) in.fail("bank offsets are not increasing");
+  if (ev.banks.offset[0] != 0 || ev.banks.offset[kNumSensors] != nWords) in.fail("bank offsets do not cover the bank words");
+  ev.hasTruth = hasTruth;
+  if (hasTruth) {
+    auto& c = ev.truth.clusters;
+    const auto n = in.read<std::uint32_t>("cluster count");
+    for (auto& v : c.modulePrefix) v = in.read<std::uint32_t>("module prefix");
+    for (int m = 0; m < kNumModules; ++m)
+      if (c.modulePrefix[m] > c.modulePrefix[m + 1]) in.fail("module prefix sum is decreasing");
+    if (c.modulePrefix[0] != 0 || c.modulePrefix[kNumModules] != n) in.fail("module prefix sum does not cover the clusters");
+    in.readArray(c.x, n, "cluster x");
+    in.readArray(c.y, n, "cluster y");
+    in.readArray(c.z, n, "cluster z");
+    if (in.read<std::uint32_t>("time flag")) in.readArray(c.t, n, "cluster t");
+    const auto nParticles = in.read<std::uint32_t>("particle count");
+    if (nParticles > in.remaining() / 40) in.fail("particle count " + std::to_string(nParticles) + " larger than the record");
+    ev.truth.particles.resize(nParticles);
+    for (auto& p : ev.truth.particles) {
+      p.key = in.read<std::int64_t>("particle key");
+      p.pid = in.read<std::int32_t>("particle pid");
+      for (float* f : {&p.p, &p.pt, &p.eta, &p.phi, &p.charge}) *f = in.read<float>("particle kinematics");
+      p.flags = in.read<std::uint32_t>("particle flags");
+      const auto h = in.read<std::uint32_t>("particle cluster count");
+      in.readArray(p.clusters, h, "particle clusters");
+      for (auto k : p.clusters)
+        if (k >= n) in.fail("particle cluster index out of range");
+    }
+    const auto nLinks = in.read<std::uint32_t>("pixel link count");
+    if (nLinks > in.remaining() / 8) in.fail("pixel link count larger than the record");
+    ev.truth.pixelLinks.resize(nLinks);
+    for (auto& l : ev.truth.pixelLinks) {
+      l.channel = in.read<std::uint32_t>("pixel link");
+      l.mcCluster = in.read<std::uint32_t>("pixel link");
+      if (l.mcCluster >= n) in.fail("pixel link to a cluster out of range");
+    }
+  }
+  if (!in.atEnd()) in.fail("trailing bytes after the event payload");
+  return ev;
+}
+
+Event decodeEventPayload(std::span<const std::uint8_t> payload, const std::string& name) {
+  return decodeEventPayload(payload, name, true, 0);
+}
+
+void EventFileWriter::add(const Event& ev) {
+  if (m_bytes.empty()) m_bytes.resize(kFileHeaderSize, 0);
+  const auto payload = encodeEventPayload(ev);
+  EventIndexEntry e{m_bytes.size(), payload.size(), crc32(payload), ev.hasTruth ? 1u : 0u};
+  ByteWriter w(m_bytes);
+  w.put<std::uint32_t>(kRecordMagic);
+  w.put<std::uint32_t>(e.flags);
+  w.put<std::uint64_t>(e.size);
+  w.put<std::uint32_t>(e.crc32);
+  w.put<std::uint32_t>(0);
+  m_bytes.insert(m_bytes.end(), payload.begin(), payload.end());
+  m_index.push_back(e);
+}
+
+void EventFileWriter::finish() {
+  if (m_bytes.empty()) m_bytes.resize(kFileHeaderSize, 0);
+  const std::uint64_t indexOffset = m_bytes.size();
+  std::vector<std::uint8_t> index;
+  ByteWriter iw(index);
+  for (const auto& e : m_index) {
+    iw.put(e.offset);
+    iw.put(e.size);
+    iw.put(e.crc32);
+    iw.put(e.flags);
+  }
+  const std::uint32_t indexCrc = crc32(index);
+  m_bytes.insert(m_bytes.end(), index.begin(), index.end());
+  ByteWriter(m_bytes).put(indexCrc);
+  std::memcpy(m_bytes.data(), kEventFileMagic, 8);
+  const std::uint32_t version = kEventFileVersion, flags = 0;
+  const std::uint64_t count = m_index.size();
+  std::memcpy(m_bytes.data() + 8, &version, 4);
+  std::memcpy(m_bytes.data() + 12, &flags, 4);
+  std::memcpy(m_bytes.data() + 16, &count, 8);
+  std::memcpy(m_bytes.data() + 24, &indexOffset, 8);
+  writeFileAtomically(m_path, m_bytes);
+}
+
+EventFileReader::EventFileReader(std::string path) : m_path(std::move(path)), m_in(m_path, std::ios::binary) {
+  if (!m_in) throwInputError(m_path, "cannot open file");
+  m_in.seekg(0, std::ios::end);
+  m_fileSize = static_cast<std::uint64_t>(m_in.tellg());
+  std::vector<std::uint8_t> header(std::min<std::uint64_t>(kFileHeaderSize, m_fileSize));
+  m_in.seekg(0);
+  m_in.read(reinterpret_cast<char*>(header.data()), static_cast<std::streamsize>(header.size()));
+  ByteReader h(header, m_path);
+  if (m_fileSize < kFileHeaderSize)
+    throwInputError(m_path, "truncated: " + std::to_string(m_fileSize) + " bytes is smaller than the 32-byte .vpev header");
+  if (std::memcmp(header.data(), kEventFileMagic, 8) != 0) throwInputError(m_path, "bad magic: not a .vpev event file");
+  h.skip(8, "magic");
+  const auto version = h.read<std::uint32_t>("version");
+  if (version != kEventFileVersion) throwInputError(m_path, "unsupported .vpev version " + std::to_string(version));
+  h.read<std::uint32_t>("flags");
+  const auto count = h.read<std::uint64_t>("event count");
+  const auto indexOffset = h.read<std::uint64_t>("index offset");
+  if (indexOffset < kFileHeaderSize || indexOffset > m_fileSize || count > (m_fileSize - indexOffset) / kIndexEntrySize ||
+      m_fileSize - indexOffset != count * kIndexEntrySize + 4)
+    throwInputError(m_path, "truncated or corrupted: the index of " + std::to_string(count) + " events at byte offset " +
+                                std::to_string(indexOffset) + " does not fit a file of " + std::to_string(m_fileSize) + " bytes");
+  std::vector<std::uint8_t> index(m_fileSize - indexOffset);
+  m_in.seekg(static_cast<std::streamoff>(indexOffset));
+  m_in.read(reinterpret_cast<char*>(index.data()), static_cast<std::streamsize>(index.size()));
+  ByteReader in(index, m_path, indexOffset);
+  m_index.resize(count);
+  for (auto& e : m_index) {
+    e.offset = in.read<std::uint64_t>("index");
+    e.size = in.read<std::uint64_t>("index");
+    e.crc32 = in.read<std::uint32_t>("index");
+    e.flags = in.read<std::uint32_t>("index");
+    if (e.offset < kFileHeaderSize || e.offset > indexOffset || indexOffset - e.offset < kRecordHeaderSize ||
+        e.size > indexOffset - e.offset - kRecordHeaderSize)
+      throwInputError(m_path, "corrupted index entry for event " + std::to_string(&e - m_index.data()));
+  }
+  const auto storedCrc = in.read<std::uint32_t>("index checksum");
+  if (storedCrc != crc32(std::span(index).first(count * kIndexEntrySize)))
+    throwInputError(m_path, "index checksum mismatch at byte offset " + std::to_string(indexOffset));
+}
+
+Event EventFileReader::read(std::size_t i) {
+  const auto& e = m_index.at(i);
+  const std::string name = m_path + ": event " + std::to_string(i);
+  std::vector<std::uint8_t> record(kRecordHeaderSize + e.size);
+  m_in.clear();
+  m_in.seekg(static_cast<std::streamoff>(e.offset));
+  if (!m_in.read(reinterpret_cast<char*>(record.data()), static_cast<std::streamsize>(record.size())))
+    throwInputError(name, "truncated record at byte offset " + std::to_string(e.offset));
+  ByteReader h(record, name, e.offset);
+  if (h.read<std::uint32_t>("record magic") != kRecordMagic) h.fail("bad event record magic");
+  const auto flags = h.read<std::uint32_t>("record flags");
+  const auto size = h.read<std::uint64_t>("record size");
+  const auto crc = h.read<std::uint32_t>("record checksum");
+  if (flags != e.flags || size != e.size || crc != e.crc32) h.fail("event record header disagrees with the index");
+  const auto payload = std::span(record).subspan(kRecordHeaderSize);
+  if (crc32(payload) != e.crc32)
+    throwInputError(name, "checksum mismatch (corrupted payload) at byte offset " + std::to_string(e.offset + kRecordHeaderSize));
+  return decodeEventPayload(payload, name, (flags & 1u) != 0, e.offset + kRecordHeaderSize);
+}
+
+std::vector<Event> EventFileReader::readAll() {
+  std::vector<Event> out;
+  out.reserve(m_index.size());
+  for (std::size_t i = 0; i < m_index.size(); ++i) out.push_back(read(i));
+  return out;
+}
+
+namespace {
+bool endsWith(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+// velo_event_12.json sorts after velo_event_2.json by number, not by name.
+std::vector<std::string> jsonFilesIn(const std::string& folder) {
+  std::vector<std::pair<long, std::string>> files;
+  for (const auto& entry : std::filesystem::directory_iterator(folder)) {
+    const auto p = entry.path().string();
+    if (!endsWith(p, ".json")) continue;
+    const auto stem = entry.path().stem().string();
+    const auto pos = stem.find_last_not_of("0123456789");
+    const long number = (pos + 1 < stem.size()) ? std::stol(stem.substr(pos + 1)) : -1;
+    files.emplace_back(number, p);
+  }
+  std::sort(files.begin(), files.end());
+  std::vector<std::string> out;
+  for (auto& f : files) out.push_back(f.second);
+  return out;
+}
+}  // namespace
+
+std::vector<Event> loadEvents(const std::string& path, const std::string& geometryPath, std::size_t maxEvents) {
+  std::vector<Event> events;
+  auto full = [&] { return maxEvents && events.size() >= maxEvents; };
+  if (std::filesystem::is_directory(path) || endsWith(path, ".json")) {
+    const auto geometry = VeloGeometry::load(geometryPath);
+    const Digitiser digitiser(geometry);
+    const auto files = std::filesystem::is_directory(path) ? jsonFilesIn(path) : std::vector<std::string>{path};
+    if (files.empty()) throwInputError(path, "no .json event files in this folder");
+    for (const auto& f : files) {
+      if (full()) break;
+      Event ev = importVelopixJson(f);
+      ev.number = events.size();
+      digitiser.digitise(ev);
+      events.push_back(std::move(ev));
+    }
+  } else if (endsWith(path, ".mdf")) {
+    MdfReader mdf(path);
+    for (std::size_t i = 0; i < mdf.eventCount() && !full(); ++i) events.push_back(mdf.vpEvent(i));
+  } else {
+    EventFileReader reader(path);
+    for (std::size_t i = 0; i < reader.eventCount() && !full(); ++i) events.push_back(reader.read(i));
+  }
+  return events;
+}
+
+}  // namespace velobench

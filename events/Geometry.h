@@ -1,0 +1,67 @@
+#pragma once
+// VELO-PIX detector geometry (LHCb Upgrade 1): 52 modules of 4 sensors, each sensor 3 chips of
+// 256 x 256 pixels (768 columns x 256 rows), pixels 55 um square except the elongated columns
+// at chip borders. Units: mm. Indexing lives here and nowhere else:
+//   sensor s (0..207) belongs to module s / 4; module m (0..51) to plane m / 2 (26 planes,
+//   each a pair of left and right modules at slightly different z).
+#include <array>
+#include <cstdint>
+#include <string>
+
+namespace velobench {
+
+inline constexpr int kNumModules = 52;
+inline constexpr int kNumSensors = 208;
+inline constexpr int kSensorsPerModule = 4;
+inline constexpr int kNumPlanes = 26;
+inline constexpr int kSensorColumns = 768;
+inline constexpr int kSensorRows = 256;
+inline constexpr int kChipColumns = 256;
+inline constexpr float kPixelSize = 0.055f;  // mm
+
+constexpr int moduleOfSensor(int sensor) { return sensor / kSensorsPerModule; }
+constexpr int planeOfModule(int module) { return module / 2; }
+constexpr int firstSensorOfModule(int module) { return module * kSensorsPerModule; }
+
+struct Point3 {
+  float x, y, z;
+};
+
+struct SensorTransform {
+  std::array<float, 9> rotation;     // row-major R, global = R * local + T
+  std::array<float, 3> translation;  // mm
+};
+
+class VeloGeometry {
+public:
+  // Loads the Allen-format geometry file; refuses a wrong-sized or truncated file with an
+  // InputError naming the file, the expected and the actual size.
+  static VeloGeometry load(const std::string& path);
+
+  static constexpr std::size_t kFileSize =
+      8 + 4 * kNumModules + 8 + 4 * kSensorColumns + 8 + 4 * kSensorColumns + 16 + 4 * kNumSensors * 12;
+
+  float moduleZ(int module) const { return m_moduleZ[module]; }
+  float columnLocalX(int column) const { return m_localX[column]; }
+  float columnPitch(int column) const { return m_xPitch[column]; }
+  const SensorTransform& sensor(int s) const { return m_sensors[s]; }
+
+  // Cluster centroid in pixel units (mean column cx + fx, mean row cy + fy) to sensor-local mm,
+  // as LHCb's VELO clustering does: x = localX[cx] + fx * pitch[cx], y = (cy + 0.5 + fy) * 55 um.
+  float localXOfColumn(float meanColumn) const;
+  static float localYOfRow(float meanRow) { return (meanRow + 0.5f) * kPixelSize; }
+  // Inverse of the above for the digitiser.
+  float columnOfLocalX(float localX) const;
+  static float rowOfLocalY(float localY) { return localY / kPixelSize - 0.5f; }
+
+  Point3 localToGlobal(int sensor, float localX, float localY) const;
+  Point3 globalToLocal(int sensor, Point3 global) const;  // z = distance from the sensor plane
+
+private:
+  std::array<float, kNumModules> m_moduleZ{};
+  std::array<float, kSensorColumns> m_localX{};
+  std::array<float, kSensorColumns> m_xPitch{};
+  std::array<SensorTransform, kNumSensors> m_sensors{};
+};
+
+}  // namespace velobench

@@ -1,0 +1,131 @@
+#include "events/VelopixJson.h"
+
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "events/Error.h"
+
+namespace velobench {
+
+namespace {
+using nlohmann::json;
+
+const json& need(const json& j, const char* key, const std::string& file) {
+  auto it = j.find(key);
+  if (it == j.end()) throwInputError(file, std::string("missing key '") + key + "'");
+  return *it;
+}
+
+template <typename T>
+std::vector<T> numberArray(const json& j, const char* key, const std::string& file) {
+  const json& a = need(j, key, file);
+  if (!a.is_array()) throwInputError(file, std::string("'") + key + "' is not an array");
+  std::vector<T> out;
+  out.reserve(a.size());
+  for (const auto& v : a) {
+    if (!v.is_number()) throwInputError(file, std::string("'") + key + "' holds a non-number");
+    out.push_back(v.get<T>());
+  }
+  return out;
+}
+
+// Upgrade 2 particles carry only their clusters: direction from the first and last cluster.
+void kinematicsFromClusters(McParticle& p, const ClusterList& c) {
+  if (p.clusters.size() < 2) return;
+  std::uint32_t a = p.clusters.front(), b = p.clusters.front();
+  for (auto i : p.clusters) {
+    if (c.z[i] < c.z[a]) a = i;
+    if (c.z[i] > c.z[b]) b = i;
+  }
+  const float dx = c.x[b] - c.x[a], dy = c.y[b] - c.y[a], dz = c.z[b] - c.z[a];
+  const float r = std::hypot(dx, dy);
+  // Particles move away from the interaction region: backward ones have clusters at negative z.
+  const float sign = (c.z[a] + c.z[b] < 0.f) ? -1.f : 1.f;
+  const float theta = std::atan2(r, sign * dz);
+  p.eta = -std::log(std::tan(0.5f * theta));
+  p.phi = std::atan2(sign * dy, sign * dx);
+}
+}  // namespace
+
+Event parseVelopixJson(const std::string& text, const std::string& file) {
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::parse_error& e) {
+    throwInputError(file, std::string("malformed JSON: ") + e.what());
+  }
+  if (!j.is_object()) throwInputError(file, "top level is not a JSON object");
+  Event ev;
+  ev.hasTruth = true;
+  auto& c = ev.truth.clusters;
+  const auto prefix = numberArray<std::int64_t>(j, "module_prefix_sum", file);
+  c.x = numberArray<float>(j, "x", file);
+  c.y = numberArray<float>(j, "y", file);
+  c.z = numberArray<float>(j, "z", file);
+  if (j.contains("t")) c.t = numberArray<float>(j, "t", file);
+  const std::size_t n = c.x.size();
+  if (c.y.size() != n || c.z.size() != n || (!c.t.empty() && c.t.size() != n))
+    throwInputError(file, "x, y, z (and t) have different lengths");
+  if (prefix.size() != kNumModules + 1) throwInputError(file, "module_prefix_sum has " + std::to_string(prefix.size()) + " entries, expected 53");
+  for (int m = 0; m <= kNumModules; ++m) {
+    if (prefix[m] < 0 || (m > 0 && prefix[m] < prefix[m - 1]) || std::size_t(prefix[m]) > n)
+      throwInputError(file, "module_prefix_sum is not a non-decreasing prefix sum within the cluster count");
+    c.modulePrefix[m] = static_cast<std::uint32_t>(prefix[m]);
+  }
+  if (prefix[0] != 0 || std::size_t(prefix[kNumModules]) != n) throwInputError(file, "module_prefix_sum does not cover all clusters");
+
+  const json& mc = need(j, "montecarlo", file);
+  const json& particles = need(mc, "particles", file);
+  if (!particles.is_array()) throwInputError(file, "montecarlo.particles is not an array");
+  // Upgrade 1 describes 16 columns per particle; Upgrade 2 one column, the cluster list.
+  const bool withTable = mc.contains("description") && mc["description"].is_array() && mc["description"].size() == 16;
+  auto checkHits = [&](const json& hits, McParticle& p) {
+    if (!hits.is_array()) throwInputError(file, "particle hits are not an array");
+    for (const auto& h : hits) {
+      if (!h.is_number_integer() || h.get<std::int64_t>() < 0 || std::size_t(h.get<std::int64_t>()) >= n)
+        throwInputError(file, "particle hit index out of range");
+      p.clusters.push_back(h.get<std::uint32_t>());
+    }
+  };
+  for (const auto& row : particles) {
+    McParticle p;
+    if (withTable) {
+      if (!row.is_array() || row.size() != 16) throwInputError(file, "montecarlo particle row does not have the 16 documented columns");
+      for (int k = 0; k < 15; ++k)
+        if (!row[k].is_number()) throwInputError(file, "montecarlo particle column " + std::to_string(k) + " is not a number");
+      p.key = row[0].get<std::int64_t>();
+      p.pid = static_cast<std::int32_t>(row[1].get<double>());
+      p.p = row[2].get<float>();
+      p.pt = row[3].get<float>();
+      p.eta = row[4].get<float>();
+      p.phi = row[5].get<float>();
+      const ParticleFlag flagCols[] = {kIsLong, kIsDown, kHasVelo, kHasUT, kHasScifi, kFromBeauty, kFromCharm, kFromStrange};
+      for (int k = 0; k < 8; ++k)
+        if (row[6 + k].get<double>() != 0.0) p.flags |= flagCols[k];
+      p.flags |= kKinematicsKnown;
+      p.charge = row[14].get<float>();
+      checkHits(row[15], p);
+    } else {
+      // Upgrade 2: each particle is its list of cluster indices.
+      p.key = static_cast<std::int64_t>(ev.truth.particles.size());
+      p.flags = kHasVelo;
+      if (!row.is_array() || row.size() != 1) throwInputError(file, "montecarlo particle row is not [[cluster indices]]");
+      checkHits(row[0], p);
+      kinematicsFromClusters(p, c);
+    }
+    ev.truth.particles.push_back(std::move(p));
+  }
+  return ev;
+}
+
+Event importVelopixJson(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throwInputError(path, "cannot open file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parseVelopixJson(ss.str(), path);
+}
+
+}  // namespace velobench

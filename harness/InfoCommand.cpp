@@ -1,0 +1,101 @@
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+#include "events/DigitisationCheck.h"
+#include "events/Error.h"
+#include "events/EventFile.h"
+#include "events/ReferenceClustering.h"
+#include "harness/Commands.h"
+#include "harness/JsonOutput.h"
+#include "kernels/pipeline/Clustering.h"
+
+namespace velobench::cli {
+
+void addInfoCommand(CLI::App& app, Common& common) {
+  struct Options {
+    std::string input;
+    bool json = false;
+    std::size_t maxEvents = 0;
+  };
+  auto opt = std::make_shared<Options>();
+  auto* cmd = app.add_subcommand("info", "Summarise an event file: events, clusters, SPs, banks, truth, digitisation round trip");
+  cmd->add_option("input", opt->input, "Event file (.vpev, .mdf, velopix .json or folder)")->required()->check(CLI::ExistingPath);
+  cmd->add_flag("--json", opt->json, "Print JSON instead of text");
+  cmd->add_option("--max-events", opt->maxEvents, "Read at most this many events (0: all)");
+  cmd->callback([opt, &common] {
+    const auto geometry = VeloGeometry::load(common.geometryPath);
+    const auto events = loadEvents(opt->input, common.geometryPath, opt->maxEvents);
+    std::uint64_t clusters = 0, sps = 0, banks = 0, withTruth = 0, withLinks = 0, particles = 0, refClusters = 0, refPixels = 0;
+    std::uint64_t isolated = 0, bankErrors = 0;
+    DigitisationCheck check;
+    nlohmann::json found = nlohmann::json::array();
+    ClusteringWorkspace workspace;
+    for (const auto& ev : events) {
+      sps += ev.banks.superPixelCount();
+      banks += ev.banks.bankCount();
+      for (int s = 0; s < kNumSensors; ++s) {
+        const auto b = ev.banks.bank(s);
+        for (std::size_t k = 1; k < b.size() && k <= b[0]; ++k) isolated += b[k] >> 31;
+      }
+      const auto ref = referenceClusters(ev.banks, geometry);
+      refClusters += ref.size();
+      for (const auto& rc : ref) refPixels += rc.pixelCount;
+      const auto fast = clusterEvent(ev.banks, geometry, workspace);
+      found.push_back(fast.clusters);
+      bankErrors += fast.errors.total();
+      if (ev.hasTruth) {
+        ++withTruth;
+        clusters += ev.truth.clusters.size();
+        particles += ev.truth.particles.size();
+        if (!ev.truth.pixelLinks.empty()) {
+          ++withLinks;
+          check.addEvent(ev, geometry);
+        }
+      } else {
+        clusters += ref.size();
+      }
+    }
+    const double ppc = refClusters ? double(refPixels) / double(refClusters) : 0.0;
+    nlohmann::json j;
+    j["file"] = opt->input;
+    j["events"] = events.size();
+    j["clusters"] = clusters;
+    j["clusters_source"] = withTruth == events.size() && !events.empty() ? "truth" : "reference clustering";
+    j["clusters_found"] = found;
+    j["bank_errors"] = bankErrors;
+    j["super_pixels"] = sps;
+    j["isolated_super_pixels"] = isolated;
+    j["banks"] = banks;
+    j["truth"] = withTruth > 0;
+    j["events_with_truth"] = withTruth;
+    j["particles"] = particles;
+    j["pixels_per_cluster_mean"] = ppc;
+    if (withLinks) {
+      j["digitisation"] = {{"events", withLinks},
+                           {"mc_clusters", check.mcClusters},
+                           {"clusters_recovered_fraction", check.recoveredFraction()},
+                           {"position_residual_um", {{"rms", check.residualRms()}, {"p99", check.residualQuantile(0.99)}, {"max", check.residualMax()}}},
+                           {"pixels_per_cluster_mean", check.pixelsPerCluster()}};
+    }
+    if (opt->json) {
+      std::printf("%s\n", j.dump(2).c_str());
+      return;
+    }
+    const double n = events.empty() ? 1.0 : double(events.size());
+    std::printf("%s\n", opt->input.c_str());
+    std::printf("  events           %zu (%llu with truth)\n", events.size(), (unsigned long long)withTruth);
+    std::printf("  clusters         %llu (%.1f per event, %s)\n", (unsigned long long)clusters, clusters / n, j["clusters_source"].get<std::string>().c_str());
+    std::printf("  super pixels     %llu (%.1f per event, %.1f%% isolated)\n", (unsigned long long)sps, sps / n, sps ? 100.0 * isolated / sps : 0.0);
+    std::printf("  raw banks        %llu (%.1f per event), bank errors %llu\n", (unsigned long long)banks, banks / n, (unsigned long long)bankErrors);
+    std::printf("  pixels/cluster   %.3f (reference clustering of the banks)\n", ppc);
+    if (withTruth) std::printf("  MC particles     %llu (%.1f per event)\n", (unsigned long long)particles, particles / n);
+    if (withLinks) {
+      std::printf("  digitisation     %.3f%% of %llu MC clusters recovered as exactly one cluster\n", 100.0 * check.recoveredFraction(),
+                  (unsigned long long)check.mcClusters);
+      std::printf("                   position residual rms %.3f um, p99 %.3f um, max %.3f um\n", check.residualRms(),
+                  check.residualQuantile(0.99), check.residualMax());
+    }
+  });
+}
+
+}  // namespace velobench::cli

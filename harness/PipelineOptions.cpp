@@ -1,0 +1,68 @@
+#include "harness/PipelineOptions.h"
+
+#include "events/Error.h"
+
+namespace velobench::cli {
+
+void PipelineOptions::add(CLI::App* cmd, const char* defaultGec) {
+  gec = defaultGec;
+  cmd->add_option("--backend", backend, "scalar, sse, avx2, avx512, avx256, avx128 (default: best this CPU runs)")
+      ->check(CLI::IsMember({"scalar", "sse", "avx2", "avx512", "avx256", "avx128"}));
+  cmd->add_option("--candidates,-N", candidates, "Nearest-in-phi pair candidates N (1,2,3,4,6,8,10,12,16)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({1, 2, 3, 4, 6, 8, 10, 12, 16}));
+  cmd->add_option("--max-scatter-seeding", params.maxScatterSeeding, "mm^2")->capture_default_str();
+  cmd->add_option("--max-scatter-extending", params.maxScatterExtending, "mm^2")->capture_default_str();
+  cmd->add_option("--max-scatter-3hits", params.maxScatter3Hits, "mm^2")->capture_default_str();
+  cmd->add_option("--max-skipped-planes", params.maxSkippedPlanes, "Planes without hit a candidate survives")->capture_default_str();
+  cmd->add_option("--gec", gec, "Global event cut: a fraction of the largest events to drop, or 'off'")->capture_default_str();
+  cmd->add_option("--gec-max-sps", gecMaxSps, "Global event cut: drop events with more SPs than this");
+  cmd->add_option("--hits", hits, "raw: cluster the raw banks; mc: track the MC clusters directly")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"raw", "mc"}));
+}
+
+BackendChoice PipelineOptions::chooseBackend() const {
+  if (backend.empty()) return defaultBackend();
+  return resolveBackend(*parseBackend(backend));
+}
+
+GecConfig PipelineOptions::gecConfig() const {
+  if (gecMaxSps > 0) {
+    GecConfig c;
+    c.mode = GecConfig::Mode::MaxSps;
+    c.maxSps = gecMaxSps;
+    return c;
+  }
+  if (gec.empty()) {
+    GecConfig c;
+    c.mode = GecConfig::Mode::Off;
+    return c;
+  }
+  try {
+    return parseGec(gec);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(e.what());
+  }
+}
+
+PipelineConfig PipelineOptions::pipelineConfig(Backend b, int n) const {
+  PipelineConfig c;
+  c.backend = b;
+  c.candidates = n;
+  c.params = params;
+  c.hits = hits == "mc" ? HitSource::Mc : HitSource::Raw;
+  return c;
+}
+
+nlohmann::json PipelineOptions::parametersJson() const {
+  return {{"max_scatter_seeding", params.maxScatterSeeding},
+          {"max_scatter_extending", params.maxScatterExtending},
+          {"max_scatter_3hits", params.maxScatter3Hits},
+          {"max_skipped_planes", params.maxSkippedPlanes},
+          {"overlap_hits", params.overlapHits},
+          {"max_scatter_overlap", params.maxScatterOverlap},
+          {"hits", hits}};
+}
+
+}  // namespace velobench::cli

@@ -1,0 +1,58 @@
+#include "kernels/Containers.h"
+
+#include "kernels/pipeline/EventHits.h"
+#include "kernels/pipeline/Tracking.h"
+
+namespace velobench {
+
+template <typename T>
+void PaddedArray<T>::reserve(std::size_t n) {
+  if (data.size() < n + kSlack) data.resize(n + kSlack);
+}
+template struct PaddedArray<float>;
+template struct PaddedArray<std::int32_t>;
+
+void PlaneHits::reserve(std::size_t cap) {
+  x.reserve(cap);
+  y.reserve(cap);
+  z.reserve(cap);
+  phi.reserve(cap);
+  hit.reserve(cap);
+  if (used.data.size() < cap + kSlack) used.data.resize(cap + kSlack, 0);
+}
+
+void Candidates::reserve(std::size_t cap) {
+  for (auto* a : {&x0, &y0, &z0, &x1, &y1, &z1, &scatter}) a->reserve(cap);
+  for (auto* a : {&nHits, &skipped, &track}) a->reserve(cap);
+}
+
+void TrackPool::grow() { hits.resize(std::max<std::size_t>(1024, 2 * hits.size()) + std::size_t(kMaxTrackHits)); }
+
+void FinishedTracks::reserve(std::size_t cap) {
+  track.reserve(cap);
+  nHits.reserve(cap);
+  scatter.reserve(cap);
+}
+
+bool isInstantiatedCandidateCount(int n) {
+  for (int k : kCandidateCounts)
+    if (k == n) return true;
+  return false;
+}
+
+void collectFinishedTracks(TrackingWorkspace& ws, TrackList& out) {
+  out.clear();
+  const auto& fin = ws.finished;
+  for (int t = 0; t < fin.n; ++t) {
+    const std::int32_t* row = ws.pool.row(fin.track[t]);
+    const int n = fin.nHits[t] < kMaxTrackHits ? fin.nHits[t] : kMaxTrackHits;
+    out.hits.insert(out.hits.end(), row, row + n);
+    out.offset.push_back(static_cast<std::uint32_t>(out.hits.size()));
+    out.scatter.push_back(fin.scatter[t]);
+  }
+}
+
+void reservePhi(EventHits& hits) { hits.phi.resize(hits.size() + kSlack); }
+void trimPhi(EventHits& hits) { hits.phi.resize(hits.size()); }
+
+}  // namespace velobench

@@ -1,0 +1,61 @@
+#include "kernels/pipeline/Pipeline.h"
+
+#include <stdexcept>
+#include <x86intrin.h>
+
+#include "events/TruthMatching.h"
+
+namespace velobench {
+
+void hitsFromTruth(const Truth& truth, EventHits& hits) {
+  hits.clear();
+  const auto& c = truth.clusters;
+  for (int m = 0; m < kNumModules; ++m) {
+    if (m % 2 == 0) hits.planePrefix[planeOfModule(m)] = static_cast<std::uint32_t>(hits.size());
+    for (auto i = c.modulePrefix[m]; i < c.modulePrefix[m + 1]; ++i) hits.push(c.x[i], c.y[i], c.z[i], static_cast<std::int32_t>(i), m);
+  }
+  hits.planePrefix[kNumPlanes] = static_cast<std::uint32_t>(hits.size());
+}
+
+Reconstruction::Reconstruction(const VeloGeometry& geometry, PipelineConfig config)
+    : m_geometry(geometry), m_config(config), m_impl(backendImpl(config.backend)) {
+  if (!isInstantiatedCandidateCount(config.candidates))
+    throw std::invalid_argument("candidate count " + std::to_string(config.candidates) +
+                                " is not instantiated (1, 2, 3, 4, 6, 8, 10, 12, 16)");
+}
+
+void Reconstruction::run(const Event& ev, StageTicks* ticks) {
+  const std::uint64_t t0 = __rdtsc();
+  if (m_config.hits == HitSource::Mc) {
+    hitsFromTruth(ev.truth, m_hits);
+  } else {
+    m_errors += clusterEvent(ev.banks, m_geometry, m_clustering, m_hits).errors;
+  }
+  m_impl.computePhi(m_hits);
+  const std::uint64_t t1 = __rdtsc();
+  m_tracking.seedingTicks = m_tracking.extendingTicks = 0;
+  m_impl.findTracks(m_config.candidates, m_hits, m_config.params, m_tracking, m_tracks);
+  const std::uint64_t t2 = __rdtsc();
+  if (m_config.fit) fitTracks(m_hits, m_tracks, m_fitted);
+  const std::uint64_t t3 = __rdtsc();
+  if (ticks) {
+    ticks->preparation += t1 - t0;
+    ticks->seeding += m_tracking.seedingTicks;
+    // Extending: its own ticks plus the bookkeeping of the traversal (plane loads, output).
+    ticks->extending += (t2 - t1) - m_tracking.seedingTicks;
+    ticks->fit += t3 - t2;
+  }
+}
+
+std::vector<std::vector<std::int32_t>> Reconstruction::trackMcClusters(const Truth& truth) const {
+  std::vector<std::vector<std::int32_t>> out(m_tracks.size());
+  for (std::size_t t = 0; t < m_tracks.size(); ++t) {
+    for (auto k = m_tracks.offset[t]; k < m_tracks.offset[t + 1]; ++k) {
+      const std::int32_t id = m_hits.id[m_tracks.hits[k]];
+      out[t].push_back(m_config.hits == HitSource::Mc ? id : mcClusterOfChannel(truth, static_cast<std::uint32_t>(id)));
+    }
+  }
+  return out;
+}
+
+}  // namespace velobench

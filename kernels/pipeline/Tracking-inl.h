@@ -1,0 +1,262 @@
+// Tracking per backend (see Tracking.h for the algorithm). Included by kernels/backends/*.cpp
+// inside the backend's namespace, after FastAtan2-inl.h, CompressStore-inl.h, NearestPhi-inl.h.
+// Lanes are P1 hits in the seeding and track candidates in the extension; hits of a plane are
+// broadcast one at a time. Hot loops allocate nothing: every container is reused.
+
+inline void computePhi(EventHits& hits) {
+  reservePhi(hits);
+  atan2Array(hits.y.data(), hits.x.data(), hits.phi.data(), static_cast<int>(hits.size()));
+  trimPhi(hits);
+}
+
+inline void loadPlane(const EventHits& h, int plane, PlaneHits& p) {
+  const int begin = static_cast<int>(h.planePrefix[plane]), n = static_cast<int>(h.planePrefix[plane + 1]) - begin;
+  p.reserve(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    p.x[i] = h.x[begin + i];
+    p.y[i] = h.y[begin + i];
+    p.z[i] = h.z[begin + i];
+    p.phi[i] = h.phi[begin + i];
+    p.hit[i] = begin + i;
+  }
+  p.n = n;
+}
+
+// Removes the hits flagged in p.used (and clears the flags).
+inline void removeUsedHits(PlaneHits& p) {
+  int k = 0;
+  for (int i = 0; i < p.n; i += s::kLanes) {
+    const s::Mask tail = s::firstN(p.n - i);
+    const s::Mask keep = tail & (s::loadI(p.used.get() + i, tail, s::setI(1)) == s::setI(0));
+    s::compressStore(p.x.get() + k, keep, s::loadF(p.x.get() + i, tail, s::setF(0.f)));
+    s::compressStore(p.y.get() + k, keep, s::loadF(p.y.get() + i, tail, s::setF(0.f)));
+    s::compressStore(p.z.get() + k, keep, s::loadF(p.z.get() + i, tail, s::setF(0.f)));
+    s::compressStore(p.phi.get() + k, keep, s::loadF(p.phi.get() + i, tail, s::setF(0.f)));
+    k += s::compressStore(p.hit.get() + k, keep, s::loadI(p.hit.get() + i, tail, s::setI(0)));
+  }
+  for (int i = 0; i < p.n; ++i) p.used[i] = 0;
+  p.n = k;
+}
+
+inline void appendHit(TrackPool& pool, int row, int nHits, std::int32_t hit) {
+  if (nHits < kMaxTrackHits) pool.row(row)[nHits] = hit;
+}
+
+// Seeding core: every hit of p1 with its N nearest p0 hits in phi as pair candidates, the
+// triplet of least scatter over all p2 hits, accepted under maxScatterSeeding. Appends the
+// seeds to `out`; used hits are removed from p0, p1 and p2.
+template <int N>
+void seedTriplets(PlaneHits& p0, PlaneHits& p1, PlaneHits& p2, const TrackingParameters& params, TrackingWorkspace& ws,
+                  Candidates& out) {
+  if (p0.n == 0 || p1.n == 0 || p2.n == 0) return;
+  out.reserve(static_cast<std::size_t>(out.n + p1.n));
+  const s::Vf maxScatter = s::setF(params.maxScatterSeeding);
+  for (int i = 0; i < p1.n; i += s::kLanes) {
+    const s::Mask tail = s::firstN(p1.n - i);
+    const s::Vf x1 = s::loadF(p1.x.get() + i, tail, s::setF(0.f));
+    const s::Vf y1 = s::loadF(p1.y.get() + i, tail, s::setF(0.f));
+    const s::Vf z1 = s::loadF(p1.z.get() + i, tail, s::setF(0.f));
+    const auto cand = nearestInPhi<N>(s::loadF(p1.phi.get() + i, tail, s::setF(0.f)), p0.phi.get(), p0.n);
+    s::Vf tx[N], ty[N];
+    s::Mask valid[N];
+    for (int k = 0; k < N; ++k) {
+      valid[k] = tail & (cand.index[k] > s::setI(-1));
+      const s::Vi idx = s::select(valid[k], cand.index[k], s::setI(0));
+      const s::Vf x0 = s::gatherF(p0.x.get(), idx), y0 = s::gatherF(p0.y.get(), idx), z0 = s::gatherF(p0.z.get(), idx);
+      const s::Vf dz = z1 - z0;
+      const s::Vf inv = s::setF(1.f) / s::select(valid[k], dz, s::setF(1.f));
+      tx[k] = (x1 - x0) * inv;
+      ty[k] = (y1 - y0) * inv;
+    }
+    s::Vf best = s::setF(1e30f);
+    s::Vi bestJ = s::setI(0), bestK = s::setI(0);
+    for (int j = 0; j < p2.n; ++j) {
+      const s::Vf x2 = s::setF(p2.x[j]), y2 = s::setF(p2.y[j]), dz2 = s::setF(p2.z[j]) - z1;
+      const s::Vf ex = x1 - x2, ey = y1 - y2;
+      for (int k = 0; k < N; ++k) {
+        const s::Vf dx = s::fmadd(tx[k], dz2, ex), dy = s::fmadd(ty[k], dz2, ey);
+        const s::Vf scatter = s::fmadd(dx, dx, dy * dy);
+        const s::Mask better = valid[k] & (scatter < best);
+        best = s::select(better, scatter, best);
+        bestJ = s::select(better, s::setI(j), bestJ);
+        bestK = s::select(better, s::setI(k), bestK);
+      }
+    }
+    const s::Mask accept = tail & (best < maxScatter);
+    if (s::none(accept)) continue;
+    // Candidates take (p1 hit, p2 hit) as their last two hits.
+    const int at = out.n;
+    s::compressStore(out.x0.get() + at, accept, x1);
+    s::compressStore(out.y0.get() + at, accept, y1);
+    s::compressStore(out.z0.get() + at, accept, z1);
+    s::compressStore(out.x1.get() + at, accept, s::gatherF(p2.x.get(), bestJ));
+    s::compressStore(out.y1.get() + at, accept, s::gatherF(p2.y.get(), bestJ));
+    s::compressStore(out.z1.get() + at, accept, s::gatherF(p2.z.get(), bestJ));
+    s::compressStore(out.scatter.get() + at, accept, best);
+    s::compressStore(out.nHits.get() + at, accept, s::setI(3));
+    out.n += s::compressStore(out.skipped.get() + at, accept, s::setI(0));
+    std::uint32_t bits = s::bits(accept);
+    int slot = at;
+    while (bits) {
+      const int l = __builtin_ctz(bits);
+      bits &= bits - 1;
+      const int k = s::lane(bestK, l), j = s::lane(bestJ, l), i0 = s::lane(cand.index[k], l);
+      const int row = ws.pool.add();
+      std::int32_t* hits = ws.pool.row(row);
+      hits[0] = p0.hit[i0];
+      hits[1] = p1.hit[i + l];
+      hits[2] = p2.hit[j];
+      out.track[slot++] = row;
+      p0.used[i0] = 1;
+      p1.used[i + l] = 1;
+      p2.used[j] = 1;
+    }
+    // Used hits leave their containers at once, so later P1 hits cannot pick them.
+    removeUsedHits(p0);
+    removeUsedHits(p2);
+  }
+  removeUsedHits(p1);
+}
+
+// Extension core: each candidate is extrapolated to every hit of the plane; the least
+// scatter under maxScatterExtending extends it. Candidates that found no hit are kept while
+// they have skipped at most maxSkippedPlanes planes; beyond that they are finished (more than
+// three hits, or three under maxScatter3Hits) or dropped.
+inline void extendCandidates(Candidates& in, PlaneHits& plane, const TrackingParameters& params, TrackingWorkspace& ws,
+                             Candidates& next) {
+  next.n = 0;
+  next.reserve(static_cast<std::size_t>(in.n));
+  ws.finished.reserve(static_cast<std::size_t>(ws.finished.n + in.n));
+  const s::Vf maxScatter = s::setF(params.maxScatterExtending);
+  const s::Vf max3 = s::setF(params.maxScatter3Hits);
+  const s::Vi maxSkipped = s::setI(params.maxSkippedPlanes);
+  for (int i = 0; i < in.n; i += s::kLanes) {
+    const s::Mask tail = s::firstN(in.n - i);
+    s::Vf x0 = s::loadF(in.x0.get() + i, tail, s::setF(0.f)), y0 = s::loadF(in.y0.get() + i, tail, s::setF(0.f));
+    s::Vf z0 = s::loadF(in.z0.get() + i, tail, s::setF(0.f));
+    s::Vf x1 = s::loadF(in.x1.get() + i, tail, s::setF(0.f)), y1 = s::loadF(in.y1.get() + i, tail, s::setF(0.f));
+    s::Vf z1 = s::loadF(in.z1.get() + i, tail, s::setF(1.f));
+    s::Vf scatterSum = s::loadF(in.scatter.get() + i, tail, s::setF(0.f));
+    s::Vi nHits = s::loadI(in.nHits.get() + i, tail, s::setI(0));
+    s::Vi skipped = s::loadI(in.skipped.get() + i, tail, s::setI(0));
+    const s::Vi track = s::loadI(in.track.get() + i, tail, s::setI(0));
+    const s::Vf inv = s::setF(1.f) / (z1 - z0);
+    const s::Vf tx = (x1 - x0) * inv, ty = (y1 - y0) * inv;
+    s::Vf best = s::setF(1e30f);
+    s::Vi bestJ = s::setI(0);
+    for (int j = 0; j < plane.n; ++j) {
+      const s::Vf dz = s::setF(plane.z[j]) - z1;
+      const s::Vf dx = s::fmadd(tx, dz, x1 - s::setF(plane.x[j]));
+      const s::Vf dy = s::fmadd(ty, dz, y1 - s::setF(plane.y[j]));
+      const s::Vf scatter = s::fmadd(dx, dx, dy * dy);
+      const s::Mask better = scatter < best;
+      best = s::select(better, scatter, best);
+      bestJ = s::select(better, s::setI(j), bestJ);
+    }
+    const s::Mask found = tail & (best < maxScatter);
+    if (s::any(found)) {
+      std::uint32_t bits = s::bits(found);
+      while (bits) {
+        const int l = __builtin_ctz(bits);
+        bits &= bits - 1;
+        const int j = s::lane(bestJ, l);
+        appendHit(ws.pool, s::lane(track, l), s::lane(nHits, l), plane.hit[j]);
+        plane.used[j] = 1;
+      }
+      x0 = s::select(found, x1, x0);
+      y0 = s::select(found, y1, y0);
+      z0 = s::select(found, z1, z0);
+      x1 = s::select(found, s::gatherF(plane.x.get(), bestJ), x1);
+      y1 = s::select(found, s::gatherF(plane.y.get(), bestJ), y1);
+      z1 = s::select(found, s::gatherF(plane.z.get(), bestJ), z1);
+      scatterSum = s::select(found, scatterSum + best, scatterSum);
+      nHits = s::select(found, nHits + s::setI(1), nHits);
+    }
+    skipped = s::select(found, s::setI(0), skipped + s::setI(1));
+    const s::Mask keep = tail & !(skipped > maxSkipped);
+    const s::Mask done = andNot(keep, tail) & ((nHits > s::setI(3)) | (scatterSum < max3));
+    const int at = next.n;
+    s::compressStore(next.x0.get() + at, keep, x0);
+    s::compressStore(next.y0.get() + at, keep, y0);
+    s::compressStore(next.z0.get() + at, keep, z0);
+    s::compressStore(next.x1.get() + at, keep, x1);
+    s::compressStore(next.y1.get() + at, keep, y1);
+    s::compressStore(next.z1.get() + at, keep, z1);
+    s::compressStore(next.scatter.get() + at, keep, scatterSum);
+    s::compressStore(next.nHits.get() + at, keep, nHits);
+    s::compressStore(next.skipped.get() + at, keep, skipped);
+    next.n += s::compressStore(next.track.get() + at, keep, track);
+    auto& fin = ws.finished;
+    s::compressStore(fin.track.get() + fin.n, done, track);
+    s::compressStore(fin.scatter.get() + fin.n, done, scatterSum);
+    fin.n += s::compressStore(fin.nHits.get() + fin.n, done, nHits);
+  }
+  removeUsedHits(plane);
+}
+
+// Candidates left when the traversal ends are finished by the same rule.
+inline void finishCandidates(Candidates& in, const TrackingParameters& params, TrackingWorkspace& ws) {
+  auto& fin = ws.finished;
+  fin.reserve(static_cast<std::size_t>(fin.n + in.n));
+  for (int i = 0; i < in.n; i += s::kLanes) {
+    const s::Mask tail = s::firstN(in.n - i);
+    const s::Vi nHits = s::loadI(in.nHits.get() + i, tail, s::setI(0));
+    const s::Vf scatterSum = s::loadF(in.scatter.get() + i, tail, s::setF(1e30f));
+    const s::Mask done = tail & ((nHits > s::setI(3)) | (scatterSum < s::setF(params.maxScatter3Hits)));
+    s::compressStore(fin.track.get() + fin.n, done, s::loadI(in.track.get() + i, tail, s::setI(0)));
+    s::compressStore(fin.scatter.get() + fin.n, done, scatterSum);
+    fin.n += s::compressStore(fin.nHits.get() + fin.n, done, nHits);
+  }
+  in.n = 0;
+}
+
+template <int N>
+void findTracksWith(const EventHits& hits, const TrackingParameters& params, TrackingWorkspace& ws, TrackList& out) {
+  ws.pool.rows = 0;
+  ws.finished.n = 0;
+  loadPlane(hits, kNumPlanes - 1, ws.planes[0]);
+  PlaneHits* p0 = &ws.planes[0];
+  PlaneHits* p1 = &ws.planes[1];
+  PlaneHits* p2 = &ws.planes[2];
+  Candidates* cur = &ws.candidates[0];
+  Candidates* nxt = &ws.candidates[1];
+  cur->n = 0;
+  // Traversal order: the last plane (largest z) first.
+  loadPlane(hits, kNumPlanes - 2, *p1);
+  for (int plane = kNumPlanes - 3; plane >= 0; --plane) {
+    loadPlane(hits, plane, *p2);
+    const std::uint64_t t0 = __rdtsc();
+    extendCandidates(*cur, *p2, params, ws, *nxt);
+    std::swap(cur, nxt);
+    const std::uint64_t t1 = __rdtsc();
+    seedTriplets<N>(*p0, *p1, *p2, params, ws, *cur);
+    const std::uint64_t t2 = __rdtsc();
+    ws.extendingTicks += t1 - t0;
+    ws.seedingTicks += t2 - t1;
+    // Pointer rotation: the plane that leaves the window is refilled next.
+    PlaneHits* freed = p0;
+    p0 = p1;
+    p1 = p2;
+    p2 = freed;
+  }
+  finishCandidates(*cur, params, ws);
+  collectFinishedTracks(ws, out);
+}
+
+inline void findTracks(int candidates, const EventHits& hits, const TrackingParameters& params, TrackingWorkspace& ws,
+                       TrackList& out) {
+  switch (candidates) {
+#define VB_CASE(K) case K: return findTracksWith<K>(hits, params, ws, out);
+    VB_CASE(1) VB_CASE(2) VB_CASE(3) VB_CASE(4) VB_CASE(6) VB_CASE(8) VB_CASE(10) VB_CASE(12) VB_CASE(16)
+#undef VB_CASE
+  }
+}
+
+inline void seedCore(int candidates, PlaneHits& p0, PlaneHits& p1, PlaneHits& p2, const TrackingParameters& params,
+                     TrackingWorkspace& ws, Candidates& out) {
+  switch (candidates) {
+#define VB_CASE(K) case K: return seedTriplets<K>(p0, p1, p2, params, ws, out);
+    VB_CASE(1) VB_CASE(2) VB_CASE(3) VB_CASE(4) VB_CASE(6) VB_CASE(8) VB_CASE(10) VB_CASE(12) VB_CASE(16)
+#undef VB_CASE
+  }
+}

@@ -1,0 +1,58 @@
+#pragma once
+// Tracking (paper sections 2.4 and 2.5): planes traversed from the last to the first with
+// three plane containers recycled by pointer rotation; seeding with the N nearest-in-phi
+// candidates and the best third hit over all hits of the next plane; extension of candidates
+// plane by plane; used hits compressed away; candidates, next candidates and finished tracks
+// partitioned with the compress-store. The per-backend code is Tracking-inl.h.
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "kernels/Containers.h"
+
+namespace velobench {
+
+struct TrackingParameters {
+  float maxScatterSeeding = 0.1f;    // mm^2, squared distance of the third hit to the extrapolation
+  float maxScatterExtending = 0.1f;  // mm^2
+  float maxScatter3Hits = 0.02f;     // mm^2: three-hit tracks are kept only below this
+  int maxSkippedPlanes = 1;          // planes without a hit a candidate survives
+  bool overlapHits = true;           // also attach the hit of the other module of a plane (overlap)
+  float maxScatterOverlap = 0.05f;   // mm^2, for that second hit
+};
+
+// Candidate counts N the tracking is instantiated for (a compile-time constant each).
+inline constexpr std::array<int, 9> kCandidateCounts = {1, 2, 3, 4, 6, 8, 10, 12, 16};
+bool isInstantiatedCandidateCount(int n);
+
+// Found tracks: hits are indices into EventHits, in traversal order (decreasing z).
+struct TrackList {
+  std::vector<std::uint32_t> offset{0};
+  std::vector<std::int32_t> hits;
+  std::vector<float> scatter;
+  std::size_t size() const { return offset.size() - 1; }
+  void clear() {
+    offset.assign(1, 0);
+    hits.clear();
+    scatter.clear();
+  }
+};
+
+struct TrackingWorkspace {
+  std::array<PlaneHits, 3> planes;
+  std::array<Candidates, 2> candidates;
+  TrackPool pool;
+  FinishedTracks finished;
+  // Time stamp counter ticks spent in each stage, accumulated until reset by the caller.
+  std::uint64_t seedingTicks = 0, extendingTicks = 0;
+};
+
+}  // namespace velobench
+
+namespace velobench {
+struct EventHits;
+// Out of line (Containers.cpp), so that no backend translation unit instantiates them.
+void collectFinishedTracks(TrackingWorkspace& ws, TrackList& out);
+void reservePhi(EventHits& hits);
+void trimPhi(EventHits& hits);
+}  // namespace velobench

@@ -1,0 +1,13 @@
+#pragma once
+// AVX128 backend: 4 lanes in xmm registers with AVX-512VL encodings and mask registers.
+#define VB_NS avx128
+#define VB_PREFIX _mm
+#define VB_LANES 4
+#define VB_FLOAT __m128
+#define VB_INT __m128i
+#define VB_MASK __mmask8
+#define VB_IOTA _mm_setr_epi32(0, 1, 2, 3)
+#define VB_GATHER(base, idx) _mm_i32gather_ps(base, idx, 4)
+#define VB_GATHERI(base, idx) _mm_i32gather_epi32(base, idx, 4)
+#include "kernels/simd/AvxMasked-inl.h"
+namespace velobench::simd::avx128 { inline constexpr const char* kName = "avx128"; }

@@ -1,0 +1,8 @@
+add_executable(velobench_tests EventsTests.cpp KernelTests.cpp)
+target_compile_definitions(velobench_tests PRIVATE VELOBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(velobench_tests PRIVATE velobench_kernels velobench_events GTest::gtest GTest::gtest_main)
+include(GoogleTest)
+gtest_discover_tests(velobench_tests DISCOVERY_TIMEOUT 60)
+
+# The command line: exit codes, one-line errors, JSON keys (tests/cli_test.sh).
+add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:velobench> ${PROJECT_SOURCE_DIR})
