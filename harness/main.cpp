@@ -1,19 +1,8 @@
 // velobench: import events, inspect them, validate trackers, run the throughput benchmark.
 #include <cstdio>
-#include <filesystem>
 
 #include "events/Error.h"
 #include "harness/Commands.h"
-
-namespace velobench::cli {
-
-std::string defaultDataPath(const std::string& file) {
-  // VELOBENCH_DATA overrides; else the data/ folder of the source tree this was built from.
-  if (const char* env = std::getenv("VELOBENCH_DATA")) return (std::filesystem::path(env) / file).string();
-  return (std::filesystem::path(VELOBENCH_DATA_DIR) / file).string();
-}
-
-}  // namespace velobench::cli
 
 int main(int argc, char** argv) {
   using namespace velobench;

@@ -18,6 +18,7 @@ void PlaneHits::reserve(std::size_t cap) {
   z.reserve(cap);
   phi.reserve(cap);
   hit.reserve(cap);
+  module.reserve(cap);
   if (used.data.size() < cap + kSlack) used.data.resize(cap + kSlack, 0);
 }
 

@@ -28,6 +28,7 @@ struct PaddedArray {
 struct PlaneHits {
   PaddedArray<float> x, y, z, phi;
   PaddedArray<std::int32_t> hit;  // index into EventHits
+  PaddedArray<std::int32_t> module;  // hits are ordered by module: the plane's first module, then its second
   PaddedArray<std::int32_t> used; // scratch flags of the step in progress, 0 outside it
   int n = 0;
   void reserve(std::size_t cap);

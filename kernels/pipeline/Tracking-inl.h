@@ -18,6 +18,7 @@ inline void loadPlane(const EventHits& h, int plane, PlaneHits& p) {
     p.z[i] = h.z[begin + i];
     p.phi[i] = h.phi[begin + i];
     p.hit[i] = begin + i;
+    p.module[i] = h.module[begin + i];
   }
   p.n = n;
 }
@@ -32,6 +33,7 @@ inline void removeUsedHits(PlaneHits& p) {
     s::compressStore(p.y.get() + k, keep, s::loadF(p.y.get() + i, tail, s::setF(0.f)));
     s::compressStore(p.z.get() + k, keep, s::loadF(p.z.get() + i, tail, s::setF(0.f)));
     s::compressStore(p.phi.get() + k, keep, s::loadF(p.phi.get() + i, tail, s::setF(0.f)));
+    s::compressStore(p.module.get() + k, keep, s::loadI(p.module.get() + i, tail, s::setI(0)));
     k += s::compressStore(p.hit.get() + k, keep, s::loadI(p.hit.get() + i, tail, s::setI(0)));
   }
   for (int i = 0; i < p.n; ++i) p.used[i] = 0;
@@ -118,6 +120,39 @@ void seedTriplets(PlaneHits& p0, PlaneHits& p1, PlaneHits& p2, const TrackingPar
   removeUsedHits(p1);
 }
 
+// Index of the first hit of the plane's second module (hits stay ordered by module).
+inline int firstOfSecondModule(const PlaneHits& p) {
+  if (p.n == 0) return 0;
+  const int first = p.module[0];
+  int lo = 0, hi = p.n;
+  while (lo < hi) {
+    const int mid = (lo + hi) / 2;
+    if (p.module[mid] == first) lo = mid + 1;
+    else hi = mid;
+  }
+  return lo;
+}
+
+struct BestHit {
+  s::Vf scatter;
+  s::Vi index;
+};
+
+// The hit of [begin, end) closest to each lane's straight-line extrapolation.
+inline BestHit bestHitIn(const PlaneHits& plane, int begin, int end, s::Vf x1, s::Vf y1, s::Vf z1, s::Vf tx, s::Vf ty) {
+  BestHit b{s::setF(1e30f), s::setI(0)};
+  for (int j = begin; j < end; ++j) {
+    const s::Vf dz = s::setF(plane.z[j]) - z1;
+    const s::Vf dx = s::fmadd(tx, dz, x1 - s::setF(plane.x[j]));
+    const s::Vf dy = s::fmadd(ty, dz, y1 - s::setF(plane.y[j]));
+    const s::Vf scatter = s::fmadd(dx, dx, dy * dy);
+    const s::Mask better = scatter < b.scatter;
+    b.scatter = s::select(better, scatter, b.scatter);
+    b.index = s::select(better, s::setI(j), b.index);
+  }
+  return b;
+}
+
 // Extension core: each candidate is extrapolated to every hit of the plane; the least
 // scatter under maxScatterExtending extends it. Candidates that found no hit are kept while
 // they have skipped at most maxSkippedPlanes planes; beyond that they are finished (more than
@@ -142,26 +177,33 @@ inline void extendCandidates(Candidates& in, PlaneHits& plane, const TrackingPar
     const s::Vi track = s::loadI(in.track.get() + i, tail, s::setI(0));
     const s::Vf inv = s::setF(1.f) / (z1 - z0);
     const s::Vf tx = (x1 - x0) * inv, ty = (y1 - y0) * inv;
-    s::Vf best = s::setF(1e30f);
-    s::Vi bestJ = s::setI(0);
-    for (int j = 0; j < plane.n; ++j) {
-      const s::Vf dz = s::setF(plane.z[j]) - z1;
-      const s::Vf dx = s::fmadd(tx, dz, x1 - s::setF(plane.x[j]));
-      const s::Vf dy = s::fmadd(ty, dz, y1 - s::setF(plane.y[j]));
-      const s::Vf scatter = s::fmadd(dx, dx, dy * dy);
-      const s::Mask better = scatter < best;
-      best = s::select(better, scatter, best);
-      bestJ = s::select(better, s::setI(j), bestJ);
-    }
+    // The best hit of each module of the plane: the better one extends the candidate, the
+    // other is attached too when it is close (a particle crossing where the halves overlap).
+    const int split = firstOfSecondModule(plane);
+    BestHit a = bestHitIn(plane, 0, split, x1, y1, z1, tx, ty);
+    BestHit b = bestHitIn(plane, split, plane.n, x1, y1, z1, tx, ty);
+    const s::Mask aFirst = a.scatter <= b.scatter;
+    const s::Vf best = s::select(aFirst, a.scatter, b.scatter);
+    const s::Vi bestJ = s::select(aFirst, a.index, b.index);
+    const s::Vf other = s::select(aFirst, b.scatter, a.scatter);
+    const s::Vi otherJ = s::select(aFirst, b.index, a.index);
     const s::Mask found = tail & (best < maxScatter);
+    const s::Mask overlap = params.overlapHits ? found & (other < s::setF(params.maxScatterOverlap)) : s::firstN(0);
     if (s::any(found)) {
       std::uint32_t bits = s::bits(found);
+      const std::uint32_t overlapBits = s::bits(overlap);
       while (bits) {
         const int l = __builtin_ctz(bits);
         bits &= bits - 1;
         const int j = s::lane(bestJ, l);
-        appendHit(ws.pool, s::lane(track, l), s::lane(nHits, l), plane.hit[j]);
+        const int row = s::lane(track, l), n = s::lane(nHits, l);
+        appendHit(ws.pool, row, n, plane.hit[j]);
         plane.used[j] = 1;
+        if (overlapBits >> l & 1) {
+          const int j2 = s::lane(otherJ, l);
+          appendHit(ws.pool, row, n + 1, plane.hit[j2]);
+          plane.used[j2] = 1;
+        }
       }
       x0 = s::select(found, x1, x0);
       y0 = s::select(found, y1, y0);
@@ -171,6 +213,7 @@ inline void extendCandidates(Candidates& in, PlaneHits& plane, const TrackingPar
       z1 = s::select(found, s::gatherF(plane.z.get(), bestJ), z1);
       scatterSum = s::select(found, scatterSum + best, scatterSum);
       nHits = s::select(found, nHits + s::setI(1), nHits);
+      nHits = s::select(overlap, nHits + s::setI(1), nHits);
     }
     skipped = s::select(found, s::setI(0), skipped + s::setI(1));
     const s::Mask keep = tail & !(skipped > maxSkipped);
