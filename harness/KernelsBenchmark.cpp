@@ -41,15 +41,19 @@ Inputs& inputs() {
     std::iota(order.begin(), order.end(), 0);
     std::sort(order.begin(), order.end(), [&](auto a, auto b) { return d.events[a].banks.words.size() < d.events[b].banks.words.size(); });
     const Event& ev = d.events[order[order.size() / 2]];
-    PipelineConfig cfg;
-    cfg.backend = Backend::Scalar;
-    Reconstruction reco(d.geometry, cfg);
-    reco.run(ev);
-    d.hits = reco.hits();
-    d.keep.assign(d.hits.size(), 1);
-    for (auto h : reco.tracks().hits) d.keep[h] = 0;
-    int best = 0;
-    for (int p = 1; p + 2 < kNumPlanes; ++p)
+    // The pipeline's own clustering and phi, then one tracking pass to know which hits tracks take.
+    ClusteringWorkspace cws;
+    clusterEvent(ev.banks, d.geometry, cws, d.hits);
+    const auto& scalar = backendImpl(Backend::Scalar);
+    scalar.computePhi(d.hits);
+    TrackingWorkspace tws;
+    TrackList tracks;
+    scalar.findTracks(3, d.hits, TrackingParameters{}, tws, tracks);
+    d.keep.assign(d.hits.size() + kSlack, 1);
+    for (auto h : tracks.hits) d.keep[h] = 0;
+    // The busiest plane with a plane after it (P0) and two before it (P2, extension).
+    int best = 2;
+    for (int p = 2; p + 1 < kNumPlanes; ++p)
       if (d.hits.planePrefix[p + 1] - d.hits.planePrefix[p] > d.hits.planePrefix[best + 1] - d.hits.planePrefix[best]) best = p;
     d.plane = best;
     std::printf("inputs: %zu minimum-bias events; kernel inputs from an event of %zu clusters, plane %d with %u hits\n",
