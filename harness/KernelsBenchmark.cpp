@@ -63,19 +63,6 @@ Inputs& inputs() {
   return in;
 }
 
-void fillPlane(const EventHits& h, int plane, PlaneHits& p) {
-  const int b = int(h.planePrefix[plane]), n = int(h.planePrefix[plane + 1]) - b;
-  p.reserve(std::size_t(n));
-  for (int i = 0; i < n; ++i) {
-    p.x[i] = h.x[b + i];
-    p.y[i] = h.y[b + i];
-    p.z[i] = h.z[b + i];
-    p.phi[i] = h.phi[b + i];
-    p.hit[i] = b + i;
-  }
-  p.n = n;
-}
-
 void perItem(benchmark::State& state, std::int64_t items) {
   state.SetItemsProcessed(state.iterations() * items);
   state.counters["s_per_item"] = benchmark::Counter(double(items), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
@@ -251,9 +238,9 @@ void seedBench(benchmark::State& state, Backend b, int N) {
   const int n1 = int(in.hits.planePrefix[in.plane + 1] - in.hits.planePrefix[in.plane]);
   for (auto _ : state) {
     state.PauseTiming();
-    fillPlane(in.hits, in.plane + 1, p0);
-    fillPlane(in.hits, in.plane, p1);
-    fillPlane(in.hits, in.plane - 1, p2);
+    loadPlane(in.hits, in.plane + 1, p0);
+    loadPlane(in.hits, in.plane, p1);
+    loadPlane(in.hits, in.plane - 1, p2);
     out.n = 0;
     ws.pool.rows = 0;
     state.ResumeTiming();
@@ -270,15 +257,15 @@ void extendBench(benchmark::State& state, Backend b) {
   PlaneHits p0, p1, p2, p3;
   Candidates seeds, cand, next;
   const TrackingParameters params;
-  fillPlane(in.hits, in.plane + 1, p0);
-  fillPlane(in.hits, in.plane, p1);
-  fillPlane(in.hits, in.plane - 1, p2);
+  loadPlane(in.hits, in.plane + 1, p0);
+  loadPlane(in.hits, in.plane, p1);
+  loadPlane(in.hits, in.plane - 1, p2);
   impl.seedCore(3, p0, p1, p2, params, ws, seeds);
   const int rows = ws.pool.rows;
   for (auto _ : state) {
     state.PauseTiming();
     cand = seeds;
-    fillPlane(in.hits, in.plane - 2, p3);
+    loadPlane(in.hits, in.plane - 2, p3);
     ws.pool.rows = rows;
     ws.finished.n = 0;
     state.ResumeTiming();

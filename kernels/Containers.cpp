@@ -53,6 +53,20 @@ void collectFinishedTracks(TrackingWorkspace& ws, TrackList& out) {
   }
 }
 
+void loadPlane(const EventHits& h, int plane, PlaneHits& p) {
+  const int begin = static_cast<int>(h.planePrefix[plane]), n = static_cast<int>(h.planePrefix[plane + 1]) - begin;
+  p.reserve(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    p.x[i] = h.x[begin + i];
+    p.y[i] = h.y[begin + i];
+    p.z[i] = h.z[begin + i];
+    p.phi[i] = h.phi[begin + i];
+    p.hit[i] = begin + i;
+    p.module[i] = h.module[begin + i];
+  }
+  p.n = n;
+}
+
 void reservePhi(EventHits& hits) { hits.phi.resize(hits.size() + kSlack); }
 void trimPhi(EventHits& hits) { hits.phi.resize(hits.size()); }
 

@@ -9,20 +9,6 @@ inline void computePhi(EventHits& hits) {
   trimPhi(hits);
 }
 
-inline void loadPlane(const EventHits& h, int plane, PlaneHits& p) {
-  const int begin = static_cast<int>(h.planePrefix[plane]), n = static_cast<int>(h.planePrefix[plane + 1]) - begin;
-  p.reserve(static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i) {
-    p.x[i] = h.x[begin + i];
-    p.y[i] = h.y[begin + i];
-    p.z[i] = h.z[begin + i];
-    p.phi[i] = h.phi[begin + i];
-    p.hit[i] = begin + i;
-    p.module[i] = h.module[begin + i];
-  }
-  p.n = n;
-}
-
 // Removes the hits flagged in p.used (and clears the flags).
 inline void removeUsedHits(PlaneHits& p) {
   int k = 0;

@@ -55,4 +55,6 @@ struct EventHits;
 void collectFinishedTracks(TrackingWorkspace& ws, TrackList& out);
 void reservePhi(EventHits& hits);
 void trimPhi(EventHits& hits);
+// Fills the container with the hits of one plane (the tracking and the kernel benchmarks).
+void loadPlane(const EventHits& hits, int plane, PlaneHits& p);
 }  // namespace velobench
