@@ -9,6 +9,7 @@ add_library(velobench_events
   ReferenceClustering.cpp
   TruthMatching.cpp
   Validation.cpp
+  LossBreakdown.cpp
   DigitisationCheck.cpp
 )
 target_include_directories(velobench_events PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,5 +1,6 @@
 #pragma once
 // Event data: raw banks plus optional Monte-Carlo truth. Plain data, no algorithms.
+#include <algorithm>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -14,6 +15,9 @@ struct ClusterList {
   std::vector<std::uint32_t> modulePrefix = std::vector<std::uint32_t>(kNumModules + 1, 0);
   std::vector<float> x, y, z, t;
   std::size_t size() const { return x.size(); }
+  int moduleOf(std::size_t cluster) const {
+    return static_cast<int>(std::upper_bound(modulePrefix.begin(), modulePrefix.end(), cluster) - modulePrefix.begin()) - 1;
+  }
 };
 
 enum ParticleFlag : std::uint32_t {

@@ -14,6 +14,13 @@ void PipelineOptions::add(CLI::App* cmd, const char* defaultGec) {
   cmd->add_option("--max-scatter-seeding", params.maxScatterSeeding, "mm^2")->capture_default_str();
   cmd->add_option("--max-scatter-extending", params.maxScatterExtending, "mm^2")->capture_default_str();
   cmd->add_option("--max-scatter-3hits", params.maxScatter3Hits, "mm^2")->capture_default_str();
+  cmd->add_option("--max-scatter-overlap", params.maxScatterOverlap, "mm^2, second hit of a plane (module overlap)")->capture_default_str();
+  cmd->add_option("--overlap-hits", params.overlapHits, "Attach the hit of the other module of a plane (true/false)")->capture_default_str();
+  cmd->add_option("--merge-segments", params.mergeSegments, "Join split tracks after the tracking (true/false)")->capture_default_str();
+  cmd->add_option("--merge-max-plane-gap", params.mergeMaxPlaneGap, "Planes without hits between joined segments")->capture_default_str();
+  cmd->add_option("--merge-max-distance", params.mergeMaxDistance, "mm, between the segments' lines in the gap")->capture_default_str();
+  cmd->add_option("--merge-max-slope-difference", params.mergeMaxSlopeDifference, "Between the segments' slopes")->capture_default_str();
+  cmd->add_option("--seeding-rounds", params.seedingRounds, "Best-first seeding rounds per plane triple (1: no retry)")->capture_default_str();
   cmd->add_option("--max-skipped-planes", params.maxSkippedPlanes, "Planes without hit a candidate survives")->capture_default_str();
   cmd->add_option("--gec", gec, "Global event cut: a fraction of the largest events to drop, or 'off'")->capture_default_str();
   cmd->add_option("--gec-max-sps", gecMaxSps, "Global event cut: drop events with more SPs than this");
@@ -60,8 +67,13 @@ nlohmann::json PipelineOptions::parametersJson() const {
           {"max_scatter_extending", params.maxScatterExtending},
           {"max_scatter_3hits", params.maxScatter3Hits},
           {"max_skipped_planes", params.maxSkippedPlanes},
+          {"seeding_rounds", params.seedingRounds},
           {"overlap_hits", params.overlapHits},
           {"max_scatter_overlap", params.maxScatterOverlap},
+          {"merge_segments", params.mergeSegments},
+          {"merge_max_plane_gap", params.mergeMaxPlaneGap},
+          {"merge_max_distance", params.mergeMaxDistance},
+          {"merge_max_slope_difference", params.mergeMaxSlopeDifference},
           {"hits", hits}};
 }
 

@@ -5,6 +5,7 @@
 
 #include "events/Error.h"
 #include "events/EventFile.h"
+#include "events/LossBreakdown.h"
 #include "events/Validation.h"
 #include "harness/Commands.h"
 #include "harness/JsonOutput.h"
@@ -48,6 +49,7 @@ void addValidateCommand(CLI::App& app, Common& common) {
   struct Options {
     std::string input, tracker = "simd", json, dump, scan;
     std::size_t maxEvents = 0;
+    bool explain = false;
     PipelineOptions pipeline;
   };
   auto opt = std::make_shared<Options>();
@@ -59,6 +61,7 @@ void addValidateCommand(CLI::App& app, Common& common) {
   cmd->add_option("--json", opt->json, "Write the figures as JSON to this file");
   cmd->add_option("--dump-tracks", opt->dump, "Write every event's tracks as lists of input cluster indices (JSON)");
   cmd->add_option("--scan-candidates", opt->scan, "Comma-separated N values: efficiencies and fake rate against N");
+  cmd->add_flag("--explain", opt->explain, "Also sort the clones, missed particles, lost last hits and fakes by cause");
   cmd->add_option("--max-events", opt->maxEvents, "Validate at most this many events (0: all)");
   opt->pipeline.add(cmd, "");
   cmd->callback([opt, &common] {
@@ -78,6 +81,7 @@ void addValidateCommand(CLI::App& app, Common& common) {
     const auto geometry = VeloGeometry::load(common.geometryPath);
     const BackendChoice choice = opt->pipeline.chooseBackend();
 
+    LossAnalyser losses;
     auto validateWith = [&](int n, nlohmann::json* dump) {
       Validator validator;
       Reconstruction reco(geometry, opt->pipeline.pipelineConfig(choice.selected, n));
@@ -91,6 +95,7 @@ void addValidateCommand(CLI::App& app, Common& common) {
           reco.run(ev);
           const auto tracks = reco.trackMcClusters(ev.truth);
           validator.addEvent(ev.truth, tracks);
+          if (opt->explain) losses.addEvent(ev.truth, tracks);
           if (dump) (*dump)["events"].push_back({{"event", ev.number}, {"tracks", tracks}});
         }
       }
@@ -117,6 +122,7 @@ void addValidateCommand(CLI::App& app, Common& common) {
     else
       std::printf("tracker truth: perfect tracks from the Monte-Carlo truth\n");
     std::printf("%s", toText(result).c_str());
+    if (opt->explain) std::printf("\n%s", toText(losses.result()).c_str());
     if (!opt->json.empty()) {
       nlohmann::json j = toJson(result);
       j["tracker"] = opt->tracker;
@@ -129,6 +135,7 @@ void addValidateCommand(CLI::App& app, Common& common) {
         j["candidates"] = opt->pipeline.candidates;
         j["parameters"] = opt->pipeline.parametersJson();
         j["bank_errors"] = bankErrors;
+        if (opt->explain) j["losses"] = toJson(losses.result());
       }
       writeJsonFile(opt->json, j);
     }

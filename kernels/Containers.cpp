@@ -1,5 +1,7 @@
 #include "kernels/Containers.h"
 
+#include <algorithm>
+
 #include "kernels/pipeline/EventHits.h"
 #include "kernels/pipeline/Tracking.h"
 
@@ -25,6 +27,36 @@ void PlaneHits::reserve(std::size_t cap) {
 void Candidates::reserve(std::size_t cap) {
   for (auto* a : {&x0, &y0, &z0, &x1, &y1, &z1, &scatter}) a->reserve(cap);
   for (auto* a : {&nHits, &skipped, &track}) a->reserve(cap);
+}
+
+void SeedChoices::reserve(std::size_t cap) {
+  scatter.reserve(cap);
+  p0.reserve(cap);
+  p2.reserve(cap);
+  accepted.reserve(cap);
+  if (order.capacity() < cap) order.reserve(cap);
+}
+
+int acceptSeedsBestFirst(PlaneHits& p0, PlaneHits& p1, PlaneHits& p2, SeedChoices& c) {
+  c.order.clear();
+  for (int i = 0; i < p1.n; ++i) {
+    c.accepted[i] = 0;
+    if (c.scatter[i] < 1e29f) c.order.push_back(i);
+  }
+  std::sort(c.order.begin(), c.order.end(), [&](std::int32_t a, std::int32_t b) {
+    return c.scatter[a] != c.scatter[b] ? c.scatter[a] < c.scatter[b] : a < b;
+  });
+  int refused = 0;
+  for (const std::int32_t i : c.order) {
+    const std::int32_t a = c.p0[i], b = c.p2[i];
+    if (p0.used[a] || p2.used[b]) {
+      ++refused;
+      continue;
+    }
+    p0.used[a] = p2.used[b] = p1.used[i] = 1;
+    c.accepted[i] = 1;
+  }
+  return refused;
 }
 
 void TrackPool::grow() { hits.resize(std::max<std::size_t>(1024, 2 * hits.size()) + std::size_t(kMaxTrackHits)); }

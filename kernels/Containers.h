@@ -54,6 +54,21 @@ struct TrackPool {
   std::int32_t* row(int r) { return hits.data() + std::size_t(r) * kMaxTrackHits; }
 };
 
+// The best triplet of each hit of the middle plane P1 in one seeding round, before the seeds
+// are taken best first (acceptSeedsBestFirst).
+struct SeedChoices {
+  PaddedArray<float> scatter;              // 1e30 where no triplet passes max_scatter_seeding
+  PaddedArray<std::int32_t> p0, p2, accepted;  // indices into P0 and P2; accepted: 0 or 1
+  std::vector<std::int32_t> order;
+  void reserve(std::size_t cap);
+};
+
+struct PlaneHits;
+// Takes the seeds of a round in increasing scatter, each only while its three hits are free,
+// and flags the hits used. Out of line and scalar: every backend takes the same seeds from the
+// same choices. Returns the number of seeds refused because a better one took a hit.
+int acceptSeedsBestFirst(PlaneHits& p0, PlaneHits& p1, PlaneHits& p2, SeedChoices& choices);
+
 // Finished tracks as rows of the pool.
 struct FinishedTracks {
   PaddedArray<std::int32_t> track, nHits;

@@ -1,4 +1,4 @@
-add_executable(velobench_tests EventsTests.cpp KernelTests.cpp)
+add_executable(velobench_tests EventsTests.cpp KernelTests.cpp TrackingTests.cpp)
 target_compile_definitions(velobench_tests PRIVATE VELOBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(velobench_tests PRIVATE velobench_kernels velobench_events GTest::gtest GTest::gtest_main)
 include(GoogleTest)

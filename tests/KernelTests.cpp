@@ -17,18 +17,11 @@
 #include "kernels/pipeline/Clustering.h"
 #include "kernels/pipeline/Gec.h"
 #include "kernels/pipeline/Pipeline.h"
+#include "tests/EveryBackend.h"
 #include "tests/TestData.h"
 
 using namespace velobench;
 using velobench::test::dataPath;
-
-class EveryBackend : public ::testing::TestWithParam<Backend> {
-protected:
-  void SetUp() override {
-    if (!cpuSupports(GetParam())) GTEST_SKIP() << backendName(GetParam()) << " is not supported by this CPU";
-  }
-  const BackendImpl& impl() const { return backendImpl(GetParam()); }
-};
 
 INSTANTIATE_TEST_SUITE_P(Backends, EveryBackend, ::testing::ValuesIn(kAllBackends),
                          [](const auto& info) { return std::string(backendName(info.param)); });

@@ -36,6 +36,8 @@ void Reconstruction::run(const Event& ev, StageTicks* ticks) {
   m_tracking.seedingTicks = m_tracking.extendingTicks = 0;
   m_impl.findTracks(m_config.candidates, m_hits, m_config.params, m_tracking, m_tracks);
   const std::uint64_t t2 = __rdtsc();
+  mergeSplitTracks(m_hits, m_config.params, m_merging, m_tracks);
+  const std::uint64_t t2m = __rdtsc();
   if (m_config.fit) fitTracks(m_hits, m_tracks, m_fitted);
   const std::uint64_t t3 = __rdtsc();
   if (ticks) {
@@ -43,7 +45,8 @@ void Reconstruction::run(const Event& ev, StageTicks* ticks) {
     ticks->seeding += m_tracking.seedingTicks;
     // Extending: its own ticks plus the bookkeeping of the traversal (plane loads, output).
     ticks->extending += (t2 - t1) - m_tracking.seedingTicks;
-    ticks->fit += t3 - t2;
+    ticks->merging += t2m - t2;
+    ticks->fit += t3 - t2m;
   }
 }
 

@@ -12,6 +12,7 @@
 #include "kernels/pipeline/Clustering.h"
 #include "kernels/pipeline/EventHits.h"
 #include "kernels/pipeline/Fit.h"
+#include "kernels/pipeline/TrackMerging.h"
 #include "kernels/pipeline/Tracking.h"
 
 namespace velobench {
@@ -27,11 +28,12 @@ struct PipelineConfig {
 };
 
 struct StageTicks {
-  std::uint64_t preparation = 0, seeding = 0, extending = 0, fit = 0;
+  std::uint64_t preparation = 0, seeding = 0, extending = 0, merging = 0, fit = 0;
   StageTicks& operator+=(const StageTicks& o) {
     preparation += o.preparation;
     seeding += o.seeding;
     extending += o.extending;
+    merging += o.merging;
     fit += o.fit;
     return *this;
   }
@@ -62,6 +64,7 @@ private:
   const BackendImpl& m_impl;
   ClusteringWorkspace m_clustering;
   TrackingWorkspace m_tracking;
+  MergeWorkspace m_merging;
   EventHits m_hits;
   TrackList m_tracks;
   std::vector<FittedTrack> m_fitted;

@@ -30,14 +30,10 @@ inline void appendHit(TrackPool& pool, int row, int nHits, std::int32_t hit) {
   if (nHits < kMaxTrackHits) pool.row(row)[nHits] = hit;
 }
 
-// Seeding core: every hit of p1 with its N nearest p0 hits in phi as pair candidates, the
-// triplet of least scatter over all p2 hits, accepted under maxScatterSeeding. Appends the
-// seeds to `out`; used hits are removed from p0, p1 and p2.
+// Seeding core, one round: every hit of p1 with its N nearest p0 hits in phi as pair
+// candidates, the triplet of least scatter over all p2 hits, kept under maxScatterSeeding.
 template <int N>
-void seedTriplets(PlaneHits& p0, PlaneHits& p1, PlaneHits& p2, const TrackingParameters& params, TrackingWorkspace& ws,
-                  Candidates& out) {
-  if (p0.n == 0 || p1.n == 0 || p2.n == 0) return;
-  out.reserve(static_cast<std::size_t>(out.n + p1.n));
+void bestTriplets(const PlaneHits& p0, const PlaneHits& p1, const PlaneHits& p2, const TrackingParameters& params, SeedChoices& sc) {
   const s::Vf maxScatter = s::setF(params.maxScatterSeeding);
   for (int i = 0; i < p1.n; i += s::kLanes) {
     const s::Mask tail = s::firstN(p1.n - i);
@@ -57,7 +53,7 @@ void seedTriplets(PlaneHits& p0, PlaneHits& p1, PlaneHits& p2, const TrackingPar
       ty[k] = (y1 - y0) * inv;
     }
     s::Vf best = s::setF(1e30f);
-    s::Vi bestJ = s::setI(0), bestK = s::setI(0);
+    s::Vi bestJ = s::setI(0), bestI0 = s::setI(0);
     for (int j = 0; j < p2.n; ++j) {
       const s::Vf x2 = s::setF(p2.x[j]), y2 = s::setF(p2.y[j]), dz2 = s::setF(p2.z[j]) - z1;
       const s::Vf ex = x1 - x2, ey = y1 - y2;
@@ -67,20 +63,33 @@ void seedTriplets(PlaneHits& p0, PlaneHits& p1, PlaneHits& p2, const TrackingPar
         const s::Mask better = valid[k] & (scatter < best);
         best = s::select(better, scatter, best);
         bestJ = s::select(better, s::setI(j), bestJ);
-        bestK = s::select(better, s::setI(k), bestK);
+        bestI0 = s::select(better, cand.index[k], bestI0);
       }
     }
     const s::Mask accept = tail & (best < maxScatter);
+    s::storeF(sc.scatter.get() + i, s::select(accept, best, s::setF(1e30f)));
+    s::storeI(sc.p0.get() + i, bestI0);
+    s::storeI(sc.p2.get() + i, bestJ);
+  }
+}
+
+// The accepted seeds of a round become candidates, appended to `out` with the compress-store;
+// they take (p1 hit, p2 hit) as their last two hits.
+inline void emitSeeds(const PlaneHits& p0, const PlaneHits& p1, const PlaneHits& p2, const SeedChoices& sc, TrackingWorkspace& ws,
+                      Candidates& out) {
+  for (int i = 0; i < p1.n; i += s::kLanes) {
+    const s::Mask tail = s::firstN(p1.n - i);
+    const s::Mask accept = tail & (s::loadI(sc.accepted.get() + i, tail, s::setI(0)) == s::setI(1));
     if (s::none(accept)) continue;
-    // Candidates take (p1 hit, p2 hit) as their last two hits.
+    const s::Vi j = s::loadI(sc.p2.get() + i, accept, s::setI(0)), i0 = s::loadI(sc.p0.get() + i, accept, s::setI(0));
     const int at = out.n;
-    s::compressStore(out.x0.get() + at, accept, x1);
-    s::compressStore(out.y0.get() + at, accept, y1);
-    s::compressStore(out.z0.get() + at, accept, z1);
-    s::compressStore(out.x1.get() + at, accept, s::gatherF(p2.x.get(), bestJ));
-    s::compressStore(out.y1.get() + at, accept, s::gatherF(p2.y.get(), bestJ));
-    s::compressStore(out.z1.get() + at, accept, s::gatherF(p2.z.get(), bestJ));
-    s::compressStore(out.scatter.get() + at, accept, best);
+    s::compressStore(out.x0.get() + at, accept, s::loadF(p1.x.get() + i, tail, s::setF(0.f)));
+    s::compressStore(out.y0.get() + at, accept, s::loadF(p1.y.get() + i, tail, s::setF(0.f)));
+    s::compressStore(out.z0.get() + at, accept, s::loadF(p1.z.get() + i, tail, s::setF(0.f)));
+    s::compressStore(out.x1.get() + at, accept, s::gatherF(p2.x.get(), j));
+    s::compressStore(out.y1.get() + at, accept, s::gatherF(p2.y.get(), j));
+    s::compressStore(out.z1.get() + at, accept, s::gatherF(p2.z.get(), j));
+    s::compressStore(out.scatter.get() + at, accept, s::loadF(sc.scatter.get() + i, tail, s::setF(0.f)));
     s::compressStore(out.nHits.get() + at, accept, s::setI(3));
     out.n += s::compressStore(out.skipped.get() + at, accept, s::setI(0));
     std::uint32_t bits = s::bits(accept);
@@ -88,22 +97,35 @@ void seedTriplets(PlaneHits& p0, PlaneHits& p1, PlaneHits& p2, const TrackingPar
     while (bits) {
       const int l = __builtin_ctz(bits);
       bits &= bits - 1;
-      const int k = s::lane(bestK, l), j = s::lane(bestJ, l), i0 = s::lane(cand.index[k], l);
       const int row = ws.pool.add();
       std::int32_t* hits = ws.pool.row(row);
-      hits[0] = p0.hit[i0];
+      hits[0] = p0.hit[s::lane(i0, l)];
       hits[1] = p1.hit[i + l];
-      hits[2] = p2.hit[j];
+      hits[2] = p2.hit[s::lane(j, l)];
       out.track[slot++] = row;
-      p0.used[i0] = 1;
-      p1.used[i + l] = 1;
-      p2.used[j] = 1;
     }
-    // Used hits leave their containers at once, so later P1 hits cannot pick them.
-    removeUsedHits(p0);
-    removeUsedHits(p2);
   }
-  removeUsedHits(p1);
+}
+
+// Seeding (paper section 2.4) with the seeds taken best first: each round finds the best
+// triplet of every free P1 hit, takes them in increasing scatter while their hits are free,
+// and compresses the used hits away; a P1 hit whose triplet lost a hit to a better seed tries
+// again in the next round among the hits left.
+template <int N>
+void seedTriplets(PlaneHits& p0, PlaneHits& p1, PlaneHits& p2, const TrackingParameters& params, TrackingWorkspace& ws,
+                  Candidates& out) {
+  for (int round = 0; round < params.seedingRounds; ++round) {
+    if (p0.n == 0 || p1.n == 0 || p2.n == 0) return;
+    out.reserve(static_cast<std::size_t>(out.n + p1.n));
+    ws.seeds.reserve(static_cast<std::size_t>(p1.n));
+    bestTriplets<N>(p0, p1, p2, params, ws.seeds);
+    const int refused = acceptSeedsBestFirst(p0, p1, p2, ws.seeds);
+    emitSeeds(p0, p1, p2, ws.seeds, ws, out);
+    removeUsedHits(p0);
+    removeUsedHits(p1);
+    removeUsedHits(p2);
+    if (refused == 0) return;
+  }
 }
 
 // Index of the first hit of the plane's second module (hits stay ordered by module).

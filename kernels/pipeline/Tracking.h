@@ -17,8 +17,14 @@ struct TrackingParameters {
   float maxScatterExtending = 0.1f;  // mm^2
   float maxScatter3Hits = 0.02f;     // mm^2: three-hit tracks are kept only below this
   int maxSkippedPlanes = 1;          // planes without a hit a candidate survives
+  int seedingRounds = 2;             // rounds of best-first seeding per plane triple (1: no retry)
   bool overlapHits = true;           // also attach the hit of the other module of a plane (overlap)
   float maxScatterOverlap = 0.05f;   // mm^2, for that second hit
+  // Joining of split tracks after the tracking (TrackMerging.h).
+  bool mergeSegments = true;
+  int mergeMaxPlaneGap = 0;               // planes without hits between the two segments
+  float mergeMaxDistance = 1.0f;          // mm, between the two lines at the middle of the gap
+  float mergeMaxSlopeDifference = 0.01f;  // between the two lines' slopes (dx/dz, dy/dz)
 };
 
 // Candidate counts N the tracking is instantiated for (a compile-time constant each).
@@ -43,6 +49,7 @@ struct TrackingWorkspace {
   std::array<Candidates, 2> candidates;
   TrackPool pool;
   FinishedTracks finished;
+  SeedChoices seeds;
   // Time stamp counter ticks spent in each stage, accumulated until reset by the caller.
   std::uint64_t seedingTicks = 0, extendingTicks = 0;
 };

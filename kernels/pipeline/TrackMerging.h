@@ -1,0 +1,38 @@
+#pragma once
+// Merging of split tracks, a step after the paper's tracking (on by default, off with
+// --merge-segments false to run the paper's algorithm alone). A particle whose track bends
+// more than max_scatter_extending allows between two planes (a hard scatter, or the long
+// extrapolations of the downstream planes, 50 to 100 mm apart) loses its candidate there; the
+// rest of its hits are seeded again a plane or two later, giving two tracks for one particle:
+// a clone, and a lost last hit. This step joins a track that ends at plane k with one that
+// starts at plane k-1 ... k-1-maxPlaneGap when their straight lines meet: at the middle z of
+// the gap the two ends' positions differ by less than maxDistance and their slopes by less
+// than maxSlopeDifference. Pairs are taken best first, each track joined at most once at each
+// end; chains of three or more segments form as well.
+#include <cstdint>
+#include <vector>
+
+#include "kernels/pipeline/EventHits.h"
+#include "kernels/pipeline/Tracking.h"
+
+namespace velobench {
+
+struct MergeWorkspace {
+  struct End {
+    float x, y, z, tx, ty;  // a point on the track's straight line near this end, and its slopes
+  };
+  struct Pair {
+    float distance;
+    std::int32_t upstream, downstream;  // traversal order: `upstream` ends where `downstream` starts
+  };
+  std::vector<End> head, tail;  // head: the first hits in traversal order (largest z), tail: the last
+  std::vector<std::int32_t> firstPlane, lastPlane, next, prev, byFirstPlane;
+  std::vector<std::uint32_t> planeStart;
+  std::vector<Pair> pairs;
+  TrackList merged;
+};
+
+// Joins split tracks of `tracks` in place. Returns the number of joins made.
+int mergeSplitTracks(const EventHits& hits, const TrackingParameters& params, MergeWorkspace& ws, TrackList& tracks);
+
+}  // namespace velobench

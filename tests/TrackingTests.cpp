@@ -1,0 +1,199 @@
+// The tracking's decisions on small hand-made inputs: best-first seeding, joining of split
+// tracks, and the loss breakdown of the validation.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+
+#include "events/LossBreakdown.h"
+#include "kernels/Containers.h"
+#include "kernels/pipeline/TrackMerging.h"
+#include "tests/EveryBackend.h"
+
+using namespace velobench;
+
+namespace {
+struct Hit {
+  float x, y, z;
+  std::int32_t id;
+};
+void fillPlane(PlaneHits& p, const std::vector<Hit>& hits) {
+  p.reserve(hits.size());
+  p.n = static_cast<int>(hits.size());
+  for (int i = 0; i < p.n; ++i) {
+    p.x[i] = hits[i].x;
+    p.y[i] = hits[i].y;
+    p.z[i] = hits[i].z;
+    p.phi[i] = std::atan2(hits[i].y, hits[i].x);
+    p.hit[i] = hits[i].id;
+    p.module[i] = 0;
+    p.used[i] = 0;
+  }
+}
+std::vector<std::vector<std::int32_t>> seedsOf(TrackingWorkspace& ws, const Candidates& c) {
+  std::vector<std::vector<std::int32_t>> out;
+  for (int i = 0; i < c.n; ++i) {
+    const std::int32_t* row = ws.pool.row(c.track[i]);
+    out.push_back({row[0], row[1], row[2]});
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+}  // namespace
+
+// Two P1 hits want the same (P0, P2) pair: b (listed first, so a first-come rule would give it
+// the hits) has scatter 0.01 mm^2 with it, a lies exactly on its line. Best first, a takes it;
+// b then takes its second-best triplet (scatter 0.04 mm^2) in the second round.
+TEST_P(EveryBackend, SeedsAreTakenBestFirstAndRefusedOnesRetry) {
+  const std::vector<Hit> p0 = {{10.f, 0.f, 100.f, 100}, {10.f, 0.3f, 100.f, 101}};
+  const std::vector<Hit> p1 = {{7.5f, 0.05f, 75.f, 200}, {7.5f, 0.f, 75.f, 201}};
+  const std::vector<Hit> p2 = {{5.f, 0.f, 50.f, 300}, {5.2f, -0.2f, 50.f, 301}};
+  for (int rounds : {1, 2}) {
+    TrackingWorkspace ws;
+    TrackingParameters params;
+    params.seedingRounds = rounds;
+    PlaneHits a, b, c;
+    fillPlane(a, p0);
+    fillPlane(b, p1);
+    fillPlane(c, p2);
+    Candidates out;
+    out.n = 0;
+    impl().seedCore(3, a, b, c, params, ws, out);
+    const auto seeds = seedsOf(ws, out);
+    if (rounds == 1) {
+      EXPECT_EQ(seeds, (std::vector<std::vector<std::int32_t>>{{100, 201, 300}}));
+      EXPECT_EQ(b.n, 1);  // b is still free
+    } else {
+      EXPECT_EQ(seeds, (std::vector<std::vector<std::int32_t>>{{100, 201, 300}, {101, 200, 301}}));
+      EXPECT_EQ(a.n + b.n + c.n, 0);  // every used hit compressed away
+    }
+  }
+}
+
+namespace {
+// Hits on straight lines, one per plane, pushed in plane order (module 2p, z = 25 p mm).
+struct LineEvent {
+  EventHits hits;
+  std::map<std::pair<int, int>, std::int32_t> at;  // (line, plane) -> hit
+  LineEvent(const std::vector<std::array<float, 4>>& lines) {  // x0, tx, y0, ty
+    for (int p = 0; p < kNumPlanes; ++p) {
+      hits.planePrefix[p] = static_cast<std::uint32_t>(hits.size());
+      for (int l = 0; l < int(lines.size()); ++l) {
+        const float z = 25.f * p;
+        at[{l, p}] = static_cast<std::int32_t>(hits.size());
+        hits.push(lines[l][0] + lines[l][1] * z, lines[l][2] + lines[l][3] * z, z, static_cast<std::int32_t>(hits.size()), 2 * p);
+      }
+    }
+    hits.planePrefix[kNumPlanes] = static_cast<std::uint32_t>(hits.size());
+  }
+  // The hits of a line from plane `first` down to plane `last` (traversal order).
+  std::vector<std::int32_t> segment(int line, int first, int last) const {
+    std::vector<std::int32_t> out;
+    for (int p = first; p >= last; --p) out.push_back(at.at({line, p}));
+    return out;
+  }
+};
+void addTrack(TrackList& t, const std::vector<std::int32_t>& hits) {
+  t.hits.insert(t.hits.end(), hits.begin(), hits.end());
+  t.offset.push_back(static_cast<std::uint32_t>(t.hits.size()));
+  t.scatter.push_back(0.f);
+}
+std::vector<std::vector<std::int32_t>> tracksOf(const TrackList& t) {
+  std::vector<std::vector<std::int32_t>> out;
+  for (std::size_t i = 0; i < t.size(); ++i) out.emplace_back(t.hits.begin() + t.offset[i], t.hits.begin() + t.offset[i + 1]);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+}  // namespace
+
+TEST(TrackMerging, JoinsTheSegmentsOfOneLineAndNothingElse) {
+  // Line 0 split at plane 18/17; line 1 starts at plane 17 where line 0's first part ends but
+  // with a slope 0.03 away; line 2's segments leave plane 11 without hits (a gap, not joined
+  // at the default of adjacent planes only).
+  const LineEvent ev({{{1.f, 0.05f, 0.f, 0.02f}}, {{1.f, 0.08f, 0.f, 0.02f}}, {{-3.f, -0.04f, 2.f, 0.01f}}});
+  TrackList tracks;
+  addTrack(tracks, ev.segment(0, 25, 18));
+  addTrack(tracks, ev.segment(0, 17, 10));
+  addTrack(tracks, ev.segment(1, 17, 12));
+  addTrack(tracks, ev.segment(2, 20, 12));
+  addTrack(tracks, ev.segment(2, 10, 5));
+  const auto before = tracksOf(tracks);
+  TrackingParameters params;
+  MergeWorkspace ws;
+  EXPECT_EQ(mergeSplitTracks(ev.hits, params, ws, tracks), 1);
+  const auto joined = ev.segment(0, 25, 10);
+  auto expected = std::vector<std::vector<std::int32_t>>{joined, ev.segment(1, 17, 12), ev.segment(2, 20, 12), ev.segment(2, 10, 5)};
+  std::sort(expected.begin(), expected.end());
+  EXPECT_EQ(tracksOf(tracks), expected);
+
+  // One empty plane between the segments is joined once the gap is allowed.
+  params.mergeMaxPlaneGap = 1;
+  EXPECT_EQ(mergeSplitTracks(ev.hits, params, ws, tracks), 1);
+  EXPECT_EQ(tracks.size(), 3u);
+
+  // Off: the paper's algorithm alone.
+  TrackList again;
+  for (const auto& t : before) addTrack(again, t);
+  params.mergeSegments = false;
+  EXPECT_EQ(mergeSplitTracks(ev.hits, params, ws, again), 0);
+  EXPECT_EQ(tracksOf(again), before);
+}
+
+namespace {
+// Clusters at z = 10 m mm of module m; each particle lists the modules it crosses.
+Truth truthFromModules(const std::vector<std::vector<int>>& modulesOfParticle) {
+  std::vector<std::pair<int, int>> byModule;  // (module, particle)
+  for (int p = 0; p < int(modulesOfParticle.size()); ++p)
+    for (int m : modulesOfParticle[p]) byModule.push_back({m, p});
+  std::sort(byModule.begin(), byModule.end());
+  Truth t;
+  t.particles.resize(modulesOfParticle.size());
+  for (auto& p : t.particles) {
+    p.pid = 211;
+    p.eta = 3.f;
+    p.flags = kIsLong | kHasVelo;
+  }
+  auto& c = t.clusters;
+  std::fill(c.modulePrefix.begin(), c.modulePrefix.end(), 0u);
+  for (std::size_t i = 0; i < byModule.size(); ++i) {
+    const auto [m, p] = byModule[i];
+    c.x.push_back(float(p));
+    c.y.push_back(0.f);
+    c.z.push_back(10.f * m);
+    t.particles[p].clusters.push_back(static_cast<std::uint32_t>(i));
+    for (int k = m + 1; k <= kNumModules; ++k) ++c.modulePrefix[k];
+  }
+  return t;
+}
+std::vector<std::int32_t> clustersOf(const Truth& t, int particle, int from, int count) {
+  auto cl = t.particles[particle].clusters;  // in module order, i.e. z order
+  return std::vector<std::int32_t>(cl.begin() + from, cl.begin() + from + count);
+}
+}  // namespace
+
+TEST(LossBreakdown, SortsEachLossIntoItsCause) {
+  const Truth t = truthFromModules({
+      {0, 2, 4, 6, 8, 10, 12, 14, 16, 18},  // 0: split in two tracks along z
+      {0, 2, 4, 6, 8, 10, 12, 14, 16, 18},  // 1: found twice, the second track inside the first
+      {0, 4, 8},                            // 2: no three consecutive planes: missed, no seed
+      {0, 2, 4, 6, 8, 10},                  // 3: found without its last (highest z) cluster
+  });
+  const std::vector<std::vector<std::int32_t>> tracks = {
+      clustersOf(t, 0, 0, 5), clustersOf(t, 0, 5, 5), clustersOf(t, 1, 0, 10), clustersOf(t, 1, 0, 6), clustersOf(t, 3, 0, 5),
+      {clustersOf(t, 0, 0, 1)[0], clustersOf(t, 1, 1, 1)[0], clustersOf(t, 2, 2, 1)[0]},  // a fake of 3 hits
+  };
+  LossAnalyser a;
+  a.addEvent(t, tracks);
+  const LossBreakdown& b = a.result();
+  EXPECT_EQ(b.clonesSplit, 1u);
+  EXPECT_EQ(b.clonesSharingHits, 1u);
+  EXPECT_EQ(b.clonesParallel, 0u);
+  EXPECT_EQ(b.missed, 1u);
+  EXPECT_EQ(b.missedNoSeed, 1u);
+  EXPECT_EQ(b.lastHitLost, 2u);  // particle 3, and particle 0 whose best track is one half
+  EXPECT_EQ(b.lastHitOther, 1u);
+  EXPECT_EQ(b.lastHitTaken, 1u);
+  EXPECT_EQ(b.fakesByHits[0], 1u);
+}
