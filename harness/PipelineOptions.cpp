@@ -20,6 +20,7 @@ void PipelineOptions::add(CLI::App* cmd, const char* defaultGec) {
   cmd->add_option("--merge-max-plane-gap", params.mergeMaxPlaneGap, "Planes without hits between joined segments")->capture_default_str();
   cmd->add_option("--merge-max-distance", params.mergeMaxDistance, "mm, between the segments' lines in the gap")->capture_default_str();
   cmd->add_option("--merge-max-slope-difference", params.mergeMaxSlopeDifference, "Between the segments' slopes")->capture_default_str();
+  cmd->add_option("--extend-ends", params.extendEnds, "Extend both ends of the tracks after the tracking (true/false)")->capture_default_str();
   cmd->add_option("--seeding-rounds", params.seedingRounds, "Best-first seeding rounds per plane triple (1: no retry)")->capture_default_str();
   cmd->add_option("--max-skipped-planes", params.maxSkippedPlanes, "Planes without hit a candidate survives")->capture_default_str();
   cmd->add_option("--gec", gec, "Global event cut: a fraction of the largest events to drop, or 'off'")->capture_default_str();
@@ -71,6 +72,7 @@ nlohmann::json PipelineOptions::parametersJson() const {
           {"overlap_hits", params.overlapHits},
           {"max_scatter_overlap", params.maxScatterOverlap},
           {"merge_segments", params.mergeSegments},
+          {"extend_ends", params.extendEnds},
           {"merge_max_plane_gap", params.mergeMaxPlaneGap},
           {"merge_max_distance", params.mergeMaxDistance},
           {"merge_max_slope_difference", params.mergeMaxSlopeDifference},

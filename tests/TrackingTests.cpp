@@ -197,3 +197,20 @@ TEST(LossBreakdown, SortsEachLossIntoItsCause) {
   EXPECT_EQ(b.lastHitTaken, 1u);
   EXPECT_EQ(b.fakesByHits[0], 1u);
 }
+
+TEST(TrackEnds, GrowBothWaysAndDissolveTheThreeHitTrackTheyTakeFrom) {
+  // Line 0 is found from plane 20 to 10 only; a 3-hit track holds its plane-23 hit with two
+  // hits of line 1. Both ends grow to the first and last planes, taking that hit on the way.
+  const LineEvent ev({{{1.f, 0.05f, 0.f, 0.02f}}, {{-8.f, -0.03f, 6.f, 0.01f}}});
+  TrackList tracks;
+  addTrack(tracks, ev.segment(0, 20, 10));
+  addTrack(tracks, {ev.at.at({0, 23}), ev.at.at({1, 22}), ev.at.at({1, 21})});
+  TrackingParameters params;
+  params.extendEnds = false;
+  MergeWorkspace ws;
+  EXPECT_EQ(extendTrackEnds(ev.hits, params, ws, tracks), 0);
+  EXPECT_EQ(tracks.size(), 2u);
+  params.extendEnds = true;
+  EXPECT_EQ(extendTrackEnds(ev.hits, params, ws, tracks), 15);
+  EXPECT_EQ(tracksOf(tracks), (std::vector<std::vector<std::int32_t>>{ev.segment(0, 25, 0)}));
+}

@@ -102,4 +102,102 @@ int mergeSplitTracks(const EventHits& hits, const TrackingParameters& params, Me
   return joins;
 }
 
+namespace {
+// Grows one end of track t plane by plane (step +1: the head, towards larger z; -1: the tail)
+// along the line through its two outermost hits of distinct z. Returns the hits added, which
+// are appended to `added` as (track, hit) pairs in the order found.
+int growEnd(const EventHits& hits, const TrackingParameters& params, const TrackList& tracks, MergeWorkspace& ws, int t, int step,
+            std::vector<std::int32_t>& added) {
+  const std::int32_t* h = tracks.hits.data() + tracks.offset[t];
+  const int n = ws.length[t];
+  std::int32_t a = step > 0 ? h[0] : h[n - 1], b = -1;
+  for (int k = 1; k < n && b < 0; ++k) {
+    const std::int32_t c = step > 0 ? h[k] : h[n - 1 - k];
+    if (std::abs(hits.z[c] - hits.z[a]) > 1.f) b = c;
+  }
+  if (b < 0) return 0;
+  int count = 0;
+  for (int plane = planeOfModule(hits.module[a]) + step, skipped = 0; plane >= 0 && plane < kNumPlanes && skipped <= params.maxSkippedPlanes;
+       plane += step) {
+    const float tx = (hits.x[a] - hits.x[b]) / (hits.z[a] - hits.z[b]), ty = (hits.y[a] - hits.y[b]) / (hits.z[a] - hits.z[b]);
+    float best = params.maxScatterExtending;
+    std::int32_t bestHit = -1;
+    for (auto j = hits.planePrefix[plane]; j < hits.planePrefix[plane + 1]; ++j) {
+      const std::int32_t o = ws.owner[j];
+      if (o >= 0 && (ws.length[o] != 3 || ws.dropped[o])) continue;
+      const float dz = hits.z[j] - hits.z[a];
+      const float dx = hits.x[a] + tx * dz - hits.x[j], dy = hits.y[a] + ty * dz - hits.y[j];
+      const float scatter = dx * dx + dy * dy;
+      if (scatter < best) best = scatter, bestHit = static_cast<std::int32_t>(j);
+    }
+    if (bestHit < 0) {
+      ++skipped;
+      continue;
+    }
+    if (const std::int32_t o = ws.owner[bestHit]; o >= 0) {  // dissolve the 3-hit track that held it
+      ws.dropped[o] = 1;
+      for (auto k = tracks.offset[o]; k < tracks.offset[o + 1]; ++k) ws.owner[tracks.hits[k]] = -1;
+    }
+    ws.owner[bestHit] = t;
+    added.push_back(t);
+    added.push_back(bestHit);
+    ++count;
+    b = a;
+    a = bestHit;
+    skipped = 0;
+  }
+  return count;
+}
+
+// Groups (track, hit) pairs by track: hits of track t end up in out[start[t], start[t+1]).
+void groupByTrack(const std::vector<std::int32_t>& pairs, int nTracks, std::vector<std::int32_t>& start, std::vector<std::int32_t>& fill,
+                  std::vector<std::int32_t>& out) {
+  start.assign(nTracks + 1, 0);
+  for (std::size_t k = 0; k < pairs.size(); k += 2) ++start[pairs[k] + 1];
+  for (int t = 0; t < nTracks; ++t) start[t + 1] += start[t];
+  out.resize(pairs.size() / 2);
+  fill.assign(start.begin(), start.end() - 1);
+  for (std::size_t k = 0; k < pairs.size(); k += 2) out[fill[pairs[k]]++] = pairs[k + 1];
+}
+}  // namespace
+
+int extendTrackEnds(const EventHits& hits, const TrackingParameters& params, MergeWorkspace& ws, TrackList& tracks) {
+  const int nTracks = static_cast<int>(tracks.size());
+  if (!params.extendEnds || nTracks == 0) return 0;
+  ws.owner.assign(hits.size(), -1);
+  ws.length.resize(nTracks);
+  ws.dropped.assign(nTracks, 0);
+  ws.order.resize(nTracks);
+  for (int t = 0; t < nTracks; ++t) {
+    ws.length[t] = static_cast<std::int32_t>(tracks.offset[t + 1] - tracks.offset[t]);
+    for (auto k = tracks.offset[t]; k < tracks.offset[t + 1]; ++k) ws.owner[tracks.hits[k]] = t;
+    ws.order[t] = t;
+  }
+  std::stable_sort(ws.order.begin(), ws.order.end(), [&](int a, int b) { return ws.length[a] > ws.length[b]; });
+  ws.addedHead.clear();
+  ws.addedTail.clear();
+  int added = 0;
+  for (int t : ws.order) {
+    if (ws.dropped[t] || ws.length[t] < 4) continue;  // 3-hit tracks lend hits, they do not grow
+    added += growEnd(hits, params, tracks, ws, t, +1, ws.addedHead);
+    added += growEnd(hits, params, tracks, ws, t, -1, ws.addedTail);
+  }
+  if (added == 0) return 0;
+  // Rebuild in traversal order: new head hits (largest z first), the old hits, new tail hits.
+  groupByTrack(ws.addedHead, nTracks, ws.headStart, ws.fill, ws.headHits);
+  groupByTrack(ws.addedTail, nTracks, ws.tailStart, ws.fill, ws.tailHits);
+  auto& out = ws.merged;
+  out.clear();
+  for (int t = 0; t < nTracks; ++t) {
+    if (ws.dropped[t]) continue;
+    for (auto k = ws.headStart[t + 1]; k-- > ws.headStart[t];) out.hits.push_back(ws.headHits[k]);
+    out.hits.insert(out.hits.end(), tracks.hits.begin() + tracks.offset[t], tracks.hits.begin() + tracks.offset[t + 1]);
+    out.hits.insert(out.hits.end(), ws.tailHits.begin() + ws.tailStart[t], ws.tailHits.begin() + ws.tailStart[t + 1]);
+    out.offset.push_back(static_cast<std::uint32_t>(out.hits.size()));
+    out.scatter.push_back(tracks.scatter[t]);
+  }
+  std::swap(out, tracks);
+  return added;
+}
+
 }  // namespace velobench

@@ -30,9 +30,25 @@ struct MergeWorkspace {
   std::vector<std::uint32_t> planeStart;
   std::vector<Pair> pairs;
   TrackList merged;
+  // End extension: the track of every hit (-1: free), tracks longest first, the added hits as
+  // (track, hit) pairs, then grouped per track.
+  std::vector<std::int32_t> owner, order, length, addedHead, addedTail, headStart, tailStart, fill, headHits, tailHits;
+  std::vector<std::uint8_t> dropped;
 };
 
 // Joins split tracks of `tracks` in place. Returns the number of joins made.
 int mergeSplitTracks(const EventHits& hits, const TrackingParameters& params, MergeWorkspace& ws, TrackList& tracks);
+
+// Extension of the tracks' ends, a step after the paper's tracking (on by default, off with
+// --extend-ends false). The traversal meets a particle's hits from the largest z first, and
+// seeding needs three consecutive planes with the right pair among the N nearest in phi: where
+// that fails at the particle's first planes, its track is seeded a plane or two further on and
+// those hits are left over: lost hits (the last hit of a forward particle), and 3-hit fakes made
+// of them; the same happens at the other end where the extension gave up. Longest tracks first,
+// each end is extrapolated along its two outermost hits into the planes beyond it, allowing
+// maxSkippedPlanes planes without a hit, and takes the closest hit under maxScatterExtending
+// that is free or on a 3-hit track (which is then dissolved, its other hits freed).
+// Returns the number of hits added.
+int extendTrackEnds(const EventHits& hits, const TrackingParameters& params, MergeWorkspace& ws, TrackList& tracks);
 
 }  // namespace velobench

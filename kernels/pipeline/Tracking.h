@@ -24,7 +24,8 @@ struct TrackingParameters {
   bool mergeSegments = true;
   int mergeMaxPlaneGap = 0;               // planes without hits between the two segments
   float mergeMaxDistance = 1.0f;          // mm, between the two lines at the middle of the gap
-  float mergeMaxSlopeDifference = 0.01f;  // between the two lines' slopes (dx/dz, dy/dz)
+  float mergeMaxSlopeDifference = 0.004f;  // between the two lines' slopes (dx/dz, dy/dz)
+  bool extendEnds = true;                 // extension of both ends of the tracks (TrackMerging.h)
 };
 
 // Candidate counts N the tracking is instantiated for (a compile-time constant each).
