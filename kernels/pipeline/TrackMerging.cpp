@@ -50,10 +50,8 @@ int mergeSplitTracks(const EventHits& hits, const TrackingParameters& params, Me
   // Tracks bucketed by the plane they start at (counting sort).
   for (int p = 0; p < kNumPlanes; ++p) ws.planeStart[p + 1] += ws.planeStart[p];
   ws.byFirstPlane.resize(nTracks);
-  {
-    auto fill = ws.planeStart;
-    for (int t = 0; t < nTracks; ++t) ws.byFirstPlane[fill[ws.firstPlane[t]]++] = t;
-  }
+  ws.fill.assign(ws.planeStart.begin(), ws.planeStart.end());
+  for (int t = 0; t < nTracks; ++t) ws.byFirstPlane[ws.fill[ws.firstPlane[t]]++] = t;
   ws.pairs.clear();
   const float maxSlope2 = params.mergeMaxSlopeDifference * params.mergeMaxSlopeDifference;
   const float maxDist2 = params.mergeMaxDistance * params.mergeMaxDistance;
@@ -173,7 +171,8 @@ int extendTrackEnds(const EventHits& hits, const TrackingParameters& params, Mer
     for (auto k = tracks.offset[t]; k < tracks.offset[t + 1]; ++k) ws.owner[tracks.hits[k]] = t;
     ws.order[t] = t;
   }
-  std::stable_sort(ws.order.begin(), ws.order.end(), [&](int a, int b) { return ws.length[a] > ws.length[b]; });
+  // std::sort, not stable_sort: stable_sort takes a buffer from the heap on every call.
+  std::sort(ws.order.begin(), ws.order.end(), [&](int a, int b) { return ws.length[a] != ws.length[b] ? ws.length[a] > ws.length[b] : a < b; });
   ws.addedHead.clear();
   ws.addedTail.clear();
   int added = 0;

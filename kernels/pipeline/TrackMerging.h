@@ -27,7 +27,7 @@ struct MergeWorkspace {
   };
   std::vector<End> head, tail;  // head: the first hits in traversal order (largest z), tail: the last
   std::vector<std::int32_t> firstPlane, lastPlane, next, prev, byFirstPlane;
-  std::vector<std::uint32_t> planeStart;
+  std::vector<std::int32_t> planeStart;
   std::vector<Pair> pairs;
   TrackList merged;
   // End extension: the track of every hit (-1: free), tracks longest first, the added hits as
