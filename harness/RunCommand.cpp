@@ -105,8 +105,8 @@ void addRunCommand(CLI::App& app, Common& common) {
                 gecConfig.describe().c_str(), total, wallSeconds);
     std::printf("throughput: %.1f events/s (middle 80%% of events)\n", eventsPerS);
     std::printf("tracks: %llu in one pass over the %zu events\n", (unsigned long long)tracks, events.size());
-    std::printf("stage time, summed over threads (s): preparation %.3f, seeding %.3f, extending %.3f, fit %.3f\n", sec(sum.preparation),
-                sec(sum.seeding), sec(sum.extending), sec(sum.fit));
+    std::printf("stage time, summed over threads (s): preparation %.3f, seeding %.3f, extending %.3f, merging %.3f, fit %.3f\n",
+                sec(sum.preparation), sec(sum.seeding), sec(sum.extending), sec(sum.merging), sec(sum.fit));
     if (errors.total()) std::printf("bank errors: %llu\n", (unsigned long long)errors.total());
     if (!opt->json.empty()) {
       nlohmann::json j;
@@ -124,7 +124,11 @@ void addRunCommand(CLI::App& app, Common& common) {
       j["gec"] = gecConfig.describe();
       j["tracks"] = tracks;
       j["wall_seconds"] = wallSeconds;
-      j["stage_seconds"] = {{"preparation", sec(sum.preparation)}, {"seeding", sec(sum.seeding)}, {"extending", sec(sum.extending)}, {"fit", sec(sum.fit)}};
+      j["stage_seconds"] = {{"preparation", sec(sum.preparation)},
+                            {"seeding", sec(sum.seeding)},
+                            {"extending", sec(sum.extending)},
+                            {"merging", sec(sum.merging)},
+                            {"fit", sec(sum.fit)}};
       j["bank_errors"] = errors.total();
       j["parameters"] = opt->pipeline.parametersJson();
       j["input"] = opt->input;

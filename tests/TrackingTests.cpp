@@ -198,7 +198,7 @@ TEST(LossBreakdown, SortsEachLossIntoItsCause) {
   EXPECT_EQ(b.fakesByHits[0], 1u);
 }
 
-TEST(TrackEnds, GrowBothWaysAndDissolveTheThreeHitTrackTheyTakeFrom) {
+TEST_P(EveryBackend, TrackEndsGrowBothWaysAndDissolveTheThreeHitTrackTheyTakeFrom) {
   // Line 0 is found from plane 20 to 10 only; a 3-hit track holds its plane-23 hit with two
   // hits of line 1. Both ends grow to the first and last planes, taking that hit on the way.
   const LineEvent ev({{{1.f, 0.05f, 0.f, 0.02f}}, {{-8.f, -0.03f, 6.f, 0.01f}}});
@@ -208,9 +208,9 @@ TEST(TrackEnds, GrowBothWaysAndDissolveTheThreeHitTrackTheyTakeFrom) {
   TrackingParameters params;
   params.extendEnds = false;
   MergeWorkspace ws;
-  EXPECT_EQ(extendTrackEnds(ev.hits, params, ws, tracks), 0);
+  EXPECT_EQ(extendTrackEnds(impl(), ev.hits, params, ws, tracks), 0);
   EXPECT_EQ(tracks.size(), 2u);
   params.extendEnds = true;
-  EXPECT_EQ(extendTrackEnds(ev.hits, params, ws, tracks), 15);
+  EXPECT_EQ(extendTrackEnds(impl(), ev.hits, params, ws, tracks), 15);
   EXPECT_EQ(tracksOf(tracks), (std::vector<std::vector<std::int32_t>>{ev.segment(0, 25, 0)}));
 }

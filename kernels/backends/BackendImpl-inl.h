@@ -28,5 +28,6 @@ const BackendImpl VB_IMPL_NAME = {
     &VB_BACKEND_NS::findTracks,
     &VB_BACKEND_NS::seedCore,
     &VB_BACKEND_NS::extendCandidates,
+    &VB_BACKEND_NS::closestHit,
 };
 }  // namespace velobench

@@ -37,7 +37,7 @@ void Reconstruction::run(const Event& ev, StageTicks* ticks) {
   m_impl.findTracks(m_config.candidates, m_hits, m_config.params, m_tracking, m_tracks);
   const std::uint64_t t2 = __rdtsc();
   mergeSplitTracks(m_hits, m_config.params, m_merging, m_tracks);
-  extendTrackEnds(m_hits, m_config.params, m_merging, m_tracks);
+  extendTrackEnds(m_impl, m_hits, m_config.params, m_merging, m_tracks);
   const std::uint64_t t2m = __rdtsc();
   if (m_config.fit) fitTracks(m_hits, m_tracks, m_fitted);
   const std::uint64_t t3 = __rdtsc();

@@ -104,8 +104,8 @@ namespace {
 // Grows one end of track t plane by plane (step +1: the head, towards larger z; -1: the tail)
 // along the line through its two outermost hits of distinct z. Returns the hits added, which
 // are appended to `added` as (track, hit) pairs in the order found.
-int growEnd(const EventHits& hits, const TrackingParameters& params, const TrackList& tracks, MergeWorkspace& ws, int t, int step,
-            std::vector<std::int32_t>& added) {
+int growEnd(const BackendImpl& impl, const EventHits& hits, const TrackingParameters& params, const TrackList& tracks, MergeWorkspace& ws,
+            int t, int step, std::vector<std::int32_t>& added) {
   const std::int32_t* h = tracks.hits.data() + tracks.offset[t];
   const int n = ws.length[t];
   std::int32_t a = step > 0 ? h[0] : h[n - 1], b = -1;
@@ -118,30 +118,26 @@ int growEnd(const EventHits& hits, const TrackingParameters& params, const Track
   for (int plane = planeOfModule(hits.module[a]) + step, skipped = 0; plane >= 0 && plane < kNumPlanes && skipped <= params.maxSkippedPlanes;
        plane += step) {
     const float tx = (hits.x[a] - hits.x[b]) / (hits.z[a] - hits.z[b]), ty = (hits.y[a] - hits.y[b]) / (hits.z[a] - hits.z[b]);
-    float best = params.maxScatterExtending;
-    std::int32_t bestHit = -1;
-    for (auto j = hits.planePrefix[plane]; j < hits.planePrefix[plane + 1]; ++j) {
-      const std::int32_t o = ws.owner[j];
-      if (o >= 0 && (ws.length[o] != 3 || ws.dropped[o])) continue;
-      const float dz = hits.z[j] - hits.z[a];
-      const float dx = hits.x[a] + tx * dz - hits.x[j], dy = hits.y[a] + ty * dz - hits.y[j];
-      const float scatter = dx * dx + dy * dy;
-      if (scatter < best) best = scatter, bestHit = static_cast<std::int32_t>(j);
-    }
-    if (bestHit < 0) {
+    const std::int32_t begin = static_cast<std::int32_t>(hits.planePrefix[plane]);
+    const int j = impl.closestHit(hits.x.data() + begin, hits.y.data() + begin, hits.z.data() + begin, ws.available.data() + begin,
+                                  static_cast<int>(hits.planePrefix[plane + 1]) - begin, {hits.x[a], hits.y[a], hits.z[a]}, tx, ty,
+                                  params.maxScatterExtending);
+    if (j < 0) {
       ++skipped;
       continue;
     }
-    if (const std::int32_t o = ws.owner[bestHit]; o >= 0) {  // dissolve the 3-hit track that held it
+    const std::int32_t taken = begin + j;
+    if (const std::int32_t o = ws.owner[taken]; o >= 0) {  // dissolve the 3-hit track that held it
       ws.dropped[o] = 1;
       for (auto k = tracks.offset[o]; k < tracks.offset[o + 1]; ++k) ws.owner[tracks.hits[k]] = -1;
     }
-    ws.owner[bestHit] = t;
+    ws.owner[taken] = t;
+    ws.available[taken] = 0;
     added.push_back(t);
-    added.push_back(bestHit);
+    added.push_back(taken);
     ++count;
     b = a;
-    a = bestHit;
+    a = taken;
     skipped = 0;
   }
   return count;
@@ -159,7 +155,7 @@ void groupByTrack(const std::vector<std::int32_t>& pairs, int nTracks, std::vect
 }
 }  // namespace
 
-int extendTrackEnds(const EventHits& hits, const TrackingParameters& params, MergeWorkspace& ws, TrackList& tracks) {
+int extendTrackEnds(const BackendImpl& impl, const EventHits& hits, const TrackingParameters& params, MergeWorkspace& ws, TrackList& tracks) {
   const int nTracks = static_cast<int>(tracks.size());
   if (!params.extendEnds || nTracks == 0) return 0;
   ws.owner.assign(hits.size(), -1);
@@ -169,17 +165,25 @@ int extendTrackEnds(const EventHits& hits, const TrackingParameters& params, Mer
   for (int t = 0; t < nTracks; ++t) {
     ws.length[t] = static_cast<std::int32_t>(tracks.offset[t + 1] - tracks.offset[t]);
     for (auto k = tracks.offset[t]; k < tracks.offset[t + 1]; ++k) ws.owner[tracks.hits[k]] = t;
-    ws.order[t] = t;
   }
-  // std::sort, not stable_sort: stable_sort takes a buffer from the heap on every call.
-  std::sort(ws.order.begin(), ws.order.end(), [&](int a, int b) { return ws.length[a] != ws.length[b] ? ws.length[a] > ws.length[b] : a < b; });
+  // Free hits, and those of 3-hit tracks, may be taken.
+  ws.available.resize(hits.size() + kSlack);
+  for (std::size_t j = 0; j < hits.size(); ++j) ws.available[j] = ws.owner[j] < 0 || ws.length[ws.owner[j]] == 3;
+  // Longest first, ties in track order: a counting sort on the length (capped; order among
+  // the longest does not matter), which allocates nothing once warm.
+  constexpr int kLengthBuckets = 64;
+  ws.fill.assign(kLengthBuckets + 1, 0);
+  auto bucket = [&](int t) { return kLengthBuckets - 1 - std::min(ws.length[t], kLengthBuckets - 1); };
+  for (int t = 0; t < nTracks; ++t) ++ws.fill[bucket(t) + 1];
+  for (int k = 0; k < kLengthBuckets; ++k) ws.fill[k + 1] += ws.fill[k];
+  for (int t = 0; t < nTracks; ++t) ws.order[ws.fill[bucket(t)]++] = t;
   ws.addedHead.clear();
   ws.addedTail.clear();
   int added = 0;
   for (int t : ws.order) {
     if (ws.dropped[t] || ws.length[t] < 4) continue;  // 3-hit tracks lend hits, they do not grow
-    added += growEnd(hits, params, tracks, ws, t, +1, ws.addedHead);
-    added += growEnd(hits, params, tracks, ws, t, -1, ws.addedTail);
+    added += growEnd(impl, hits, params, tracks, ws, t, +1, ws.addedHead);
+    added += growEnd(impl, hits, params, tracks, ws, t, -1, ws.addedTail);
   }
   if (added == 0) return 0;
   // Rebuild in traversal order: new head hits (largest z first), the old hits, new tail hits.

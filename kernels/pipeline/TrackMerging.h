@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "kernels/BackendImpl.h"
 #include "kernels/pipeline/EventHits.h"
 #include "kernels/pipeline/Tracking.h"
 
@@ -32,7 +33,7 @@ struct MergeWorkspace {
   TrackList merged;
   // End extension: the track of every hit (-1: free), tracks longest first, the added hits as
   // (track, hit) pairs, then grouped per track.
-  std::vector<std::int32_t> owner, order, length, addedHead, addedTail, headStart, tailStart, fill, headHits, tailHits;
+  std::vector<std::int32_t> owner, available, order, length, addedHead, addedTail, headStart, tailStart, fill, headHits, tailHits;
   std::vector<std::uint8_t> dropped;
 };
 
@@ -48,7 +49,7 @@ int mergeSplitTracks(const EventHits& hits, const TrackingParameters& params, Me
 // each end is extrapolated along its two outermost hits into the planes beyond it, allowing
 // maxSkippedPlanes planes without a hit, and takes the closest hit under maxScatterExtending
 // that is free or on a 3-hit track (which is then dissolved, its other hits freed).
-// Returns the number of hits added.
-int extendTrackEnds(const EventHits& hits, const TrackingParameters& params, MergeWorkspace& ws, TrackList& tracks);
+// The closest-hit search runs on the backend `impl`. Returns the number of hits added.
+int extendTrackEnds(const BackendImpl& impl, const EventHits& hits, const TrackingParameters& params, MergeWorkspace& ws, TrackList& tracks);
 
 }  // namespace velobench

@@ -245,6 +245,34 @@ inline void extendCandidates(Candidates& in, PlaneHits& plane, const TrackingPar
   removeUsedHits(plane);
 }
 
+// See BackendImpl::closestHit.
+inline int closestHit(const float* x, const float* y, const float* z, const std::int32_t* available, int n, Point3 from, float tx, float ty,
+                      float maxScatter) {
+  const s::Vf ax = s::setF(from.x), ay = s::setF(from.y), az = s::setF(from.z), vtx = s::setF(tx), vty = s::setF(ty);
+  s::Vf best = s::setF(maxScatter);
+  s::Vi bestJ = s::setI(-1);
+  for (int j = 0; j < n; j += s::kLanes) {
+    const s::Mask tail = s::firstN(n - j);
+    const s::Mask ok = tail & (s::loadI(available + j, tail, s::setI(0)) == s::setI(1));
+    if (s::none(ok)) continue;
+    const s::Vf dz = s::loadF(z + j, tail, s::setF(0.f)) - az;
+    const s::Vf dx = s::fmadd(vtx, dz, ax - s::loadF(x + j, tail, s::setF(0.f)));
+    const s::Vf dy = s::fmadd(vty, dz, ay - s::loadF(y + j, tail, s::setF(0.f)));
+    const s::Vf scatter = s::fmadd(dx, dx, dy * dy);
+    const s::Mask better = ok & (scatter < best);
+    best = s::select(better, scatter, best);
+    bestJ = s::select(better, s::iota() + s::setI(j), bestJ);
+  }
+  const float m = s::hmin(best);
+  if (!(m < maxScatter)) return -1;
+  int index = -1;
+  for (int l = 0; l < s::kLanes; ++l) {
+    const int j = s::lane(bestJ, l);
+    if (s::lane(best, l) == m && j >= 0 && (index < 0 || j < index)) index = j;
+  }
+  return index;
+}
+
 // Candidates left when the traversal ends are finished by the same rule.
 inline void finishCandidates(Candidates& in, const TrackingParameters& params, TrackingWorkspace& ws) {
   auto& fin = ws.finished;
