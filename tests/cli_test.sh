@@ -24,11 +24,13 @@ check "truth tracker: 100% efficiency, no fakes" "$py -c 'import json; j=json.lo
 "$vb" validate --input "$src/data/bsphiphi.vpev" --max-events 10 --json "$tmp/simd.json" --dump-tracks "$tmp/tracks.json" >/dev/null
 check "validate simd exits 0" "[ $? -eq 0 ]"
 check "validate JSON keys" "$py -c 'import json; j=json.load(open(\"$tmp/simd.json\")); c=j[\"categories\"][\"velo\"]; assert all(k in c for k in (\"reconstructible\",\"reconstructed\",\"efficiency\",\"clones\",\"clone_rate\",\"hit_efficiency\",\"first3_hit_efficiency\",\"last_hit_efficiency\")); assert \"categories_all\" in j and 0<=j[\"fake_rate\"]<=1'"
+"$vb" validate --input "$src/data/bsphiphi.vpev" --max-events 10 --explain --json "$tmp/explain.json" >/dev/null
+check "validate --explain writes the losses" "$py -c 'import json; j=json.load(open(\"$tmp/explain.json\")); l=j[\"losses\"]; assert set(l)=={\"clones\",\"missed\",\"last_hit_lost\",\"fakes_by_hits\"} and l[\"missed\"][\"total\"]>=l[\"missed\"][\"no_seed\"]'"
 check "dump-tracks has every event" "$py -c 'import json; j=json.load(open(\"$tmp/tracks.json\")); assert len(j[\"events\"])==10 and len(j[\"events\"][0][\"tracks\"])>0'"
 
 "$vb" run --input "$src/data/minbias.vpev" --events 300 --json "$tmp/run.json" >/dev/null
 check "run exits 0" "[ $? -eq 0 ]"
-check "run JSON keys" "$py -c 'import json; j=json.load(open(\"$tmp/run.json\")); assert j[\"events_per_s\"]>0 and j[\"threads\"]==1 and j[\"candidates\"]==3 and j[\"events\"]==300 and j[\"tracks\"]>0; assert set(j[\"stage_seconds\"])=={\"preparation\",\"seeding\",\"extending\",\"fit\"}'"
+check "run JSON keys" "$py -c 'import json; j=json.load(open(\"$tmp/run.json\")); assert j[\"events_per_s\"]>0 and j[\"threads\"]==1 and j[\"candidates\"]==3 and j[\"events\"]==300 and j[\"tracks\"]>0; assert set(j[\"stage_seconds\"])=={\"preparation\",\"seeding\",\"extending\",\"merging\",\"fit\"}'"
 
 "$vb" import --format mdf -o "$tmp/mdf.vpev" "$src/data/minbias_2018_10events.mdf" >/dev/null
 check "import mdf" "[ $? -eq 0 ] && [ -s $tmp/mdf.vpev ]"
