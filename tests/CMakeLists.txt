@@ -12,3 +12,6 @@ add_executable(velobench_allocation_test AllocationTest.cpp)
 target_compile_definitions(velobench_allocation_test PRIVATE VELOBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(velobench_allocation_test PRIVATE velobench_kernels velobench_events)
 add_test(NAME allocation COMMAND velobench_allocation_test)
+
+# The Python analysis (analysis/), run with Debian's interpreter.
+add_test(NAME analysis COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/analysis_test.py ${PROJECT_SOURCE_DIR})
