@@ -186,7 +186,6 @@ TEST(Digitiser, RoundTripMeetsTargetsOnBundledEvents) {
 }
 
 TEST(Digitiser, IsolationFlagMatchesNeighbours) {
-  const auto g = VeloGeometry::load(dataPath("velo_geometry.bin"));
   auto events = loadEvents(dataPath("bsphiphi.vpev"), dataPath("velo_geometry.bin"), 2);
   for (const auto& ev : events)
     for (int s = 0; s < kNumSensors; ++s) {

@@ -251,17 +251,24 @@ inline int closestHit(const float* x, const float* y, const float* z, const std:
   const s::Vf ax = s::setF(from.x), ay = s::setF(from.y), az = s::setF(from.z), vtx = s::setF(tx), vty = s::setF(ty);
   s::Vf best = s::setF(maxScatter);
   s::Vi bestJ = s::setI(-1);
-  for (int j = 0; j < n; j += s::kLanes) {
+  auto step = [&](int j, s::Mask ok, s::Vf hx, s::Vf hy, s::Vf hz) {
+    const s::Vf dz = hz - az;
+    const s::Vf dx = s::fmadd(vtx, dz, ax - hx), dy = s::fmadd(vty, dz, ay - hy);
+    const s::Mask better = ok & (s::fmadd(dx, dx, dy * dy) < best);
+    best = s::select(better, s::fmadd(dx, dx, dy * dy), best);
+    bestJ = s::select(better, s::iota() + s::setI(j), bestJ);
+  };
+  // Full vectors with plain loads (the masked load is emulated, slowly, without AVX-512), then
+  // the tail masked: the hit arrays have no slack past their end.
+  int j = 0;
+  for (; j + s::kLanes <= n; j += s::kLanes) {
+    const s::Mask ok = s::loadI(available + j) == s::setI(1);
+    if (s::any(ok)) step(j, ok, s::loadF(x + j), s::loadF(y + j), s::loadF(z + j));
+  }
+  if (j < n) {
     const s::Mask tail = s::firstN(n - j);
     const s::Mask ok = tail & (s::loadI(available + j, tail, s::setI(0)) == s::setI(1));
-    if (s::none(ok)) continue;
-    const s::Vf dz = s::loadF(z + j, tail, s::setF(0.f)) - az;
-    const s::Vf dx = s::fmadd(vtx, dz, ax - s::loadF(x + j, tail, s::setF(0.f)));
-    const s::Vf dy = s::fmadd(vty, dz, ay - s::loadF(y + j, tail, s::setF(0.f)));
-    const s::Vf scatter = s::fmadd(dx, dx, dy * dy);
-    const s::Mask better = ok & (scatter < best);
-    best = s::select(better, scatter, best);
-    bestJ = s::select(better, s::iota() + s::setI(j), bestJ);
+    if (s::any(ok)) step(j, ok, s::loadF(x + j, tail, s::setF(0.f)), s::loadF(y + j, tail, s::setF(0.f)), s::loadF(z + j, tail, s::setF(0.f)));
   }
   const float m = s::hmin(best);
   if (!(m < maxScatter)) return -1;
