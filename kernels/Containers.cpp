@@ -41,7 +41,7 @@ int acceptSeedsBestFirst(PlaneHits& p0, PlaneHits& p1, PlaneHits& p2, SeedChoice
   c.order.clear();
   for (int i = 0; i < p1.n; ++i) {
     c.accepted[i] = 0;
-    if (c.scatter[i] < 1e29f) c.order.push_back(i);
+    if (c.scatter[i] < kNoSeedScatter) c.order.push_back(i);
   }
   std::sort(c.order.begin(), c.order.end(), [&](std::int32_t a, std::int32_t b) {
     return c.scatter[a] != c.scatter[b] ? c.scatter[a] < c.scatter[b] : a < b;

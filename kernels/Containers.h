@@ -56,14 +56,15 @@ struct TrackPool {
 
 // The best triplet of each hit of the middle plane P1 in one seeding round, before the seeds
 // are taken best first (acceptSeedsBestFirst).
+inline constexpr float kNoSeedScatter = 1e30f;  // a P1 hit without a triplet under max_scatter_seeding
+
 struct SeedChoices {
-  PaddedArray<float> scatter;              // 1e30 where no triplet passes max_scatter_seeding
+  PaddedArray<float> scatter;              // kNoSeedScatter where no triplet passes
   PaddedArray<std::int32_t> p0, p2, accepted;  // indices into P0 and P2; accepted: 0 or 1
   std::vector<std::int32_t> order;
   void reserve(std::size_t cap);
 };
 
-struct PlaneHits;
 // Takes the seeds of a round in increasing scatter, each only while its three hits are free,
 // and flags the hits used. Out of line and scalar: every backend takes the same seeds from the
 // same choices. Returns the number of seeds refused because a better one took a hit.

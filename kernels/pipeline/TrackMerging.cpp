@@ -6,7 +6,7 @@
 namespace velobench {
 
 namespace {
-// Straight line fitted (least squares) to hits [begin, end) of a track.
+// Straight line fitted (least squares) to the n hits h[0..n) of a track.
 MergeWorkspace::End fitEnd(const EventHits& hits, const std::int32_t* h, int n) {
   double s = 0, sz = 0, szz = 0, sx = 0, sxz = 0, sy = 0, syz = 0;
   for (int i = 0; i < n; ++i) {

@@ -67,7 +67,7 @@ void bestTriplets(const PlaneHits& p0, const PlaneHits& p1, const PlaneHits& p2,
       }
     }
     const s::Mask accept = tail & (best < maxScatter);
-    s::storeF(sc.scatter.get() + i, s::select(accept, best, s::setF(1e30f)));
+    s::storeF(sc.scatter.get() + i, s::select(accept, best, s::setF(kNoSeedScatter)));
     s::storeI(sc.p0.get() + i, bestI0);
     s::storeI(sc.p2.get() + i, bestJ);
   }
@@ -254,8 +254,9 @@ inline int closestHit(const float* x, const float* y, const float* z, const std:
   auto step = [&](int j, s::Mask ok, s::Vf hx, s::Vf hy, s::Vf hz) {
     const s::Vf dz = hz - az;
     const s::Vf dx = s::fmadd(vtx, dz, ax - hx), dy = s::fmadd(vty, dz, ay - hy);
-    const s::Mask better = ok & (s::fmadd(dx, dx, dy * dy) < best);
-    best = s::select(better, s::fmadd(dx, dx, dy * dy), best);
+    const s::Vf scatter = s::fmadd(dx, dx, dy * dy);
+    const s::Mask better = ok & (scatter < best);
+    best = s::select(better, scatter, best);
     bestJ = s::select(better, s::iota() + s::setI(j), bestJ);
   };
   // Full vectors with plain loads (the masked load is emulated, slowly, without AVX-512), then
