@@ -1,6 +1,7 @@
 #include "events/DigitisationCheck.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "events/ReferenceClustering.h"
@@ -21,31 +22,89 @@ void DigitisationCheck::addEvent(const Event& ev, const VeloGeometry& geometry) 
     bool pure = owner >= 0;
     for (auto id : rc.pixels) pure = pure && mcClusterOfChannel(ev.truth, id) == owner;
     if (!pure || rc.pixelCount != pixelsOfMc[owner]) continue;
-    const float dx = rc.x - c.x[owner], dy = rc.y - c.y[owner], dz = rc.z - c.z[owner];
+    const float dx = c.x[owner] - rc.x, dy = c.y[owner] - rc.y, dz = c.z[owner] - rc.z;
     residualsUm.push_back(1000.f * std::sqrt(dx * dx + dy * dy + dz * dz));
+    const Point3 local = geometry.globalToLocal(rc.sensor, {rc.x, rc.y, rc.z});
+    samples.push_back({rc.sensor, local.x, local.y, {1000.f * dx, 1000.f * dy, 1000.f * dz}});
     ++recovered;
   }
   // A cluster split into two reconstructed ones was counted as recovered by neither, since
   // neither holds all its pixels; nothing more to correct here.
 }
 
-double DigitisationCheck::residualRms() const {
-  if (residualsUm.empty()) return 0.0;
-  double s = 0;
-  for (float r : residualsUm) s += double(r) * r;
-  return std::sqrt(s / double(residualsUm.size()));
+namespace {
+
+// Solves m * x = r for the three right-hand sides in the columns of r (Gaussian elimination with
+// partial pivoting); false when m is singular (a sensor with too few clusters to fit).
+bool solve3(std::array<std::array<double, 3>, 3> m, std::array<std::array<double, 3>, 3>& r) {
+  for (int col = 0; col < 3; ++col) {
+    int pivot = col;
+    for (int row = col + 1; row < 3; ++row)
+      if (std::abs(m[row][col]) > std::abs(m[pivot][col])) pivot = row;
+    if (std::abs(m[pivot][col]) < 1e-9) return false;
+    std::swap(m[col], m[pivot]);
+    std::swap(r[col], r[pivot]);
+    for (int row = 0; row < 3; ++row) {
+      if (row == col) continue;
+      const double f = m[row][col] / m[col][col];
+      for (int k = 0; k < 3; ++k) {
+        m[row][k] -= f * m[col][k];
+        r[row][k] -= f * r[col][k];
+      }
+    }
+  }
+  for (int row = 0; row < 3; ++row)
+    for (int k = 0; k < 3; ++k) r[row][k] /= m[row][row];
+  return true;
 }
 
-double DigitisationCheck::residualQuantile(double q) const {
-  if (residualsUm.empty()) return 0.0;
+}  // namespace
+
+DigitisationCheck::GridOffset DigitisationCheck::inputGridOffset() const {
+  using M3 = std::array<std::array<double, 3>, 3>;
+  std::vector<M3> normal(kNumSensors, M3{}), rhs(kNumSensors, M3{});
+  std::vector<std::size_t> count(kNumSensors, 0);
+  for (const auto& s : samples) {
+    const double b[3] = {1.0, s.u, s.v};
+    for (int i = 0; i < 3; ++i)
+      for (int k = 0; k < 3; ++k) {
+        normal[s.sensor][i][k] += b[i] * b[k];
+        rhs[s.sensor][i][k] += b[i] * s.d[k];
+      }
+    ++count[s.sensor];
+  }
+  // coefficients[s][i][k]: term i (1, u, v) of residual component k; zero where unfitted.
+  std::vector<M3> coefficients(kNumSensors, M3{});
+  for (int s = 0; s < kNumSensors; ++s)
+    if (count[s] >= 10 && solve3(normal[s], rhs[s])) coefficients[s] = rhs[s];
+  GridOffset out;
+  out.residualsUm.reserve(samples.size());
+  for (const auto& s : samples) {
+    const auto& c = coefficients[s.sensor];
+    double left = 0, offset = 0;
+    for (int k = 0; k < 3; ++k) {
+      const double o = c[0][k] + c[1][k] * s.u + c[2][k] * s.v;
+      left += (s.d[k] - o) * (s.d[k] - o);
+      offset += o * o;
+    }
+    out.residualsUm.push_back(static_cast<float>(std::sqrt(left)));
+    out.maxSensorOffsetUm = std::max(out.maxSensorOffsetUm, std::sqrt(offset));
+  }
+  return out;
+}
+
+ResidualSummary summarise(const std::vector<float>& residualsUm) {
+  ResidualSummary out;
+  if (residualsUm.empty()) return out;
+  double sum = 0;
+  for (float r : residualsUm) sum += double(r) * r;
+  out.rms = std::sqrt(sum / double(residualsUm.size()));
   std::vector<float> v = residualsUm;
-  const auto k = static_cast<std::size_t>(std::min<double>(v.size() - 1, std::floor(q * double(v.size()))));
+  const auto k = static_cast<std::size_t>(std::min<double>(v.size() - 1, std::floor(0.99 * double(v.size()))));
   std::nth_element(v.begin(), v.begin() + k, v.end());
-  return v[k];
-}
-
-double DigitisationCheck::residualMax() const {
-  return residualsUm.empty() ? 0.0 : *std::max_element(residualsUm.begin(), residualsUm.end());
+  out.p99 = v[k];
+  out.max = *std::max_element(v.begin(), v.end());
+  return out;
 }
 
 }  // namespace velobench

@@ -54,6 +54,22 @@ std::vector<std::set<Shape>> enumerateShapes(int maxN, int diagonalN) {
 
 int mod(int v, int n) { return ((v % n) + n) % n; }
 
+// True when some pixels of the shape touch the rest only through a corner.
+bool needsDiagonal(const Shape& s) {
+  std::set<std::array<int, 2>> cells(s.begin(), s.end());
+  std::set<std::array<int, 2>> reached{s[0]};
+  std::vector<std::array<int, 2>> todo{s[0]};
+  while (!todo.empty()) {
+    const auto p = todo.back();
+    todo.pop_back();
+    for (const auto& d : {std::array<int, 2>{1, 0}, {-1, 0}, {0, 1}, {0, -1}}) {
+      const std::array<int, 2> q{p[0] + d[0], p[1] + d[1]};
+      if (cells.count(q) && reached.insert(q).second) todo.push_back(q);
+    }
+  }
+  return reached.size() != cells.size();
+}
+
 }  // namespace
 
 Digitiser::Digitiser(const VeloGeometry& geometry, DigitiserOptions options)
@@ -63,7 +79,7 @@ Digitiser::Digitiser(const VeloGeometry& geometry, DigitiserOptions options)
   m_shapes.assign(maxN + 1, {});
   for (int n = 1; n <= maxN; ++n) {
     m_shapes[n].assign(n * n, -1);
-    std::vector<std::array<int, 3>> bestKey(n * n, {1 << 30, 0, 0});
+    std::vector<std::array<int, 4>> bestKey(n * n, {1, 1 << 30, 0, 0});
     for (const auto& s : shapes[n]) {
       int sc = 0, sr = 0, w = 0, h = 0;
       for (auto& p : s) {
@@ -72,9 +88,10 @@ Digitiser::Digitiser(const VeloGeometry& geometry, DigitiserOptions options)
         w = std::max(w, p[0] + 1);
         h = std::max(h, p[1] + 1);
       }
-      // Most compact first: smallest bounding box, then the squarest, then taller (real VELO
-      // clusters spread more along rows of 55 um than across the wider chip-border columns).
-      const std::array<int, 3> key{w * h, std::abs(w - h), w};
+      // Edge-connected first, then most compact: smallest bounding box, then the squarest, then
+      // taller (real VELO clusters spread more along rows of 55 um than across the wider
+      // chip-border columns).
+      const std::array<int, 4> key{needsDiagonal(s) ? 1 : 0, w * h, std::abs(w - h), w};
       const int slot = mod(sc, n) * n + mod(sr, n);
       if (key < bestKey[slot]) {
         bestKey[slot] = key;
@@ -87,12 +104,23 @@ Digitiser::Digitiser(const VeloGeometry& geometry, DigitiserOptions options)
       }
     }
   }
+  for (const auto& shape : m_shapeStore) m_shapeNeedsDiagonal.push_back(needsDiagonal(shape));
+}
+
+int Digitiser::shapeIndex(int n, int a, int b) const {
+  if (n < 1 || n >= static_cast<int>(m_shapes.size())) return -1;
+  return m_shapes[n][mod(a, n) * n + mod(b, n)];
 }
 
 const Digitiser::Shape* Digitiser::shapeFor(int n, int a, int b) const {
-  if (n < 1 || n >= static_cast<int>(m_shapes.size())) return nullptr;
-  const int idx = m_shapes[n][mod(a, n) * n + mod(b, n)];
+  const int idx = shapeIndex(n, a, b);
   return idx < 0 ? nullptr : &m_shapeStore[idx];
+}
+
+float Digitiser::shapeWeight(int n, int index) const {
+  const std::size_t bin = std::min<std::size_t>(std::size_t(n), m_options.sizeFrequency.size()) - 1;
+  const float diagonal = m_options.diagonalFraction[bin];
+  return m_options.sizeFrequency[bin] * (m_shapeNeedsDiagonal[index] ? diagonal : 1.f - diagonal);
 }
 
 int Digitiser::findSensor(int module, Point3 g) const {
@@ -129,23 +157,26 @@ void Digitiser::digitise(Event& ev, DigitiserStats* stats) const {
       const Point3 l = m_geometry.globalToLocal(s, g);
       const float meanCol = m_geometry.columnOfLocalX(l.x);
       const float meanRow = VeloGeometry::rowOfLocalY(l.y);
-      // Smallest n whose 1/n centroid grid gives the position back; else the closest one.
+      // The most likely pixel count whose 1/n centroid grid gives the position back; when none
+      // does, the one that comes closest.
       int bestN = 1, bestSc = 0, bestSr = 0;
-      float bestErr = 1e30f;
+      float bestErr = 1e30f, bestWeight = 0.f;
       for (int n = 1; n < static_cast<int>(m_shapes.size()); ++n) {
         const int sc = static_cast<int>(std::lround(meanCol * n));
         const int sr = static_cast<int>(std::lround(meanRow * n));
-        if (!shapeFor(n, sc, sr)) continue;
+        const int candidate = shapeIndex(n, sc, sr);
+        if (candidate < 0) continue;
         const float ex = m_geometry.localXOfColumn(static_cast<float>(sc) / n) - l.x;
         const float ey = VeloGeometry::localYOfRow(static_cast<float>(sr) / n) - l.y;
         const float err = std::hypot(ex, ey);
-        if (err < bestErr - 1e-6f) {
+        const float weight = err <= m_options.positionToleranceMm ? shapeWeight(n, candidate) : 0.f;
+        if (weight > bestWeight || (bestWeight == 0.f && weight == 0.f && err < bestErr - 1e-6f)) {
+          bestWeight = weight;
           bestErr = err;
           bestN = n;
           bestSc = sc;
           bestSr = sr;
         }
-        if (err <= m_options.positionToleranceMm) break;
       }
       const Shape& shape = *shapeFor(bestN, bestSc, bestSr);
       int sumC = 0, sumR = 0;

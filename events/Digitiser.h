@@ -2,10 +2,12 @@
 // Digitiser: turns the MC clusters of an imported event into VELO-PIX raw banks with the real
 // geometry. Each cluster becomes a connected set of pixels whose binary centroid (the LHCb
 // cluster position formula, see VeloGeometry) gives back its position: the JSON positions are
-// themselves centroids of a few pixels, so for each cluster the smallest pixel count n whose
-// 1/n grid reproduces the position is found, and a compact shape of n pixels with the needed
-// column and row sums (mod n) is translated into place. Pixels are packed into SPs with the
-// isolation flag, and every pixel keeps a truth link to its MC cluster.
+// themselves centroids of a few pixels, so every pixel count n whose 1/n grid reproduces the
+// position is a candidate, each with a compact shape of n pixels with the needed column and row
+// sums (mod n). Among the candidates the one real clusters make most likely is taken (the size
+// distribution of real VELO clusters, with diagonal-only shapes rare), so that a 2x2 cluster at a
+// half-pixel position comes back as four pixels, not as a diagonal pair. Pixels are packed into
+// SPs with the isolation flag, and every pixel keeps a truth link to its MC cluster.
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -17,7 +19,17 @@ namespace velobench {
 
 struct DigitiserOptions {
   int maxPixelsPerCluster = 8;
-  float positionToleranceMm = 0.0012f;  // JSON positions are rounded to 1 um
+  // In-plane distance within which a pixel count "reproduces" a position. The JSON positions are
+  // rounded to 1 um and sit up to about 1.5 um off this geometry's pixel grid (a per-sensor
+  // offset between the geometry they were made with and velo_geometry.bin, measured by
+  // `velobench info`), so the tolerance is above both.
+  float positionToleranceMm = 0.0017f;
+  // Real VELO raw data, data/minbias_2018_10events.mdf (20085 clusters, 2.005 pixels each):
+  // the fraction of clusters of 1, 2, ..., 7 and 8 or more pixels (`velobench info` prints it),
+  // and the fraction of each size whose pixels touch only through a corner somewhere (charge
+  // sharing crosses pixel edges, so such shapes are rare among small clusters).
+  std::array<float, 8> sizeFrequency{0.4602f, 0.3609f, 0.0993f, 0.0397f, 0.0124f, 0.0090f, 0.0041f, 0.0144f};
+  std::array<float, 8> diagonalFraction{0.f, 0.0124f, 0.0341f, 0.0640f, 0.164f, 0.194f, 0.366f, 0.438f};
 };
 
 struct DigitiserStats {
@@ -41,15 +53,20 @@ public:
 
   using Shape = std::vector<std::array<int, 2>>;  // (column, row) offsets
   // A compact connected shape of n pixels whose column and row sums are congruent to
-  // (a, b) mod n, or nullptr when none exists.
+  // (a, b) mod n, or nullptr when none exists. Edge-connected shapes come before diagonal ones.
   const Shape* shapeFor(int n, int a, int b) const;
 
 private:
+  int shapeIndex(int n, int a, int b) const;  // into m_shapeStore, -1 when none
+  // How likely real clusters make a stored shape of n pixels (options' size frequency, weights).
+  float shapeWeight(int n, int index) const;
+
   const VeloGeometry& m_geometry;
   DigitiserOptions m_options;
   // m_shapes[n][a * n + b]: index into m_shapeStore, -1 when none.
   std::vector<std::vector<int>> m_shapes;
   std::vector<Shape> m_shapeStore;
+  std::vector<bool> m_shapeNeedsDiagonal;
 };
 
 }  // namespace velobench

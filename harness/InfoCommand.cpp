@@ -1,4 +1,6 @@
+#include <algorithm>
 #include <cstdio>
+#include <vector>
 #include <nlohmann/json.hpp>
 
 #include "events/DigitisationCheck.h"
@@ -10,6 +12,10 @@
 #include "kernels/pipeline/Clustering.h"
 
 namespace velobench::cli {
+
+namespace {
+constexpr int kClusterSizeBins = 8;  // sizes 1..7, then 8 and more
+}
 
 void addInfoCommand(CLI::App& app, Common& common) {
   struct Options {
@@ -27,6 +33,8 @@ void addInfoCommand(CLI::App& app, Common& common) {
     const auto events = loadEvents(opt->input, common.geometryPath, opt->maxEvents);
     std::uint64_t clusters = 0, sps = 0, banks = 0, withTruth = 0, withLinks = 0, particles = 0, refClusters = 0, refPixels = 0;
     std::uint64_t isolated = 0, bankErrors = 0;
+    // sizeHistogram[k]: reference clusters of k pixels, the last bin holds every larger one.
+    std::vector<std::uint64_t> sizeHistogram(kClusterSizeBins + 1, 0);
     DigitisationCheck check;
     nlohmann::json found = nlohmann::json::array();
     ClusteringWorkspace workspace;
@@ -39,7 +47,10 @@ void addInfoCommand(CLI::App& app, Common& common) {
       }
       const auto ref = referenceClusters(ev.banks, geometry);
       refClusters += ref.size();
-      for (const auto& rc : ref) refPixels += rc.pixelCount;
+      for (const auto& rc : ref) {
+        refPixels += rc.pixelCount;
+        ++sizeHistogram[std::min<std::uint32_t>(rc.pixelCount, kClusterSizeBins)];
+      }
       const auto fast = clusterEvent(ev.banks, geometry, workspace);
       found.push_back(fast.clusters);
       bankErrors += fast.errors.total();
@@ -70,11 +81,18 @@ void addInfoCommand(CLI::App& app, Common& common) {
     j["events_with_truth"] = withTruth;
     j["particles"] = particles;
     j["pixels_per_cluster_mean"] = ppc;
+    j["pixels_per_cluster_histogram"] = std::vector<std::uint64_t>(sizeHistogram.begin() + 1, sizeHistogram.end());
+    const ResidualSummary residual = summarise(check.residualsUm);
+    const auto gridOffset = withLinks ? check.inputGridOffset() : DigitisationCheck::GridOffset{};
+    const ResidualSummary digitiserResidual = summarise(gridOffset.residualsUm);
     if (withLinks) {
       j["digitisation"] = {{"events", withLinks},
                            {"mc_clusters", check.mcClusters},
                            {"clusters_recovered_fraction", check.recoveredFraction()},
-                           {"position_residual_um", {{"rms", check.residualRms()}, {"p99", check.residualQuantile(0.99)}, {"max", check.residualMax()}}},
+                           {"position_residual_um", {{"rms", residual.rms}, {"p99", residual.p99}, {"max", residual.max}}},
+                           {"input_grid_offset_max_um", gridOffset.maxSensorOffsetUm},
+                           {"position_residual_without_input_offset_um",
+                            {{"rms", digitiserResidual.rms}, {"p99", digitiserResidual.p99}, {"max", digitiserResidual.max}}},
                            {"pixels_per_cluster_mean", check.pixelsPerCluster()}};
     }
     if (opt->json) {
@@ -87,13 +105,18 @@ void addInfoCommand(CLI::App& app, Common& common) {
     std::printf("  clusters         %llu (%.1f per event, %s)\n", (unsigned long long)clusters, clusters / n, j["clusters_source"].get<std::string>().c_str());
     std::printf("  super pixels     %llu (%.1f per event, %.1f%% isolated)\n", (unsigned long long)sps, sps / n, sps ? 100.0 * isolated / sps : 0.0);
     std::printf("  raw banks        %llu (%.1f per event), bank errors %llu\n", (unsigned long long)banks, banks / n, (unsigned long long)bankErrors);
-    std::printf("  pixels/cluster   %.3f (reference clustering of the banks)\n", ppc);
+    std::printf("  pixels/cluster   %.3f (reference clustering of the banks); by size 1..%d+:", ppc, kClusterSizeBins);
+    for (int k = 1; k <= kClusterSizeBins; ++k) std::printf(" %.1f%%", refClusters ? 100.0 * double(sizeHistogram[k]) / double(refClusters) : 0.0);
+    std::printf("\n");
     if (withTruth) std::printf("  MC particles     %llu (%.1f per event)\n", (unsigned long long)particles, particles / n);
     if (withLinks) {
       std::printf("  digitisation     %.3f%% of %llu MC clusters recovered as exactly one cluster\n", 100.0 * check.recoveredFraction(),
                   (unsigned long long)check.mcClusters);
-      std::printf("                   position residual rms %.3f um, p99 %.3f um, max %.3f um\n", check.residualRms(),
-                  check.residualQuantile(0.99), check.residualMax());
+      std::printf("                   position residual rms %.3f um, p99 %.3f um, max %.3f um\n", residual.rms, residual.p99, residual.max);
+      std::printf("                   of which the input's offset from this geometry's pixel grid, up to %.3f um\n",
+                  gridOffset.maxSensorOffsetUm);
+      std::printf("                   (a fitted affine map per sensor); without it rms %.3f um, p99 %.3f um, max %.3f um\n",
+                  digitiserResidual.rms, digitiserResidual.p99, digitiserResidual.max);
     }
   });
 }

@@ -181,8 +181,56 @@ TEST(Digitiser, RoundTripMeetsTargetsOnBundledEvents) {
   DigitisationCheck check;
   for (const auto& ev : events) check.addEvent(ev, g);
   EXPECT_GE(check.recoveredFraction(), 0.995);
-  EXPECT_LT(check.residualRms(), 2.0);
+  EXPECT_LT(summarise(check.residualsUm).rms, 2.0);
   EXPECT_GT(check.pixelsPerCluster(), 1.0);
+}
+
+// A cluster placed at a chosen centroid (in pixel units of sensor 8, module 2) comes back with
+// the pixel count real clusters make most likely among those that reproduce the centroid.
+std::size_t digitisedPixels(float meanColumn, float meanRow) {
+  const auto g = VeloGeometry::load(dataPath("velo_geometry.bin"));
+  const int sensor = 8;
+  const Point3 p = g.localToGlobal(sensor, g.localXOfColumn(meanColumn), VeloGeometry::localYOfRow(meanRow));
+  Event ev;
+  ev.hasTruth = true;
+  auto& c = ev.truth.clusters;
+  c.x = {p.x};
+  c.y = {p.y};
+  c.z = {p.z};
+  for (int m = sensor / kSensorsPerModule + 1; m <= kNumModules; ++m) c.modulePrefix[m] = 1;
+  Digitiser(g).digitise(ev);
+  DigitisationCheck check;
+  check.addEvent(ev, g);
+  EXPECT_EQ(check.recovered, 1u);
+  EXPECT_LT(summarise(check.residualsUm).max, 1.0);
+  return ev.truth.pixelLinks.size();
+}
+
+TEST(Digitiser, ChoosesTheLikelyPixelCountAmongThoseThatGiveThePosition) {
+  EXPECT_EQ(digitisedPixels(100.f, 100.f), 1u);  // a pixel centre: one pixel (not a line of 3)
+  EXPECT_EQ(digitisedPixels(100.5f, 100.f), 2u);
+  EXPECT_EQ(digitisedPixels(100.f, 100.5f), 2u);
+  // A pixel corner: a 2x2 square, as real charge sharing makes, not a pair touching diagonally.
+  EXPECT_EQ(digitisedPixels(100.5f, 100.5f), 4u);
+  EXPECT_EQ(digitisedPixels(100.f + 1.f / 3.f, 100.f + 1.f / 3.f), 3u);  // an L of three
+}
+
+TEST(DigitisationCheck, SeparatesAPerSensorOffsetOfTheInputFromTheRest) {
+  DigitisationCheck check;
+  // Sensor 5: every residual is the same affine offset (1 um in z, a tilt in x over the sensor)
+  // plus a small alternating part that no affine map of (u, v) can absorb.
+  for (int i = 0; i < 400; ++i) {
+    const float u = 0.1f * float(i % 20), v = 0.7f * float(i / 20);
+    const float wiggle = (i % 2 ? 0.2f : -0.2f);
+    check.samples.push_back({5, u, v, {0.5f + 0.3f * u + wiggle, -0.4f, 1.0f}});
+    check.residualsUm.push_back(0.f);
+  }
+  const auto offset = check.inputGridOffset();
+  ASSERT_EQ(offset.residualsUm.size(), 400u);
+  const auto left = summarise(offset.residualsUm);
+  EXPECT_NEAR(left.max, 0.2, 0.05);  // the fit takes a little of the wiggle (it correlates with u)
+  // The largest offset the map gives: at u = 1.9, x = 0.5 + 0.57, y = -0.4, z = 1.
+  EXPECT_NEAR(offset.maxSensorOffsetUm, std::sqrt(1.07 * 1.07 + 0.16 + 1.0), 0.03);
 }
 
 TEST(Digitiser, IsolationFlagMatchesNeighbours) {
