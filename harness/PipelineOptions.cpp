@@ -21,6 +21,9 @@ void PipelineOptions::add(CLI::App* cmd, const char* defaultGec) {
   cmd->add_option("--merge-max-distance", params.mergeMaxDistance, "mm, between the segments' lines in the gap")->capture_default_str();
   cmd->add_option("--merge-max-slope-difference", params.mergeMaxSlopeDifference, "Between the segments' slopes")->capture_default_str();
   cmd->add_option("--extend-ends", params.extendEnds, "Extend both ends of the tracks after the tracking (true/false)")->capture_default_str();
+  cmd->add_option("--overlap-seeds", params.overlapSeeds, "Seed 3-hit tracks from hit pairs in a module overlap (true/false)")->capture_default_str();
+  cmd->add_option("--overlap-seed-window", params.overlapSeedWindow, "mm, |dx| and |dy| between the two hits of an overlap pair")->capture_default_str();
+  cmd->add_option("--max-scatter-overlap-seed", params.maxScatterOverlapSeed, "mm^2, third hit of an overlap seed")->capture_default_str();
   cmd->add_option("--seeding-rounds", params.seedingRounds, "Best-first seeding rounds per plane triple (1: no retry)")->capture_default_str();
   cmd->add_option("--max-skipped-planes", params.maxSkippedPlanes, "Planes without hit a candidate survives")->capture_default_str();
   cmd->add_option("--gec", gec, "Global event cut: a fraction of the largest events to drop, or 'off'")->capture_default_str();
@@ -73,6 +76,9 @@ nlohmann::json PipelineOptions::parametersJson() const {
           {"max_scatter_overlap", params.maxScatterOverlap},
           {"merge_segments", params.mergeSegments},
           {"extend_ends", params.extendEnds},
+          {"overlap_seeds", params.overlapSeeds},
+          {"overlap_seed_window", params.overlapSeedWindow},
+          {"max_scatter_overlap_seed", params.maxScatterOverlapSeed},
           {"merge_max_plane_gap", params.mergeMaxPlaneGap},
           {"merge_max_distance", params.mergeMaxDistance},
           {"merge_max_slope_difference", params.mergeMaxSlopeDifference},

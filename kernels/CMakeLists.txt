@@ -31,6 +31,7 @@ add_library(velobench_kernels
   pipeline/Fit.cpp
   pipeline/Gec.cpp
   pipeline/Pipeline.cpp
+  pipeline/OverlapSeeding.cpp
   pipeline/TrackMerging.cpp
   backends/Scalar.cpp
   backends/Sse.cpp

@@ -12,6 +12,7 @@
 #include "kernels/pipeline/Clustering.h"
 #include "kernels/pipeline/EventHits.h"
 #include "kernels/pipeline/Fit.h"
+#include "kernels/pipeline/OverlapSeeding.h"
 #include "kernels/pipeline/TrackMerging.h"
 #include "kernels/pipeline/Tracking.h"
 
@@ -65,6 +66,7 @@ private:
   ClusteringWorkspace m_clustering;
   TrackingWorkspace m_tracking;
   MergeWorkspace m_merging;
+  OverlapSeedWorkspace m_overlapSeeds;
   EventHits m_hits;
   TrackList m_tracks;
   std::vector<FittedTrack> m_fitted;

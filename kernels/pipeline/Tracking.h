@@ -26,6 +26,9 @@ struct TrackingParameters {
   float mergeMaxDistance = 1.0f;          // mm, between the two lines at the middle of the gap
   float mergeMaxSlopeDifference = 0.004f;  // between the two lines' slopes (dx/dz, dy/dz)
   bool extendEnds = true;                 // extension of both ends of the tracks (TrackMerging.h)
+  bool overlapSeeds = true;               // 3-hit tracks from a module overlap (OverlapSeeding.h)
+  float overlapSeedWindow = 5.0f;         // mm, |dx| and |dy| between the two hits of the pair
+  float maxScatterOverlapSeed = 0.03f;    // mm^2, the third hit of an overlap seed (OverlapSeeding.h)
 };
 
 // Candidate counts N the tracking is instantiated for (a compile-time constant each).
