@@ -59,6 +59,59 @@ int acceptSeedsBestFirst(PlaneHits& p0, PlaneHits& p1, PlaneHits& p2, SeedChoice
   return refused;
 }
 
+void ExtensionChoices::reserve(std::size_t cap) {
+  best.reserve(cap);
+  other.reserve(cap);
+  bestJ.reserve(cap);
+  otherJ.reserve(cap);
+  order.reserve(cap);
+}
+
+void shareExtensionHits(const Candidates& in, PlaneHits& plane, float maxScatter, float maxScatterOverlap, ExtensionChoices& c) {
+  c.order.clear();
+  for (int i = 0; i < in.n; ++i)
+    if (c.best[i] < maxScatter) c.order.push_back(i);
+  std::sort(c.order.begin(), c.order.end(), [&](std::int32_t a, std::int32_t b) {
+    return c.best[a] != c.best[b] ? c.best[a] < c.best[b] : a < b;
+  });
+  for (const std::int32_t i : c.order) {
+    if (!plane.used[c.bestJ[i]]) {
+      plane.used[c.bestJ[i]] = 1;
+      continue;
+    }
+    // Taken by a closer candidate: the closest free hit instead.
+    const float tx = (in.x1[i] - in.x0[i]) / (in.z1[i] - in.z0[i]), ty = (in.y1[i] - in.y0[i]) / (in.z1[i] - in.z0[i]);
+    float best = maxScatter;
+    std::int32_t bestJ = -1;
+    for (int j = 0; j < plane.n; ++j) {
+      if (plane.used[j]) continue;
+      const float dz = plane.z[j] - in.z1[i];
+      const float dx = tx * dz + (in.x1[i] - plane.x[j]), dy = ty * dz + (in.y1[i] - plane.y[j]);
+      const float scatter = dx * dx + dy * dy;
+      if (scatter < best) {
+        best = scatter;
+        bestJ = j;
+      }
+    }
+    c.other[i] = kNoHitScatter;  // its overlap hit belonged to the choice it lost
+    if (bestJ < 0) {
+      c.best[i] = kNoHitScatter;
+      continue;
+    }
+    c.best[i] = best;
+    c.bestJ[i] = bestJ;
+    plane.used[bestJ] = 1;
+  }
+  for (const std::int32_t i : c.order) {
+    if (!(c.best[i] < maxScatter) || !(c.other[i] < maxScatterOverlap)) continue;
+    if (plane.used[c.otherJ[i]]) {
+      c.other[i] = kNoHitScatter;
+      continue;
+    }
+    plane.used[c.otherJ[i]] = 1;
+  }
+}
+
 void TrackPool::grow() { hits.resize(std::max<std::size_t>(1024, 2 * hits.size()) + std::size_t(kMaxTrackHits)); }
 
 void FinishedTracks::reserve(std::size_t cap) {

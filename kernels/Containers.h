@@ -70,6 +70,25 @@ struct SeedChoices {
 // same choices. Returns the number of seeds refused because a better one took a hit.
 int acceptSeedsBestFirst(PlaneHits& p0, PlaneHits& p1, PlaneHits& p2, SeedChoices& choices);
 
+// Each candidate's choice in one plane of the extension, before the hits are shared out: the
+// closest hit of the plane and the closest of the other module (the overlap hit).
+inline constexpr float kNoHitScatter = 1e30f;  // no hit under the cut
+
+struct ExtensionChoices {
+  PaddedArray<float> best, other;            // squared distances; kNoHitScatter for none
+  PaddedArray<std::int32_t> bestJ, otherJ;   // indices into the plane
+  std::vector<std::int32_t> order;
+  void reserve(std::size_t cap);
+};
+
+// Gives every hit of the plane to one candidate at most. Candidates take their closest hit in
+// increasing distance; one that finds it taken by a closer candidate takes the closest free hit
+// under maxScatter instead (two particles close together otherwise both take the nearer one's
+// hit and leave the other's for a fake), or none. Overlap hits are given out after, only when
+// still free. Flags the hits given in plane.used; rewrites best, bestJ, other for the result.
+// Out of line and scalar, like acceptSeedsBestFirst: every backend shares out the same way.
+void shareExtensionHits(const Candidates& in, PlaneHits& plane, float maxScatter, float maxScatterOverlap, ExtensionChoices& c);
+
 // Finished tracks as rows of the pool.
 struct FinishedTracks {
   PaddedArray<std::int32_t> track, nHits;

@@ -73,6 +73,36 @@ TEST_P(EveryBackend, SeedsAreTakenBestFirstAndRefusedOnesRetry) {
   }
 }
 
+// Two candidates want the same hit: b (listed first, so a first-come rule would give it the
+// hit) passes 0.1 mm from it, a exactly through it. a takes it; b takes the next closest free
+// hit, 0.2 mm from its line (0.04 mm^2, under the cut), rather than sharing a's.
+TEST_P(EveryBackend, ExtensionGivesEachHitToTheClosestCandidate) {
+  TrackingWorkspace ws;
+  TrackingParameters params;
+  Candidates in, next;
+  in.reserve(2);
+  next.n = 0;
+  in.n = 2;
+  const float x0[2] = {10.1f, 10.f};  // b, a: both along z at y = 0, from z = 100 to 75
+  for (int i = 0; i < 2; ++i) {
+    in.x0[i] = in.x1[i] = x0[i];
+    in.y0[i] = in.y1[i] = 0.f;
+    in.z0[i] = 100.f;
+    in.z1[i] = 75.f;
+    in.scatter[i] = 0.f;
+    in.nHits[i] = 3;
+    in.skipped[i] = 0;
+    in.track[i] = ws.pool.add();
+  }
+  PlaneHits plane;
+  fillPlane(plane, {{10.f, 0.f, 50.f, 400}, {10.3f, 0.f, 50.f, 401}});
+  impl().extendCore(in, plane, params, ws, next);
+  ASSERT_EQ(next.n, 2);
+  EXPECT_EQ(ws.pool.row(in.track[0])[3], 401);  // b
+  EXPECT_EQ(ws.pool.row(in.track[1])[3], 400);  // a
+  EXPECT_EQ(plane.n, 0);                        // both hits used, compressed away
+}
+
 namespace {
 // Hits on straight lines, one per plane, pushed in plane order (module 2p, z = 25 p mm).
 struct LineEvent {

@@ -162,17 +162,42 @@ inline BestHit bestHitIn(const PlaneHits& plane, int begin, int end, s::Vf x1, s
 }
 
 // Extension core: each candidate is extrapolated to every hit of the plane; the least
-// scatter under maxScatterExtending extends it. Candidates that found no hit are kept while
-// they have skipped at most maxSkippedPlanes planes; beyond that they are finished (more than
-// three hits, or three under maxScatter3Hits) or dropped.
+// scatter under maxScatterExtending extends it, each hit going to one candidate only
+// (shareExtensionHits). Candidates that found no hit are kept while they have skipped at most
+// maxSkippedPlanes planes; beyond that they are finished (more than three hits, or three under
+// maxScatter3Hits) or dropped.
 inline void extendCandidates(Candidates& in, PlaneHits& plane, const TrackingParameters& params, TrackingWorkspace& ws,
                              Candidates& next) {
   next.n = 0;
   next.reserve(static_cast<std::size_t>(in.n));
   ws.finished.reserve(static_cast<std::size_t>(ws.finished.n + in.n));
+  auto& choice = ws.extension;
+  choice.reserve(static_cast<std::size_t>(in.n));
   const s::Vf maxScatter = s::setF(params.maxScatterExtending);
   const s::Vf max3 = s::setF(params.maxScatter3Hits);
   const s::Vi maxSkipped = s::setI(params.maxSkippedPlanes);
+  // Pass 1: every candidate's closest hit of each module of the plane: the better one extends
+  // it, the other is attached too when close (a particle crossing where the halves overlap).
+  const int split = firstOfSecondModule(plane);
+  for (int i = 0; i < in.n; i += s::kLanes) {
+    const s::Mask tail = s::firstN(in.n - i);
+    const s::Vf x0 = s::loadF(in.x0.get() + i, tail, s::setF(0.f)), y0 = s::loadF(in.y0.get() + i, tail, s::setF(0.f));
+    const s::Vf z0 = s::loadF(in.z0.get() + i, tail, s::setF(0.f));
+    const s::Vf x1 = s::loadF(in.x1.get() + i, tail, s::setF(0.f)), y1 = s::loadF(in.y1.get() + i, tail, s::setF(0.f));
+    const s::Vf z1 = s::loadF(in.z1.get() + i, tail, s::setF(1.f));
+    const s::Vf inv = s::setF(1.f) / (z1 - z0);
+    const s::Vf tx = (x1 - x0) * inv, ty = (y1 - y0) * inv;
+    const BestHit a = bestHitIn(plane, 0, split, x1, y1, z1, tx, ty);
+    const BestHit b = bestHitIn(plane, split, plane.n, x1, y1, z1, tx, ty);
+    const s::Mask aFirst = a.scatter <= b.scatter;
+    const s::Mask found = tail & (s::select(aFirst, a.scatter, b.scatter) < maxScatter);
+    s::storeF(choice.best.get() + i, s::select(found, s::select(aFirst, a.scatter, b.scatter), s::setF(kNoHitScatter)));
+    s::storeI(choice.bestJ.get() + i, s::select(aFirst, a.index, b.index));
+    s::storeF(choice.other.get() + i, s::select(aFirst, b.scatter, a.scatter));
+    s::storeI(choice.otherJ.get() + i, s::select(aFirst, b.index, a.index));
+  }
+  shareExtensionHits(in, plane, params.maxScatterExtending, params.overlapHits ? params.maxScatterOverlap : 0.f, choice);
+  // Pass 2: candidates grow by the hits they were given, then are kept, finished or dropped.
   for (int i = 0; i < in.n; i += s::kLanes) {
     const s::Mask tail = s::firstN(in.n - i);
     s::Vf x0 = s::loadF(in.x0.get() + i, tail, s::setF(0.f)), y0 = s::loadF(in.y0.get() + i, tail, s::setF(0.f));
@@ -183,42 +208,29 @@ inline void extendCandidates(Candidates& in, PlaneHits& plane, const TrackingPar
     s::Vi nHits = s::loadI(in.nHits.get() + i, tail, s::setI(0));
     s::Vi skipped = s::loadI(in.skipped.get() + i, tail, s::setI(0));
     const s::Vi track = s::loadI(in.track.get() + i, tail, s::setI(0));
-    const s::Vf inv = s::setF(1.f) / (z1 - z0);
-    const s::Vf tx = (x1 - x0) * inv, ty = (y1 - y0) * inv;
-    // The best hit of each module of the plane: the better one extends the candidate, the
-    // other is attached too when it is close (a particle crossing where the halves overlap).
-    const int split = firstOfSecondModule(plane);
-    BestHit a = bestHitIn(plane, 0, split, x1, y1, z1, tx, ty);
-    BestHit b = bestHitIn(plane, split, plane.n, x1, y1, z1, tx, ty);
-    const s::Mask aFirst = a.scatter <= b.scatter;
-    const s::Vf best = s::select(aFirst, a.scatter, b.scatter);
-    const s::Vi bestJ = s::select(aFirst, a.index, b.index);
-    const s::Vf other = s::select(aFirst, b.scatter, a.scatter);
-    const s::Vi otherJ = s::select(aFirst, b.index, a.index);
+    const s::Vf best = s::loadF(choice.best.get() + i, tail, s::setF(kNoHitScatter));
+    const s::Vi bestJ = s::loadI(choice.bestJ.get() + i, tail, s::setI(0));
     const s::Mask found = tail & (best < maxScatter);
-    const s::Mask overlap = params.overlapHits ? found & (other < s::setF(params.maxScatterOverlap)) : s::firstN(0);
+    const s::Mask overlap = params.overlapHits ? found & (s::loadF(choice.other.get() + i, tail, s::setF(kNoHitScatter)) <
+                                                         s::setF(params.maxScatterOverlap))
+                                               : s::firstN(0);
     if (s::any(found)) {
       std::uint32_t bits = s::bits(found);
       const std::uint32_t overlapBits = s::bits(overlap);
       while (bits) {
         const int l = __builtin_ctz(bits);
         bits &= bits - 1;
-        const int j = s::lane(bestJ, l);
         const int row = s::lane(track, l), n = s::lane(nHits, l);
-        appendHit(ws.pool, row, n, plane.hit[j]);
-        plane.used[j] = 1;
-        if (overlapBits >> l & 1) {
-          const int j2 = s::lane(otherJ, l);
-          appendHit(ws.pool, row, n + 1, plane.hit[j2]);
-          plane.used[j2] = 1;
-        }
+        appendHit(ws.pool, row, n, plane.hit[s::lane(bestJ, l)]);
+        if (overlapBits >> l & 1) appendHit(ws.pool, row, n + 1, plane.hit[choice.otherJ[i + l]]);
       }
       x0 = s::select(found, x1, x0);
       y0 = s::select(found, y1, y0);
       z0 = s::select(found, z1, z0);
-      x1 = s::select(found, s::gatherF(plane.x.get(), bestJ), x1);
-      y1 = s::select(found, s::gatherF(plane.y.get(), bestJ), y1);
-      z1 = s::select(found, s::gatherF(plane.z.get(), bestJ), z1);
+      const s::Vi at = s::select(found, bestJ, s::setI(0));
+      x1 = s::select(found, s::gatherF(plane.x.get(), at), x1);
+      y1 = s::select(found, s::gatherF(plane.y.get(), at), y1);
+      z1 = s::select(found, s::gatherF(plane.z.get(), at), z1);
       scatterSum = s::select(found, scatterSum + best, scatterSum);
       nHits = s::select(found, nHits + s::setI(1), nHits);
       nHits = s::select(overlap, nHits + s::setI(1), nHits);

@@ -14,7 +14,7 @@ namespace velobench {
 
 struct TrackingParameters {
   float maxScatterSeeding = 0.1f;    // mm^2, squared distance of the third hit to the extrapolation
-  float maxScatterExtending = 0.1f;  // mm^2
+  float maxScatterExtending = 0.08f;  // mm^2 (the paper: 0.1; tuned on the shared events, see README)
   float maxScatter3Hits = 0.02f;     // mm^2: three-hit tracks are kept only below this
   int maxSkippedPlanes = 1;          // planes without a hit a candidate survives
   int seedingRounds = 2;             // rounds of best-first seeding per plane triple (1: no retry)
@@ -54,6 +54,7 @@ struct TrackingWorkspace {
   TrackPool pool;
   FinishedTracks finished;
   SeedChoices seeds;
+  ExtensionChoices extension;
   // Time stamp counter ticks spent in each stage, accumulated until reset by the caller.
   std::uint64_t seedingTicks = 0, extendingTicks = 0;
 };
