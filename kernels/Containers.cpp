@@ -68,18 +68,29 @@ void ExtensionChoices::reserve(std::size_t cap) {
 }
 
 void shareExtensionHits(const Candidates& in, PlaneHits& plane, float maxScatter, float maxScatterOverlap, ExtensionChoices& c) {
-  c.order.clear();
-  for (int i = 0; i < in.n; ++i)
-    if (c.best[i] < maxScatter) c.order.push_back(i);
+  // Each hit goes to the closest of the candidates whose closest hit it is.
+  c.claim.data.assign(static_cast<std::size_t>(plane.n), -1);
+  c.order.clear();  // the candidates that lost their hit
+  for (int i = 0; i < in.n; ++i) {
+    if (!(c.best[i] < maxScatter)) continue;
+    std::int32_t& owner = c.claim[c.bestJ[i]];
+    if (owner < 0) {
+      owner = i;
+    } else if (c.best[i] < c.best[owner]) {
+      c.order.push_back(owner);
+      owner = i;
+    } else {
+      c.order.push_back(i);
+    }
+  }
+  for (int j = 0; j < plane.n; ++j)
+    if (c.claim[j] >= 0) plane.used[j] = 1;
+  // The others, closest first, take the closest hit still free under the cut, or none: two
+  // particles close together would otherwise share the nearer one's hit and leave the other's.
   std::sort(c.order.begin(), c.order.end(), [&](std::int32_t a, std::int32_t b) {
     return c.best[a] != c.best[b] ? c.best[a] < c.best[b] : a < b;
   });
   for (const std::int32_t i : c.order) {
-    if (!plane.used[c.bestJ[i]]) {
-      plane.used[c.bestJ[i]] = 1;
-      continue;
-    }
-    // Taken by a closer candidate: the closest free hit instead.
     const float tx = (in.x1[i] - in.x0[i]) / (in.z1[i] - in.z0[i]), ty = (in.y1[i] - in.y0[i]) / (in.z1[i] - in.z0[i]);
     float best = maxScatter;
     std::int32_t bestJ = -1;
@@ -93,16 +104,14 @@ void shareExtensionHits(const Candidates& in, PlaneHits& plane, float maxScatter
         bestJ = j;
       }
     }
-    c.other[i] = kNoHitScatter;  // its overlap hit belonged to the choice it lost
-    if (bestJ < 0) {
-      c.best[i] = kNoHitScatter;
-      continue;
-    }
-    c.best[i] = best;
+    c.other[i] = kNoHitScatter;  // its overlap hit went with the choice it lost
+    c.best[i] = bestJ < 0 ? kNoHitScatter : best;
+    if (bestJ < 0) continue;
     c.bestJ[i] = bestJ;
     plane.used[bestJ] = 1;
   }
-  for (const std::int32_t i : c.order) {
+  // Overlap hits, in candidate order, where still free.
+  for (int i = 0; i < in.n; ++i) {
     if (!(c.best[i] < maxScatter) || !(c.other[i] < maxScatterOverlap)) continue;
     if (plane.used[c.otherJ[i]]) {
       c.other[i] = kNoHitScatter;

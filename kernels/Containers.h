@@ -78,14 +78,15 @@ struct ExtensionChoices {
   PaddedArray<float> best, other;            // squared distances; kNoHitScatter for none
   PaddedArray<std::int32_t> bestJ, otherJ;   // indices into the plane
   std::vector<std::int32_t> order;
+  PaddedArray<std::int32_t> claim;           // per plane hit: the candidate it went to, -1: none
   void reserve(std::size_t cap);
 };
 
-// Gives every hit of the plane to one candidate at most. Candidates take their closest hit in
-// increasing distance; one that finds it taken by a closer candidate takes the closest free hit
-// under maxScatter instead (two particles close together otherwise both take the nearer one's
-// hit and leave the other's for a fake), or none. Overlap hits are given out after, only when
-// still free. Flags the hits given in plane.used; rewrites best, bestJ, other for the result.
+// Gives every hit of the plane to one candidate at most: a hit goes to the closest of the
+// candidates whose closest hit it is; the others, closest first, take the closest hit still free
+// under maxScatter instead (two particles close together would otherwise both take the nearer
+// one's hit and leave the other's for a fake), or none. Overlap hits are given out after, only
+// when still free. Flags the hits given in plane.used; rewrites best, bestJ, other for the result.
 // Out of line and scalar, like acceptSeedsBestFirst: every backend shares out the same way.
 void shareExtensionHits(const Candidates& in, PlaneHits& plane, float maxScatter, float maxScatterOverlap, ExtensionChoices& c);
 

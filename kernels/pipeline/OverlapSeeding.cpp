@@ -26,10 +26,14 @@ int seedOverlapPairs(const BackendImpl& impl, const EventHits& hits, const Track
   for (int plane = 0; plane < kNumPlanes; ++plane) {
     const auto begin = static_cast<std::int32_t>(hits.planePrefix[plane]), end = static_cast<std::int32_t>(hits.planePrefix[plane + 1]);
     const std::int32_t second = secondModuleStart(hits, begin, end);
+    ws.freeSecond.clear();
+    for (std::int32_t b = second; b < end; ++b)
+      if (ws.available[b]) ws.freeSecond.push_back(b);
+    if (ws.freeSecond.empty()) continue;
     for (std::int32_t a = begin; a < second; ++a) {
       if (!ws.available[a]) continue;
-      for (std::int32_t b = second; b < end; ++b) {
-        if (!ws.available[b] || std::abs(hits.x[b] - hits.x[a]) > window || std::abs(hits.y[b] - hits.y[a]) > window) continue;
+      for (const std::int32_t b : ws.freeSecond) {
+        if (std::abs(hits.x[b] - hits.x[a]) > window || std::abs(hits.y[b] - hits.y[a]) > window) continue;
         const float dz = hits.z[b] - hits.z[a];
         if (std::abs(dz) < 1.f) continue;  // the two modules of a plane are 12.5 mm apart
         const std::int32_t down = dz > 0 ? b : a, up = dz > 0 ? a : b;  // larger z, smaller z

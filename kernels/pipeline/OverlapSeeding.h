@@ -30,6 +30,7 @@ struct OverlapSeedWorkspace {
     std::int32_t hits[3];  // traversal order: decreasing z
   };
   std::vector<std::int32_t> available;  // 1: on no track
+  std::vector<std::int32_t> freeSecond;  // free hits of the plane's second module
   std::vector<Triplet> triplets;
 };
 

@@ -3,7 +3,9 @@
 // three plane containers recycled by pointer rotation; seeding with the N nearest-in-phi
 // candidates and the best third hit over all hits of the next plane; extension of candidates
 // plane by plane; used hits compressed away; candidates, next candidates and finished tracks
-// partitioned with the compress-store. The per-backend code is Tracking-inl.h.
+// partitioned with the compress-store. The per-backend code is Tracking-inl.h. Seeds and
+// extension hits are given out best first (acceptSeedsBestFirst, shareExtensionHits), so that
+// every backend takes the same and no two candidates share a hit.
 #include <array>
 #include <cstdint>
 #include <vector>
