@@ -68,23 +68,21 @@ void ExtensionChoices::reserve(std::size_t cap) {
 }
 
 void shareExtensionHits(const Candidates& in, PlaneHits& plane, float maxScatter, float maxScatterOverlap, ExtensionChoices& c) {
-  // Each hit goes to the closest of the candidates whose closest hit it is.
-  c.claim.data.assign(static_cast<std::size_t>(plane.n), -1);
+  // Each hit goes to the closest of the candidates whose closest hit it is; plane.used holds
+  // that candidate + 1 until the step ends (removeUsedHits only asks for non-zero).
   c.order.clear();  // the candidates that lost their hit
   for (int i = 0; i < in.n; ++i) {
     if (!(c.best[i] < maxScatter)) continue;
-    std::int32_t& owner = c.claim[c.bestJ[i]];
-    if (owner < 0) {
-      owner = i;
-    } else if (c.best[i] < c.best[owner]) {
-      c.order.push_back(owner);
-      owner = i;
+    std::int32_t& owner = plane.used[c.bestJ[i]];
+    if (owner == 0) {
+      owner = i + 1;
+    } else if (c.best[i] < c.best[owner - 1]) {
+      c.order.push_back(owner - 1);
+      owner = i + 1;
     } else {
       c.order.push_back(i);
     }
   }
-  for (int j = 0; j < plane.n; ++j)
-    if (c.claim[j] >= 0) plane.used[j] = 1;
   // The others, closest first, take the closest hit still free under the cut, or none: two
   // particles close together would otherwise share the nearer one's hit and leave the other's.
   std::sort(c.order.begin(), c.order.end(), [&](std::int32_t a, std::int32_t b) {
@@ -108,7 +106,7 @@ void shareExtensionHits(const Candidates& in, PlaneHits& plane, float maxScatter
     c.best[i] = bestJ < 0 ? kNoHitScatter : best;
     if (bestJ < 0) continue;
     c.bestJ[i] = bestJ;
-    plane.used[bestJ] = 1;
+    plane.used[bestJ] = i + 1;
   }
   // Overlap hits, in candidate order, where still free.
   for (int i = 0; i < in.n; ++i) {
@@ -117,7 +115,7 @@ void shareExtensionHits(const Candidates& in, PlaneHits& plane, float maxScatter
       c.other[i] = kNoHitScatter;
       continue;
     }
-    plane.used[c.otherJ[i]] = 1;
+    plane.used[c.otherJ[i]] = i + 1;
   }
 }
 

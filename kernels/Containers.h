@@ -78,7 +78,6 @@ struct ExtensionChoices {
   PaddedArray<float> best, other;            // squared distances; kNoHitScatter for none
   PaddedArray<std::int32_t> bestJ, otherJ;   // indices into the plane
   std::vector<std::int32_t> order;
-  PaddedArray<std::int32_t> claim;           // per plane hit: the candidate it went to, -1: none
   void reserve(std::size_t cap);
 };
 
@@ -86,7 +85,7 @@ struct ExtensionChoices {
 // candidates whose closest hit it is; the others, closest first, take the closest hit still free
 // under maxScatter instead (two particles close together would otherwise both take the nearer
 // one's hit and leave the other's for a fake), or none. Overlap hits are given out after, only
-// when still free. Flags the hits given in plane.used; rewrites best, bestJ, other for the result.
+// when still free. Marks the hits given in plane.used (non-zero); rewrites best, bestJ, other.
 // Out of line and scalar, like acceptSeedsBestFirst: every backend shares out the same way.
 void shareExtensionHits(const Candidates& in, PlaneHits& plane, float maxScatter, float maxScatterOverlap, ExtensionChoices& c);
 
