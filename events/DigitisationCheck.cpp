@@ -60,11 +60,17 @@ bool solve3(std::array<std::array<double, 3>, 3> m, std::array<std::array<double
 
 }  // namespace
 
-DigitisationCheck::GridOffset DigitisationCheck::inputGridOffset() const {
+// Fewer clusters than this on a sensor leave its map at zero: a fit of nine numbers to a few
+// residuals of 1 um rounding would follow the rounding.
+constexpr std::size_t kMinSamplesPerSensor = 200;
+
+SensorOffsetMap DigitisationCheck::fitInputGridOffset(double maxResidualUm) const {
   using M3 = std::array<std::array<double, 3>, 3>;
   std::vector<M3> normal(kNumSensors, M3{}), rhs(kNumSensors, M3{});
   std::vector<std::size_t> count(kNumSensors, 0);
-  for (const auto& s : samples) {
+  for (std::size_t n = 0; n < samples.size(); ++n) {
+    if (residualsUm[n] > maxResidualUm) continue;
+    const auto& s = samples[n];
     const double b[3] = {1.0, s.u, s.v};
     for (int i = 0; i < 3; ++i)
       for (int k = 0; k < 3; ++k) {
@@ -73,19 +79,22 @@ DigitisationCheck::GridOffset DigitisationCheck::inputGridOffset() const {
       }
     ++count[s.sensor];
   }
-  // coefficients[s][i][k]: term i (1, u, v) of residual component k; zero where unfitted.
-  std::vector<M3> coefficients(kNumSensors, M3{});
+  SensorOffsetMap map;
   for (int s = 0; s < kNumSensors; ++s)
-    if (count[s] >= 10 && solve3(normal[s], rhs[s])) coefficients[s] = rhs[s];
+    if (count[s] >= kMinSamplesPerSensor && solve3(normal[s], rhs[s])) map.terms[s] = rhs[s];
+  return map;
+}
+
+DigitisationCheck::GridOffset DigitisationCheck::inputGridOffset() const {
+  const SensorOffsetMap map = fitInputGridOffset();
   GridOffset out;
   out.residualsUm.reserve(samples.size());
   for (const auto& s : samples) {
-    const auto& c = coefficients[s.sensor];
+    const auto o = map.offsetUm(s.sensor, s.u, s.v);
     double left = 0, offset = 0;
     for (int k = 0; k < 3; ++k) {
-      const double o = c[0][k] + c[1][k] * s.u + c[2][k] * s.v;
-      left += (s.d[k] - o) * (s.d[k] - o);
-      offset += o * o;
+      left += (s.d[k] - o[k]) * (s.d[k] - o[k]);
+      offset += o[k] * o[k];
     }
     out.residualsUm.push_back(static_cast<float>(std::sqrt(left)));
     out.maxSensorOffsetUm = std::max(out.maxSensorOffsetUm, std::sqrt(offset));

@@ -9,12 +9,16 @@
 // per sensor, in the plane and in z) that no choice of pixels can remove. It is measured as a
 // per-sensor affine map of the residual over the sensor's local (x, y), fitted by least squares
 // (9 numbers per sensor against thousands of clusters, so it takes the systematic part only), and
-// the residual left after removing it is reported beside the full one.
+// the residual left after removing it is reported beside the full one. The importer fits the same
+// map and digitises with it (Digitiser::digitise), so that pixel counts are chosen on the grid
+// the input positions were made on.
+#include <array>
 #include <cstdint>
 #include <vector>
 
 #include "events/Event.h"
 #include "events/Geometry.h"
+#include "events/SensorOffsetMap.h"
 
 namespace velobench {
 
@@ -35,6 +39,10 @@ struct DigitisationCheck {
   void addEvent(const Event& ev, const VeloGeometry& geometry);
   double recoveredFraction() const { return mcClusters ? double(recovered) / double(mcClusters) : 0.0; }
   double pixelsPerCluster() const { return recoClusters ? double(recoPixels) / double(recoClusters) : 0.0; }
+
+  // The least-squares map of the residual per sensor, over samples under maxResidualUm (those
+  // above are clusters whose pixels could not give the position back, not the input's offset).
+  SensorOffsetMap fitInputGridOffset(double maxResidualUm = 3.0) const;
 
   struct GridOffset {
     std::vector<float> residualsUm;  // after removing each sensor's fitted offset map

@@ -14,16 +14,17 @@
 
 #include "events/Event.h"
 #include "events/Geometry.h"
+#include "events/SensorOffsetMap.h"
 
 namespace velobench {
 
 struct DigitiserOptions {
   int maxPixelsPerCluster = 8;
   // In-plane distance within which a pixel count "reproduces" a position. The JSON positions are
-  // rounded to 1 um and sit up to about 1.5 um off this geometry's pixel grid (a per-sensor
-  // offset between the geometry they were made with and velo_geometry.bin, measured by
-  // `velobench info`), so the tolerance is above both.
-  float positionToleranceMm = 0.0017f;
+  // rounded to 1 um in each global coordinate (up to 0.7 um in the plane); their per-sensor
+  // offset from this geometry's grid (up to about 2 um) is removed first when the importer gives
+  // it (digitise's inputOffset).
+  float positionToleranceMm = 0.0012f;
   // Real VELO raw data, data/minbias_2018_10events.mdf (20085 clusters, 2.005 pixels each):
   // the fraction of clusters of 1, 2, ..., 7 and 8 or more pixels (`velobench info` prints it),
   // and the fraction of each size whose pixels touch only through a corner somewhere (charge
@@ -45,8 +46,10 @@ class Digitiser {
 public:
   explicit Digitiser(const VeloGeometry& geometry, DigitiserOptions options = {});
 
-  // Fills ev.banks and ev.truth.pixelLinks from ev.truth.clusters.
-  void digitise(Event& ev, DigitiserStats* stats = nullptr) const;
+  // Fills ev.banks and ev.truth.pixelLinks from ev.truth.clusters. With `inputOffset`, the
+  // pixels are chosen for each position minus the input's offset at that point (its frame's
+  // pixel grid); the truth positions stay as they are.
+  void digitise(Event& ev, DigitiserStats* stats = nullptr, const SensorOffsetMap* inputOffset = nullptr) const;
 
   // The sensor of `module` whose plane and area hold the global point, or -1.
   int findSensor(int module, Point3 global) const;

@@ -6,6 +6,7 @@
 
 #include "events/ByteReader.h"
 #include "events/Crc32.h"
+#include "events/DigitisationCheck.h"
 #include "events/Digitiser.h"
 #include "events/MdfReader.h"
 #include "events/VelopixJson.h"
@@ -273,6 +274,12 @@ std::vector<Event> loadEvents(const std::string& path, const std::string& geomet
       digitiser.digitise(ev);
       events.push_back(std::move(ev));
     }
+    // Second pass on the grid the positions were made on: the input's per-sensor offset from
+    // this geometry, fitted on the first pass's round trip (DigitisationCheck.h).
+    DigitisationCheck check;
+    for (const auto& ev : events) check.addEvent(ev, geometry);
+    const SensorOffsetMap inputOffset = check.fitInputGridOffset();
+    for (auto& ev : events) digitiser.digitise(ev, nullptr, &inputOffset);
   } else if (endsWith(path, ".mdf")) {
     MdfReader mdf(path);
     for (std::size_t i = 0; i < mdf.eventCount() && !full(); ++i) events.push_back(mdf.vpEvent(i));

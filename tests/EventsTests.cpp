@@ -187,10 +187,13 @@ TEST(Digitiser, RoundTripMeetsTargetsOnBundledEvents) {
 
 // A cluster placed at a chosen centroid (in pixel units of sensor 8, module 2) comes back with
 // the pixel count real clusters make most likely among those that reproduce the centroid.
-std::size_t digitisedPixels(float meanColumn, float meanRow) {
+// `shiftUm` moves the position along global x, as an input made with another alignment would;
+// `offset` is the map the digitiser is told of.
+std::size_t digitisedPixels(float meanColumn, float meanRow, float shiftUm = 0.f, const SensorOffsetMap* offset = nullptr) {
   const auto g = VeloGeometry::load(dataPath("velo_geometry.bin"));
   const int sensor = 8;
-  const Point3 p = g.localToGlobal(sensor, g.localXOfColumn(meanColumn), VeloGeometry::localYOfRow(meanRow));
+  Point3 p = g.localToGlobal(sensor, g.localXOfColumn(meanColumn), VeloGeometry::localYOfRow(meanRow));
+  p.x += 0.001f * shiftUm;
   Event ev;
   ev.hasTruth = true;
   auto& c = ev.truth.clusters;
@@ -198,11 +201,11 @@ std::size_t digitisedPixels(float meanColumn, float meanRow) {
   c.y = {p.y};
   c.z = {p.z};
   for (int m = sensor / kSensorsPerModule + 1; m <= kNumModules; ++m) c.modulePrefix[m] = 1;
-  Digitiser(g).digitise(ev);
+  Digitiser(g).digitise(ev, nullptr, offset);
   DigitisationCheck check;
   check.addEvent(ev, g);
   EXPECT_EQ(check.recovered, 1u);
-  EXPECT_LT(summarise(check.residualsUm).max, 1.0);
+  EXPECT_LT(summarise(check.residualsUm).max, 1.0 + shiftUm);
   return ev.truth.pixelLinks.size();
 }
 
@@ -213,6 +216,15 @@ TEST(Digitiser, ChoosesTheLikelyPixelCountAmongThoseThatGiveThePosition) {
   // A pixel corner: a 2x2 square, as real charge sharing makes, not a pair touching diagonally.
   EXPECT_EQ(digitisedPixels(100.5f, 100.5f), 4u);
   EXPECT_EQ(digitisedPixels(100.f + 1.f / 3.f, 100.f + 1.f / 3.f), 3u);  // an L of three
+}
+
+TEST(Digitiser, ChoosesPixelsOnTheGridOfTheInputsOwnAlignment) {
+  // A pixel corner moved 1.5 um off this geometry's grid: beyond the tolerance, so the 2x2 square
+  // is not found; told of the offset, the digitiser finds it again.
+  EXPECT_NE(digitisedPixels(100.5f, 100.5f, 1.5f), 4u);
+  SensorOffsetMap offset;
+  offset.terms[8][0] = {1.5, 0.0, 0.0};
+  EXPECT_EQ(digitisedPixels(100.5f, 100.5f, 1.5f, &offset), 4u);
 }
 
 TEST(DigitisationCheck, SeparatesAPerSensorOffsetOfTheInputFromTheRest) {
