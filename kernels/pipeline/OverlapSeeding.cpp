@@ -5,16 +5,6 @@
 
 namespace velobench {
 
-namespace {
-
-// First hit of the plane's second module in [begin, end) (hits stay ordered by module).
-std::int32_t secondModuleStart(const EventHits& hits, std::int32_t begin, std::int32_t end) {
-  std::int32_t k = begin;
-  while (k < end && hits.module[k] == hits.module[begin]) ++k;
-  return k;
-}
-
-}  // namespace
 
 int seedOverlapPairs(const BackendImpl& impl, const EventHits& hits, const TrackingParameters& params, OverlapSeedWorkspace& ws,
                      TrackList& tracks) {
@@ -22,33 +12,48 @@ int seedOverlapPairs(const BackendImpl& impl, const EventHits& hits, const Track
   ws.available.assign(hits.size(), 1);
   for (std::int32_t h : tracks.hits) ws.available[h] = 0;
   ws.triplets.clear();
+  ws.x.resize(hits.size());
+  ws.y.resize(hits.size());
+  ws.z.resize(hits.size());
+  ws.hit.resize(hits.size());
+  std::int32_t nFree = 0;
+  for (int plane = 0; plane < kNumPlanes; ++plane) {
+    ws.planeStart[plane] = nFree;
+    for (auto h = hits.planePrefix[plane]; h < hits.planePrefix[plane + 1]; ++h) {
+      ws.x[nFree] = hits.x[h];
+      ws.y[nFree] = hits.y[h];
+      ws.z[nFree] = hits.z[h];
+      ws.hit[nFree] = static_cast<std::int32_t>(h);
+      nFree += ws.available[h];
+    }
+  }
+  ws.planeStart[kNumPlanes] = nFree;
+  ws.ones.assign(static_cast<std::size_t>(nFree), 1);
   const float window = params.overlapSeedWindow;
   for (int plane = 0; plane < kNumPlanes; ++plane) {
-    const auto begin = static_cast<std::int32_t>(hits.planePrefix[plane]), end = static_cast<std::int32_t>(hits.planePrefix[plane + 1]);
-    const std::int32_t second = secondModuleStart(hits, begin, end);
-    ws.freeSecond.clear();
-    for (std::int32_t b = second; b < end; ++b)
-      if (ws.available[b]) ws.freeSecond.push_back(b);
-    if (ws.freeSecond.empty()) continue;
-    for (std::int32_t a = begin; a < second; ++a) {
-      if (!ws.available[a]) continue;
-      for (const std::int32_t b : ws.freeSecond) {
-        if (std::abs(hits.x[b] - hits.x[a]) > window || std::abs(hits.y[b] - hits.y[a]) > window) continue;
-        const float dz = hits.z[b] - hits.z[a];
+    const std::int32_t begin = ws.planeStart[plane], end = ws.planeStart[plane + 1];
+    // Free hits keep the module order: the plane's first module, then its second.
+    std::int32_t second = begin;
+    while (second < end && hits.module[ws.hit[second]] == hits.module[ws.hit[begin]]) ++second;
+    for (std::int32_t ia = begin; ia < second; ++ia) {
+      for (std::int32_t ib = second; ib < end; ++ib) {
+        if (std::abs(ws.x[ib] - ws.x[ia]) > window || std::abs(ws.y[ib] - ws.y[ia]) > window) continue;
+        const float dz = ws.z[ib] - ws.z[ia];
         if (std::abs(dz) < 1.f) continue;  // the two modules of a plane are 12.5 mm apart
+        const std::int32_t a = ws.hit[ia], b = ws.hit[ib];
         const std::int32_t down = dz > 0 ? b : a, up = dz > 0 ? a : b;  // larger z, smaller z
-        const float tx = (hits.x[b] - hits.x[a]) / dz, ty = (hits.y[b] - hits.y[a]) / dz;
+        const float tx = (ws.x[ib] - ws.x[ia]) / dz, ty = (ws.y[ib] - ws.y[ia]) / dz;
         // The third hit in the next plane on either side, from the pair's nearer hit.
         for (const int step : {+1, -1}) {
           const int other = plane + step;
           if (other < 0 || other >= kNumPlanes) continue;
           const std::int32_t from = step > 0 ? down : up;
-          const auto ob = static_cast<std::int32_t>(hits.planePrefix[other]);
-          const int n = static_cast<int>(hits.planePrefix[other + 1]) - ob;
-          const int j = impl.closestHit(hits.x.data() + ob, hits.y.data() + ob, hits.z.data() + ob, ws.available.data() + ob, n,
-                                        {hits.x[from], hits.y[from], hits.z[from]}, tx, ty, params.maxScatterOverlapSeed);
+          const std::int32_t ob = ws.planeStart[other];
+          const int j = impl.closestHit(ws.x.data() + ob, ws.y.data() + ob, ws.z.data() + ob, ws.ones.data() + ob,
+                                        ws.planeStart[other + 1] - ob, {hits.x[from], hits.y[from], hits.z[from]}, tx, ty,
+                                        params.maxScatterOverlapSeed);
           if (j < 0) continue;
-          const std::int32_t c = ob + j;
+          const std::int32_t c = ws.hit[ob + j];
           const float ex = hits.x[from] + tx * (hits.z[c] - hits.z[from]) - hits.x[c];
           const float ey = hits.y[from] + ty * (hits.z[c] - hits.z[from]) - hits.y[c];
           const float scatter = ex * ex + ey * ey;
