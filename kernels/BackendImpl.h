@@ -52,7 +52,8 @@ struct BackendImpl {
                      Candidates& next);
   // Index in [0, n) of the hit flagged available (1) closest to the straight line through `from`
   // with slopes (tx, ty), if its squared distance is under maxScatter; -1 otherwise. Ties go to
-  // the lowest index on every backend. Used by the extension of track ends (TrackMerging.cpp).
+  // the lowest index on every backend. Used by the extension of track ends (TrackMerging.cpp) and
+  // the overlap seeds (OverlapSeeding.cpp).
   int (*closestHit)(const float* x, const float* y, const float* z, const std::int32_t* available, int n, Point3 from, float tx,
                     float ty, float maxScatter);
 };

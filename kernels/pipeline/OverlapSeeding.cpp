@@ -5,7 +5,6 @@
 
 namespace velobench {
 
-
 int seedOverlapPairs(const BackendImpl& impl, const EventHits& hits, const TrackingParameters& params, OverlapSeedWorkspace& ws,
                      TrackList& tracks) {
   if (!params.overlapSeeds) return 0;
