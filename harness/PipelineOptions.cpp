@@ -24,7 +24,7 @@ void PipelineOptions::add(CLI::App* cmd, const char* defaultGec) {
   cmd->add_option("--overlap-seeds", params.overlapSeeds, "Seed 3-hit tracks from hit pairs in a module overlap (true/false)")->capture_default_str();
   cmd->add_option("--overlap-seed-window", params.overlapSeedWindow, "mm, |dx| and |dy| between the two hits of an overlap pair")->capture_default_str();
   cmd->add_option("--max-scatter-overlap-seed", params.maxScatterOverlapSeed, "mm^2, third hit of an overlap seed")->capture_default_str();
-  cmd->add_option("--seeding-rounds", params.seedingRounds, "Best-first seeding rounds per plane triple (1: no retry)")->capture_default_str();
+  cmd->add_option("--seeding-rounds", params.seedingRounds, "Best-first seeding rounds per plane triple, another while one takes seeds (1: no retry)")->capture_default_str();
   cmd->add_option("--max-skipped-planes", params.maxSkippedPlanes, "Planes without hit a candidate survives")->capture_default_str();
   cmd->add_option("--gec", gec, "Global event cut: a fraction of the largest events to drop, or 'off'")->capture_default_str();
   cmd->add_option("--gec-max-sps", gecMaxSps, "Global event cut: drop events with more SPs than this");

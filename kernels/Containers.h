@@ -67,8 +67,8 @@ struct SeedChoices {
 
 // Takes the seeds of a round in increasing scatter, each only while its three hits are free,
 // and flags the hits used. Out of line and scalar: every backend takes the same seeds from the
-// same choices. Returns the number of seeds refused because a better one took a hit.
-int acceptSeedsBestFirst(PlaneHits& p0, PlaneHits& p1, PlaneHits& p2, SeedChoices& choices);
+// same choices.
+void acceptSeedsBestFirst(PlaneHits& p0, PlaneHits& p1, PlaneHits& p2, SeedChoices& choices);
 
 // Each candidate's choice in one plane of the extension, before the hits are shared out: the
 // closest hit of the plane and the closest of the other module (the overlap hit).

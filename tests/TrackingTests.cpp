@@ -73,6 +73,31 @@ TEST_P(EveryBackend, SeedsAreTakenBestFirstAndRefusedOnesRetry) {
   }
 }
 
+// The P1 hit b has a's P0 hit as its nearest in phi (N = 1) and no triplet with it. Once a's seed
+// has taken that hit, a second round gives b its own P0 hit as nearest: a displaced track found.
+TEST_P(EveryBackend, ASecondSeedingRoundTestsTheNextNearestHitsOnceTheNearestAreUsed) {
+  const std::vector<Hit> p0 = {{10.f, 0.f, 100.f, 100}, {10.f, 2.f, 100.f, 101}};
+  const std::vector<Hit> p1 = {{7.5f, 0.f, 75.f, 200}, {7.5f, 0.5f, 75.f, 201}};
+  const std::vector<Hit> p2 = {{5.f, 0.f, 50.f, 300}, {5.f, -1.f, 50.f, 301}};
+  for (int rounds : {1, 2}) {
+    TrackingWorkspace ws;
+    TrackingParameters params;
+    params.seedingRounds = rounds;
+    PlaneHits a, b, c;
+    fillPlane(a, p0);
+    fillPlane(b, p1);
+    fillPlane(c, p2);
+    Candidates out;
+    out.n = 0;
+    impl().seedCore(1, a, b, c, params, ws, out);
+    if (rounds == 1) {
+      EXPECT_EQ(seedsOf(ws, out), (std::vector<std::vector<std::int32_t>>{{100, 200, 300}}));
+    } else {
+      EXPECT_EQ(seedsOf(ws, out), (std::vector<std::vector<std::int32_t>>{{100, 200, 300}, {101, 201, 301}}));
+    }
+  }
+}
+
 // Two candidates want the same hit: b (listed first, so a first-come rule would give it the
 // hit) passes 0.1 mm from it, a exactly through it. a takes it; b takes the next closest free
 // hit, 0.2 mm from its line (0.04 mm^2, under the cut), rather than sharing a's.

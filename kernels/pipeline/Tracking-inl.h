@@ -109,8 +109,10 @@ inline void emitSeeds(const PlaneHits& p0, const PlaneHits& p1, const PlaneHits&
 
 // Seeding (paper section 2.4) with the seeds taken best first: each round finds the best
 // triplet of every free P1 hit, takes them in increasing scatter while their hits are free,
-// and compresses the used hits away; a P1 hit whose triplet lost a hit to a better seed tries
-// again in the next round among the hits left.
+// and compresses the used hits away. While a round takes seeds, another follows (up to
+// seedingRounds) among the hits left: a P1 hit whose triplet lost a hit to a better seed tries
+// again, and one whose N nearest P0 hits gave no triplet now has other nearest hits (the paper:
+// excluding used clusters lets more distant ones be tested, which finds displaced tracks).
 template <int N>
 void seedTriplets(PlaneHits& p0, PlaneHits& p1, PlaneHits& p2, const TrackingParameters& params, TrackingWorkspace& ws,
                   Candidates& out) {
@@ -119,12 +121,13 @@ void seedTriplets(PlaneHits& p0, PlaneHits& p1, PlaneHits& p2, const TrackingPar
     out.reserve(static_cast<std::size_t>(out.n + p1.n));
     ws.seeds.reserve(static_cast<std::size_t>(p1.n));
     bestTriplets<N>(p0, p1, p2, params, ws.seeds);
-    const int refused = acceptSeedsBestFirst(p0, p1, p2, ws.seeds);
+    acceptSeedsBestFirst(p0, p1, p2, ws.seeds);
+    const int before = out.n;
     emitSeeds(p0, p1, p2, ws.seeds, ws, out);
     removeUsedHits(p0);
     removeUsedHits(p1);
     removeUsedHits(p2);
-    if (refused == 0) return;
+    if (out.n == before) return;
   }
 }
 

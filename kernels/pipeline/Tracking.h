@@ -15,11 +15,11 @@
 namespace velobench {
 
 struct TrackingParameters {
-  float maxScatterSeeding = 0.1f;    // mm^2, squared distance of the third hit to the extrapolation
+  float maxScatterSeeding = 0.08f;   // mm^2, squared distance of the third hit to the extrapolation (paper: 0.1)
   float maxScatterExtending = 0.08f;  // mm^2 (the paper: 0.1; tuned on the shared events, see README)
   float maxScatter3Hits = 0.02f;     // mm^2: three-hit tracks are kept only below this
   int maxSkippedPlanes = 1;          // planes without a hit a candidate survives
-  int seedingRounds = 2;             // rounds of best-first seeding per plane triple (1: no retry)
+  int seedingRounds = 2;             // best-first seeding rounds per plane triple, while one takes seeds (1: no retry)
   bool overlapHits = true;           // also attach the hit of the other module of a plane (overlap)
   float maxScatterOverlap = 0.05f;   // mm^2, for that second hit
   // Joining of split tracks after the tracking (TrackMerging.h).
