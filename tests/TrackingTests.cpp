@@ -44,6 +44,28 @@ std::vector<std::vector<std::int32_t>> seedsOf(TrackingWorkspace& ws, const Cand
 }
 }  // namespace
 
+namespace {
+// Seeds of one plane triple on the backend under test, and the hits each plane has left.
+struct SeedRun {
+  std::vector<std::vector<std::int32_t>> seeds;
+  int left0, left1, left2;
+};
+SeedRun seedTriple(const BackendImpl& impl, int candidates, int rounds, const std::vector<Hit>& p0, const std::vector<Hit>& p1,
+                   const std::vector<Hit>& p2) {
+  TrackingWorkspace ws;
+  TrackingParameters params;
+  params.seedingRounds = rounds;
+  PlaneHits a, b, c;
+  fillPlane(a, p0);
+  fillPlane(b, p1);
+  fillPlane(c, p2);
+  Candidates out;
+  out.n = 0;
+  impl.seedCore(candidates, a, b, c, params, ws, out);
+  return {seedsOf(ws, out), a.n, b.n, c.n};
+}
+}  // namespace
+
 // Two P1 hits want the same (P0, P2) pair: b (listed first, so a first-come rule would give it
 // the hits) has scatter 0.01 mm^2 with it, a lies exactly on its line. Best first, a takes it;
 // b then takes its second-best triplet (scatter 0.04 mm^2) in the second round.
@@ -51,26 +73,12 @@ TEST_P(EveryBackend, SeedsAreTakenBestFirstAndRefusedOnesRetry) {
   const std::vector<Hit> p0 = {{10.f, 0.f, 100.f, 100}, {10.f, 0.3f, 100.f, 101}};
   const std::vector<Hit> p1 = {{7.5f, 0.05f, 75.f, 200}, {7.5f, 0.f, 75.f, 201}};
   const std::vector<Hit> p2 = {{5.f, 0.f, 50.f, 300}, {5.2f, -0.2f, 50.f, 301}};
-  for (int rounds : {1, 2}) {
-    TrackingWorkspace ws;
-    TrackingParameters params;
-    params.seedingRounds = rounds;
-    PlaneHits a, b, c;
-    fillPlane(a, p0);
-    fillPlane(b, p1);
-    fillPlane(c, p2);
-    Candidates out;
-    out.n = 0;
-    impl().seedCore(3, a, b, c, params, ws, out);
-    const auto seeds = seedsOf(ws, out);
-    if (rounds == 1) {
-      EXPECT_EQ(seeds, (std::vector<std::vector<std::int32_t>>{{100, 201, 300}}));
-      EXPECT_EQ(b.n, 1);  // b is still free
-    } else {
-      EXPECT_EQ(seeds, (std::vector<std::vector<std::int32_t>>{{100, 201, 300}, {101, 200, 301}}));
-      EXPECT_EQ(a.n + b.n + c.n, 0);  // every used hit compressed away
-    }
-  }
+  const SeedRun one = seedTriple(impl(), 3, 1, p0, p1, p2);
+  EXPECT_EQ(one.seeds, (std::vector<std::vector<std::int32_t>>{{100, 201, 300}}));
+  EXPECT_EQ(one.left1, 1);  // b is still free
+  const SeedRun two = seedTriple(impl(), 3, 2, p0, p1, p2);
+  EXPECT_EQ(two.seeds, (std::vector<std::vector<std::int32_t>>{{100, 201, 300}, {101, 200, 301}}));
+  EXPECT_EQ(two.left0 + two.left1 + two.left2, 0);  // every used hit compressed away
 }
 
 // The P1 hit b has a's P0 hit as its nearest in phi (N = 1) and no triplet with it. Once a's seed
@@ -79,23 +87,9 @@ TEST_P(EveryBackend, ASecondSeedingRoundTestsTheNextNearestHitsOnceTheNearestAre
   const std::vector<Hit> p0 = {{10.f, 0.f, 100.f, 100}, {10.f, 2.f, 100.f, 101}};
   const std::vector<Hit> p1 = {{7.5f, 0.f, 75.f, 200}, {7.5f, 0.5f, 75.f, 201}};
   const std::vector<Hit> p2 = {{5.f, 0.f, 50.f, 300}, {5.f, -1.f, 50.f, 301}};
-  for (int rounds : {1, 2}) {
-    TrackingWorkspace ws;
-    TrackingParameters params;
-    params.seedingRounds = rounds;
-    PlaneHits a, b, c;
-    fillPlane(a, p0);
-    fillPlane(b, p1);
-    fillPlane(c, p2);
-    Candidates out;
-    out.n = 0;
-    impl().seedCore(1, a, b, c, params, ws, out);
-    if (rounds == 1) {
-      EXPECT_EQ(seedsOf(ws, out), (std::vector<std::vector<std::int32_t>>{{100, 200, 300}}));
-    } else {
-      EXPECT_EQ(seedsOf(ws, out), (std::vector<std::vector<std::int32_t>>{{100, 200, 300}, {101, 201, 301}}));
-    }
-  }
+  EXPECT_EQ(seedTriple(impl(), 1, 1, p0, p1, p2).seeds, (std::vector<std::vector<std::int32_t>>{{100, 200, 300}}));
+  EXPECT_EQ(seedTriple(impl(), 1, 2, p0, p1, p2).seeds,
+            (std::vector<std::vector<std::int32_t>>{{100, 200, 300}, {101, 201, 301}}));
 }
 
 // Two candidates want the same hit: b (listed first, so a first-come rule would give it the
