@@ -118,21 +118,21 @@ int growEnd(const BackendImpl& impl, const EventHits& hits, const TrackingParame
   for (int plane = planeOfModule(hits.module[a]) + step, skipped = 0; plane >= 0 && plane < kNumPlanes && skipped <= params.maxSkippedPlanes;
        plane += step) {
     const float tx = (hits.x[a] - hits.x[b]) / (hits.z[a] - hits.z[b]), ty = (hits.y[a] - hits.y[b]) / (hits.z[a] - hits.z[b]);
-    const std::int32_t begin = static_cast<std::int32_t>(hits.planePrefix[plane]);
-    const int j = impl.closestHit(hits.x.data() + begin, hits.y.data() + begin, hits.z.data() + begin, ws.available.data() + begin,
-                                  static_cast<int>(hits.planePrefix[plane + 1]) - begin, {hits.x[a], hits.y[a], hits.z[a]}, tx, ty,
-                                  params.maxScatterExtending);
+    // The search runs over the plane's hits that may be taken (compacted once per event).
+    const std::int32_t begin = ws.candidateStart[plane];
+    const int j = impl.closestHit(ws.cx.data() + begin, ws.cy.data() + begin, ws.cz.data() + begin, ws.available.data() + begin,
+                                  ws.candidateStart[plane + 1] - begin, {hits.x[a], hits.y[a], hits.z[a]}, tx, ty, params.maxScatterExtending);
     if (j < 0) {
       ++skipped;
       continue;
     }
-    const std::int32_t taken = begin + j;
+    ws.available[begin + j] = 0;
+    const std::int32_t taken = ws.candidateHit[begin + j];
     if (const std::int32_t o = ws.owner[taken]; o >= 0) {  // dissolve the 3-hit track that held it
       ws.dropped[o] = 1;
       for (auto k = tracks.offset[o]; k < tracks.offset[o + 1]; ++k) ws.owner[tracks.hits[k]] = -1;
     }
     ws.owner[taken] = t;
-    ws.available[taken] = 0;
     added.push_back(t);
     added.push_back(taken);
     ++count;
@@ -166,9 +166,23 @@ int extendTrackEnds(const BackendImpl& impl, const EventHits& hits, const Tracki
     ws.length[t] = static_cast<std::int32_t>(tracks.offset[t + 1] - tracks.offset[t]);
     for (auto k = tracks.offset[t]; k < tracks.offset[t + 1]; ++k) ws.owner[tracks.hits[k]] = t;
   }
-  // Free hits, and those of 3-hit tracks, may be taken.
-  ws.available.resize(hits.size() + kSlack);
-  for (std::size_t j = 0; j < hits.size(); ++j) ws.available[j] = ws.owner[j] < 0 || ws.length[ws.owner[j]] == 3;
+  // Free hits, and those of 3-hit tracks, may be taken: compacted by plane, in hit order.
+  for (auto* v : {&ws.cx, &ws.cy, &ws.cz}) v->resize(hits.size());
+  ws.candidateHit.resize(hits.size());
+  ws.available.resize(hits.size());
+  std::int32_t n = 0;
+  for (int plane = 0; plane < kNumPlanes; ++plane) {
+    ws.candidateStart[plane] = n;
+    for (auto h = hits.planePrefix[plane]; h < hits.planePrefix[plane + 1]; ++h) {
+      ws.cx[n] = hits.x[h];
+      ws.cy[n] = hits.y[h];
+      ws.cz[n] = hits.z[h];
+      ws.candidateHit[n] = static_cast<std::int32_t>(h);
+      ws.available[n] = 1;
+      n += ws.owner[h] < 0 || ws.length[ws.owner[h]] == 3;
+    }
+  }
+  ws.candidateStart[kNumPlanes] = n;
   // Longest first, ties in track order: a counting sort on the length (capped; order among
   // the longest does not matter), which allocates nothing once warm.
   constexpr int kLengthBuckets = 64;

@@ -9,6 +9,7 @@
 // the gap the two ends' positions differ by less than maxDistance and their slopes by less
 // than maxSlopeDifference. Pairs are taken best first, each track joined at most once at each
 // end; chains of three or more segments form as well.
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -33,7 +34,12 @@ struct MergeWorkspace {
   TrackList merged;
   // End extension: the track of every hit (-1: free), tracks longest first, the added hits as
   // (track, hit) pairs, then grouped per track.
-  std::vector<std::int32_t> owner, available, order, length, addedHead, addedTail, headStart, tailStart, fill, headHits, tailHits;
+  std::vector<std::int32_t> owner, order, length, addedHead, addedTail, headStart, tailStart, fill, headHits, tailHits;
+  // The hits an end may take (free, or on a 3-hit track), by plane: positions, hit index, and
+  // whether still untaken (1).
+  std::vector<float> cx, cy, cz;
+  std::vector<std::int32_t> candidateHit, available;
+  std::array<std::int32_t, kNumPlanes + 1> candidateStart{};
   std::vector<std::uint8_t> dropped;
 };
 
