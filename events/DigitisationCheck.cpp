@@ -24,6 +24,9 @@ void DigitisationCheck::addEvent(const Event& ev, const VeloGeometry& geometry) 
     if (!pure || rc.pixelCount != pixelsOfMc[owner]) continue;
     const float dx = c.x[owner] - rc.x, dy = c.y[owner] - rc.y, dz = c.z[owner] - rc.z;
     residualsUm.push_back(1000.f * std::sqrt(dx * dx + dy * dy + dz * dz));
+    const auto& r = geometry.sensor(rc.sensor).rotation;  // local axes are its columns
+    const float du = r[0] * dx + r[3] * dy + r[6] * dz, dv = r[1] * dx + r[4] * dy + r[7] * dz;
+    inPlaneResidualsUm.push_back(1000.f * std::sqrt(du * du + dv * dv));
     const Point3 local = geometry.globalToLocal(rc.sensor, {rc.x, rc.y, rc.z});
     samples.push_back({rc.sensor, local.x, local.y, {1000.f * dx, 1000.f * dy, 1000.f * dz}});
     ++recovered;

@@ -27,7 +27,9 @@ struct DigitisationCheck {
   std::uint64_t recovered = 0;
   std::uint64_t recoClusters = 0;
   std::uint64_t recoPixels = 0;
-  std::vector<float> residualsUm;  // 3D distance, recovered clusters
+  std::vector<float> residualsUm;         // 3D distance, recovered clusters
+  std::vector<float> inPlaneResidualsUm;  // its part in the sensor plane (the input's points lie up
+                                          // to 1 um off the planes, ../shared/data/README.md)
 
   struct ResidualSample {
     int sensor;

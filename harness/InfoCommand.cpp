@@ -83,6 +83,7 @@ void addInfoCommand(CLI::App& app, Common& common) {
     j["pixels_per_cluster_mean"] = ppc;
     j["pixels_per_cluster_histogram"] = std::vector<std::uint64_t>(sizeHistogram.begin() + 1, sizeHistogram.end());
     const ResidualSummary residual = summarise(check.residualsUm);
+    const ResidualSummary inPlane = summarise(check.inPlaneResidualsUm);
     const auto gridOffset = withLinks ? check.inputGridOffset() : DigitisationCheck::GridOffset{};
     const ResidualSummary digitiserResidual = summarise(gridOffset.residualsUm);
     if (withLinks) {
@@ -90,6 +91,7 @@ void addInfoCommand(CLI::App& app, Common& common) {
                            {"mc_clusters", check.mcClusters},
                            {"clusters_recovered_fraction", check.recoveredFraction()},
                            {"position_residual_um", {{"rms", residual.rms}, {"p99", residual.p99}, {"max", residual.max}}},
+                           {"position_residual_in_plane_um", {{"rms", inPlane.rms}, {"p99", inPlane.p99}, {"max", inPlane.max}}},
                            {"input_grid_offset_max_um", gridOffset.maxSensorOffsetUm},
                            {"position_residual_without_input_offset_um",
                             {{"rms", digitiserResidual.rms}, {"p99", digitiserResidual.p99}, {"max", digitiserResidual.max}}},
@@ -113,6 +115,7 @@ void addInfoCommand(CLI::App& app, Common& common) {
       std::printf("  digitisation     %.3f%% of %llu MC clusters recovered as exactly one cluster\n", 100.0 * check.recoveredFraction(),
                   (unsigned long long)check.mcClusters);
       std::printf("                   position residual rms %.3f um, p99 %.3f um, max %.3f um\n", residual.rms, residual.p99, residual.max);
+      std::printf("                   in the sensor plane rms %.3f um, p99 %.3f um, max %.3f um\n", inPlane.rms, inPlane.p99, inPlane.max);
       std::printf("                   of which the input's offset from this geometry's pixel grid, up to %.3f um\n",
                   gridOffset.maxSensorOffsetUm);
       std::printf("                   (a fitted affine map per sensor); without it rms %.3f um, p99 %.3f um, max %.3f um\n",
