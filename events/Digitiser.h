@@ -8,6 +8,9 @@
 // distribution of real VELO clusters, with diagonal-only shapes rare), so that a 2x2 cluster at a
 // half-pixel position comes back as four pixels, not as a diagonal pair. Pixels are packed into
 // SPs with the isolation flag, and every pixel keeps a truth link to its MC cluster.
+// The importer (loadEvents) digitises twice: the Upgrade 1 JSON positions sit off this geometry's
+// grid by up to 2 um per sensor, so the second pass is told that offset, fitted on the first
+// pass's round trip (DigitisationCheck), and chooses pixels on the grid the positions were made on.
 #include <array>
 #include <cstdint>
 #include <vector>
