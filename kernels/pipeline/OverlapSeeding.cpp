@@ -11,48 +11,33 @@ int seedOverlapPairs(const BackendImpl& impl, const EventHits& hits, const Track
   ws.available.assign(hits.size(), 1);
   for (std::int32_t h : tracks.hits) ws.available[h] = 0;
   ws.triplets.clear();
-  ws.x.resize(hits.size());
-  ws.y.resize(hits.size());
-  ws.z.resize(hits.size());
-  ws.hit.resize(hits.size());
-  std::int32_t nFree = 0;
-  for (int plane = 0; plane < kNumPlanes; ++plane) {
-    ws.planeStart[plane] = nFree;
-    for (auto h = hits.planePrefix[plane]; h < hits.planePrefix[plane + 1]; ++h) {
-      ws.x[nFree] = hits.x[h];
-      ws.y[nFree] = hits.y[h];
-      ws.z[nFree] = hits.z[h];
-      ws.hit[nFree] = static_cast<std::int32_t>(h);
-      nFree += ws.available[h];
-    }
-  }
-  ws.planeStart[kNumPlanes] = nFree;
-  ws.ones.assign(static_cast<std::size_t>(nFree), 1);
+  auto& f = ws.free;
+  f.select(hits, [&](std::int32_t h) { return ws.available[h] != 0; });
   const float window = params.overlapSeedWindow;
   for (int plane = 0; plane < kNumPlanes; ++plane) {
-    const std::int32_t begin = ws.planeStart[plane], end = ws.planeStart[plane + 1];
+    const std::int32_t begin = f.planeStart[plane], end = f.planeStart[plane + 1];
     // Free hits keep the module order: the plane's first module, then its second.
     std::int32_t second = begin;
-    while (second < end && hits.module[ws.hit[second]] == hits.module[ws.hit[begin]]) ++second;
+    while (second < end && hits.module[f.hit[second]] == hits.module[f.hit[begin]]) ++second;
     for (std::int32_t ia = begin; ia < second; ++ia) {
       for (std::int32_t ib = second; ib < end; ++ib) {
-        if (std::abs(ws.x[ib] - ws.x[ia]) > window || std::abs(ws.y[ib] - ws.y[ia]) > window) continue;
-        const float dz = ws.z[ib] - ws.z[ia];
+        if (std::abs(f.x[ib] - f.x[ia]) > window || std::abs(f.y[ib] - f.y[ia]) > window) continue;
+        const float dz = f.z[ib] - f.z[ia];
         if (std::abs(dz) < 1.f) continue;  // the two modules of a plane are 12.5 mm apart
-        const std::int32_t a = ws.hit[ia], b = ws.hit[ib];
+        const std::int32_t a = f.hit[ia], b = f.hit[ib];
         const std::int32_t down = dz > 0 ? b : a, up = dz > 0 ? a : b;  // larger z, smaller z
-        const float tx = (ws.x[ib] - ws.x[ia]) / dz, ty = (ws.y[ib] - ws.y[ia]) / dz;
+        const float tx = (f.x[ib] - f.x[ia]) / dz, ty = (f.y[ib] - f.y[ia]) / dz;
         // The third hit in the next plane on either side, from the pair's nearer hit.
         for (const int step : {+1, -1}) {
           const int other = plane + step;
           if (other < 0 || other >= kNumPlanes) continue;
           const std::int32_t from = step > 0 ? down : up;
-          const std::int32_t ob = ws.planeStart[other];
-          const int j = impl.closestHit(ws.x.data() + ob, ws.y.data() + ob, ws.z.data() + ob, ws.ones.data() + ob,
-                                        ws.planeStart[other + 1] - ob, {hits.x[from], hits.y[from], hits.z[from]}, tx, ty,
+          const std::int32_t ob = f.planeStart[other];
+          const int j = impl.closestHit(f.x.data() + ob, f.y.data() + ob, f.z.data() + ob, f.available.data() + ob,
+                                        f.planeStart[other + 1] - ob, {hits.x[from], hits.y[from], hits.z[from]}, tx, ty,
                                         params.maxScatterOverlapSeed);
           if (j < 0) continue;
-          const std::int32_t c = ws.hit[ob + j];
+          const std::int32_t c = f.hit[ob + j];
           const float ex = hits.x[from] + tx * (hits.z[c] - hits.z[from]) - hits.x[c];
           const float ey = hits.y[from] + ty * (hits.z[c] - hits.z[from]) - hits.y[c];
           const float scatter = ex * ex + ey * ey;

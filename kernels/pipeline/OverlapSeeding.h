@@ -15,12 +15,12 @@
 // 98.198/98.204/98.211%, fake rate 1.136/1.141/1.150%; 98.17% and 1.13% without this step).
 // Triplets are taken in increasing scatter while their hits are free. Returns the number of
 // tracks added.
-#include <array>
 #include <cstdint>
 #include <vector>
 
 #include "kernels/BackendImpl.h"
 #include "kernels/pipeline/EventHits.h"
+#include "kernels/pipeline/SelectedHits.h"
 #include "kernels/pipeline/Tracking.h"
 
 namespace velobench {
@@ -31,10 +31,7 @@ struct OverlapSeedWorkspace {
     std::int32_t hits[3];  // traversal order: decreasing z
   };
   std::vector<std::int32_t> available;  // 1: on no track
-  // The free hits only, by plane: the closest-hit searches scan these, not whole planes.
-  std::vector<float> x, y, z;
-  std::vector<std::int32_t> hit, ones;
-  std::array<std::int32_t, kNumPlanes + 1> planeStart{};
+  SelectedHits free;                     // the same, compacted by plane (never taken from)
   std::vector<Triplet> triplets;
 };
 

@@ -119,15 +119,16 @@ int growEnd(const BackendImpl& impl, const EventHits& hits, const TrackingParame
        plane += step) {
     const float tx = (hits.x[a] - hits.x[b]) / (hits.z[a] - hits.z[b]), ty = (hits.y[a] - hits.y[b]) / (hits.z[a] - hits.z[b]);
     // The search runs over the plane's hits that may be taken (compacted once per event).
-    const std::int32_t begin = ws.candidateStart[plane];
-    const int j = impl.closestHit(ws.cx.data() + begin, ws.cy.data() + begin, ws.cz.data() + begin, ws.available.data() + begin,
-                                  ws.candidateStart[plane + 1] - begin, {hits.x[a], hits.y[a], hits.z[a]}, tx, ty, params.maxScatterExtending);
+    auto& c = ws.takeable;
+    const std::int32_t begin = c.planeStart[plane];
+    const int j = impl.closestHit(c.x.data() + begin, c.y.data() + begin, c.z.data() + begin, c.available.data() + begin,
+                                  c.planeStart[plane + 1] - begin, {hits.x[a], hits.y[a], hits.z[a]}, tx, ty, params.maxScatterExtending);
     if (j < 0) {
       ++skipped;
       continue;
     }
-    ws.available[begin + j] = 0;
-    const std::int32_t taken = ws.candidateHit[begin + j];
+    c.available[begin + j] = 0;
+    const std::int32_t taken = c.hit[begin + j];
     if (const std::int32_t o = ws.owner[taken]; o >= 0) {  // dissolve the 3-hit track that held it
       ws.dropped[o] = 1;
       for (auto k = tracks.offset[o]; k < tracks.offset[o + 1]; ++k) ws.owner[tracks.hits[k]] = -1;
@@ -166,23 +167,8 @@ int extendTrackEnds(const BackendImpl& impl, const EventHits& hits, const Tracki
     ws.length[t] = static_cast<std::int32_t>(tracks.offset[t + 1] - tracks.offset[t]);
     for (auto k = tracks.offset[t]; k < tracks.offset[t + 1]; ++k) ws.owner[tracks.hits[k]] = t;
   }
-  // Free hits, and those of 3-hit tracks, may be taken: compacted by plane, in hit order.
-  for (auto* v : {&ws.cx, &ws.cy, &ws.cz}) v->resize(hits.size());
-  ws.candidateHit.resize(hits.size());
-  ws.available.resize(hits.size());
-  std::int32_t n = 0;
-  for (int plane = 0; plane < kNumPlanes; ++plane) {
-    ws.candidateStart[plane] = n;
-    for (auto h = hits.planePrefix[plane]; h < hits.planePrefix[plane + 1]; ++h) {
-      ws.cx[n] = hits.x[h];
-      ws.cy[n] = hits.y[h];
-      ws.cz[n] = hits.z[h];
-      ws.candidateHit[n] = static_cast<std::int32_t>(h);
-      ws.available[n] = 1;
-      n += ws.owner[h] < 0 || ws.length[ws.owner[h]] == 3;
-    }
-  }
-  ws.candidateStart[kNumPlanes] = n;
+  // Free hits, and those of 3-hit tracks, may be taken.
+  ws.takeable.select(hits, [&](std::int32_t h) { return ws.owner[h] < 0 || ws.length[ws.owner[h]] == 3; });
   // Longest first, ties in track order: a counting sort on the length (capped; order among
   // the longest does not matter), which allocates nothing once warm.
   constexpr int kLengthBuckets = 64;

@@ -9,12 +9,12 @@
 // the gap the two ends' positions differ by less than maxDistance and their slopes by less
 // than maxSlopeDifference. Pairs are taken best first, each track joined at most once at each
 // end; chains of three or more segments form as well.
-#include <array>
 #include <cstdint>
 #include <vector>
 
 #include "kernels/BackendImpl.h"
 #include "kernels/pipeline/EventHits.h"
+#include "kernels/pipeline/SelectedHits.h"
 #include "kernels/pipeline/Tracking.h"
 
 namespace velobench {
@@ -35,11 +35,7 @@ struct MergeWorkspace {
   // End extension: the track of every hit (-1: free), tracks longest first, the added hits as
   // (track, hit) pairs, then grouped per track.
   std::vector<std::int32_t> owner, order, length, addedHead, addedTail, headStart, tailStart, fill, headHits, tailHits;
-  // The hits an end may take (free, or on a 3-hit track), by plane: positions, hit index, and
-  // whether still untaken (1).
-  std::vector<float> cx, cy, cz;
-  std::vector<std::int32_t> candidateHit, available;
-  std::array<std::int32_t, kNumPlanes + 1> candidateStart{};
+  SelectedHits takeable;  // the hits an end may take: free, or on a 3-hit track
   std::vector<std::uint8_t> dropped;
 };
 
