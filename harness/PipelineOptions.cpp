@@ -24,6 +24,9 @@ void PipelineOptions::add(CLI::App* cmd, const char* defaultGec) {
   cmd->add_option("--overlap-seeds", params.overlapSeeds, "Seed 3-hit tracks from hit pairs in a module overlap (true/false)")->capture_default_str();
   cmd->add_option("--overlap-seed-window", params.overlapSeedWindow, "mm, |dx| and |dy| between the two hits of an overlap pair")->capture_default_str();
   cmd->add_option("--max-scatter-overlap-seed", params.maxScatterOverlapSeed, "mm^2, third hit of an overlap seed")->capture_default_str();
+  cmd->add_option("--shared-hit-seeds", params.sharedHitSeeds, "Seed 3-hit tracks from a free hit pair and a track's first hit (true/false)")->capture_default_str();
+  cmd->add_option("--shared-hit-seed-max-slope", params.sharedHitSeedMaxSlope, "|dx/dz| and |dy/dz| of the free pair of a shared-hit seed")->capture_default_str();
+  cmd->add_option("--max-scatter-shared-hit-seed", params.maxScatterSharedHitSeed, "mm^2, the shared first hit of a shared-hit seed")->capture_default_str();
   cmd->add_option("--seeding-rounds", params.seedingRounds, "Best-first seeding rounds per plane triple, another while one takes seeds (1: no retry)")->capture_default_str();
   cmd->add_option("--max-skipped-planes", params.maxSkippedPlanes, "Planes without hit a candidate survives")->capture_default_str();
   cmd->add_option("--gec", gec, "Global event cut: a fraction of the largest events to drop, or 'off'")->capture_default_str();
@@ -79,6 +82,9 @@ nlohmann::json PipelineOptions::parametersJson() const {
           {"overlap_seeds", params.overlapSeeds},
           {"overlap_seed_window", params.overlapSeedWindow},
           {"max_scatter_overlap_seed", params.maxScatterOverlapSeed},
+          {"shared_hit_seeds", params.sharedHitSeeds},
+          {"shared_hit_seed_max_slope", params.sharedHitSeedMaxSlope},
+          {"max_scatter_shared_hit_seed", params.maxScatterSharedHitSeed},
           {"merge_max_plane_gap", params.mergeMaxPlaneGap},
           {"merge_max_distance", params.mergeMaxDistance},
           {"merge_max_slope_difference", params.mergeMaxSlopeDifference},

@@ -32,6 +32,7 @@ add_library(velobench_kernels
   pipeline/Gec.cpp
   pipeline/Pipeline.cpp
   pipeline/OverlapSeeding.cpp
+  pipeline/SharedHitSeeding.cpp
   pipeline/TrackMerging.cpp
   backends/Scalar.cpp
   backends/Sse.cpp

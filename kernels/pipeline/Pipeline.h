@@ -13,6 +13,7 @@
 #include "kernels/pipeline/EventHits.h"
 #include "kernels/pipeline/Fit.h"
 #include "kernels/pipeline/OverlapSeeding.h"
+#include "kernels/pipeline/SharedHitSeeding.h"
 #include "kernels/pipeline/TrackMerging.h"
 #include "kernels/pipeline/Tracking.h"
 
@@ -67,6 +68,7 @@ private:
   TrackingWorkspace m_tracking;
   MergeWorkspace m_merging;
   OverlapSeedWorkspace m_overlapSeeds;
+  SharedHitSeedWorkspace m_sharedHitSeeds;
   EventHits m_hits;
   TrackList m_tracks;
   std::vector<FittedTrack> m_fitted;

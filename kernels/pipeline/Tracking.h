@@ -17,7 +17,7 @@ namespace velobench {
 struct TrackingParameters {
   float maxScatterSeeding = 0.08f;   // mm^2, squared distance of the third hit to the extrapolation (paper: 0.1)
   float maxScatterExtending = 0.08f;  // mm^2 (the paper: 0.1; tuned on the shared events, see README)
-  float maxScatter3Hits = 0.02f;     // mm^2: three-hit tracks are kept only below this
+  float maxScatter3Hits = 0.018f;    // mm^2: three-hit tracks are kept only below this
   int maxSkippedPlanes = 1;          // planes without a hit a candidate survives
   int seedingRounds = 2;             // best-first seeding rounds per plane triple, while one takes seeds (1: no retry)
   bool overlapHits = true;           // also attach the hit of the other module of a plane (overlap)
@@ -31,6 +31,9 @@ struct TrackingParameters {
   bool overlapSeeds = true;               // 3-hit tracks from a module overlap (OverlapSeeding.h)
   float overlapSeedWindow = 5.0f;         // mm, |dx| and |dy| between the two hits of the pair
   float maxScatterOverlapSeed = 0.03f;    // mm^2, the third hit of an overlap seed (OverlapSeeding.h)
+  bool sharedHitSeeds = true;             // 3-hit tracks sharing a track's first hit (SharedHitSeeding.h)
+  float sharedHitSeedMaxSlope = 0.2f;     // |dx/dz| and |dy/dz| of the free pair
+  float maxScatterSharedHitSeed = 0.005f;  // mm^2, the shared hit's distance to the pair's line
 };
 
 // Candidate counts N the tracking is instantiated for (a compile-time constant each).
