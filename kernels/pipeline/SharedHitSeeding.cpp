@@ -59,12 +59,15 @@ int seedFromTrackFirstHits(const EventHits& hits, const TrackingParameters& para
         if (!flag[j]) continue;
         const float dc = cz - bz[j], vx = cx - bx[j], vy = cy - by[j];
         std::int32_t* const ok = flag + nb;
+        std::int32_t found = 0;
         for (std::int32_t i = 0; i < na; ++i) {
           const float da = az[i] - bz[j], ux = ax[i] - bx[j], uy = ay[i] - by[j];
           const float ex = vx * da - ux * dc, ey = vy * da - uy * dc;
           const float r = maxSlope * std::abs(da);
           ok[i] = (ex * ex + ey * ey < cut * da * da) & (std::abs(ux) <= r) & (std::abs(uy) <= r);
+          found |= ok[i];
         }
+        if (!found) continue;
         for (std::int32_t i = 0; i < na; ++i) {
           if (!ok[i]) continue;
           const float da = az[i] - bz[j], ex = vx * da - (ax[i] - bx[j]) * dc, ey = vy * da - (ay[i] - by[j]) * dc;
