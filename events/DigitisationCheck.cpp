@@ -24,8 +24,8 @@ void DigitisationCheck::addEvent(const Event& ev, const VeloGeometry& geometry) 
     if (!pure || rc.pixelCount != pixelsOfMc[owner]) continue;
     const float dx = c.x[owner] - rc.x, dy = c.y[owner] - rc.y, dz = c.z[owner] - rc.z;
     residualsUm.push_back(1000.f * std::sqrt(dx * dx + dy * dy + dz * dz));
-    const auto& r = geometry.sensor(rc.sensor).rotation;  // local axes are its columns
-    const float du = r[0] * dx + r[3] * dy + r[6] * dz, dv = r[1] * dx + r[4] * dy + r[7] * dz;
+    const auto& q = geometry.sensor(rc.sensor).inverse;  // global to local axes
+    const float du = q[0] * dx + q[1] * dy + q[2] * dz, dv = q[3] * dx + q[4] * dy + q[5] * dz;
     inPlaneResidualsUm.push_back(1000.f * std::sqrt(du * du + dv * dv));
     const Point3 local = geometry.globalToLocal(rc.sensor, {rc.x, rc.y, rc.z});
     samples.push_back({rc.sensor, local.x, local.y, {1000.f * dx, 1000.f * dy, 1000.f * dz}});
@@ -94,15 +94,21 @@ DigitisationCheck::GridOffset DigitisationCheck::inputGridOffset() const {
   out.residualsUm.reserve(samples.size());
   for (const auto& s : samples) {
     const auto o = map.offsetUm(s.sensor, s.u, s.v);
-    double left = 0, offset = 0;
-    for (int k = 0; k < 3; ++k) {
-      left += (s.d[k] - o[k]) * (s.d[k] - o[k]);
-      offset += o[k] * o[k];
-    }
+    double left = 0;
+    for (int k = 0; k < 3; ++k) left += (s.d[k] - o[k]) * (s.d[k] - o[k]);
     out.residualsUm.push_back(static_cast<float>(std::sqrt(left)));
-    out.maxSensorOffsetUm = std::max(out.maxSensorOffsetUm, std::sqrt(offset));
   }
+  out.maxSensorOffsetUm = largestOffsetUm(map);
   return out;
+}
+
+double DigitisationCheck::largestOffsetUm(const SensorOffsetMap& map) const {
+  double largest = 0;
+  for (const auto& s : samples) {
+    const auto o = map.offsetUm(s.sensor, s.u, s.v);
+    largest = std::max(largest, std::sqrt(o[0] * o[0] + o[1] * o[1] + o[2] * o[2]));
+  }
+  return largest;
 }
 
 ResidualSummary summarise(const std::vector<float>& residualsUm) {

@@ -10,8 +10,10 @@
 // per-sensor affine map of the residual over the sensor's local (x, y), fitted by least squares
 // (9 numbers per sensor against thousands of clusters, so it takes the systematic part only), and
 // the residual left after removing it is reported beside the full one. The importer fits the same
-// map and digitises with it (Digitiser::digitise), so that pixel counts are chosen on the grid
-// the input positions were made on.
+// map, digitises on the geometry moved by it (VeloGeometry::withSensorOffsets), so that pixel
+// counts are chosen on the grid the input positions were made on, and stores it in the .vpev
+// file; `velobench info` then measures the round trip on that moved geometry, the frame of the
+// input, and on the nominal one.
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -51,6 +53,8 @@ struct DigitisationCheck {
     double maxSensorOffsetUm = 0;    // largest offset the maps give at any sample
   };
   GridOffset inputGridOffset() const;
+  // The largest offset `map` gives at any sample's position.
+  double largestOffsetUm(const SensorOffsetMap& map) const;
 };
 
 // rms, p99 and max of a set of residuals.

@@ -140,7 +140,7 @@ int Digitiser::findSensor(int module, Point3 g) const {
   return best;
 }
 
-void Digitiser::digitise(Event& ev, DigitiserStats* stats, const SensorOffsetMap* inputOffset) const {
+void Digitiser::digitise(Event& ev, DigitiserStats* stats) const {
   const auto& c = ev.truth.clusters;
   // pixel channel -> MC cluster; std::map keeps channels sorted for the links and the SPs.
   std::map<std::uint32_t, std::uint32_t> pixelOwner;
@@ -154,11 +154,7 @@ void Digitiser::digitise(Event& ev, DigitiserStats* stats, const SensorOffsetMap
         ++local.outsideSensors;
         continue;
       }
-      Point3 l = m_geometry.globalToLocal(s, g);
-      if (inputOffset) {
-        const auto o = inputOffset->offsetUm(s, l.x, l.y);
-        l = m_geometry.globalToLocal(s, {g.x - 0.001f * float(o[0]), g.y - 0.001f * float(o[1]), g.z - 0.001f * float(o[2])});
-      }
+      const Point3 l = m_geometry.globalToLocal(s, g);
       const float meanCol = m_geometry.columnOfLocalX(l.x);
       const float meanRow = VeloGeometry::rowOfLocalY(l.y);
       // The most likely pixel count whose 1/n centroid grid gives the position back; when none

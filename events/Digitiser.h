@@ -8,16 +8,16 @@
 // distribution of real VELO clusters, with diagonal-only shapes rare), so that a 2x2 cluster at a
 // half-pixel position comes back as four pixels, not as a diagonal pair. Pixels are packed into
 // SPs with the isolation flag, and every pixel keeps a truth link to its MC cluster.
-// The importer (loadEvents) digitises twice: the Upgrade 1 JSON positions sit off this geometry's
-// grid by up to 2 um per sensor, so the second pass is told that offset, fitted on the first
-// pass's round trip (DigitisationCheck), and chooses pixels on the grid the positions were made on.
+// The importer (importVelopixEvents) digitises twice: the Upgrade 1 JSON positions sit off this
+// geometry's grid by up to 2 um per sensor, so the second pass runs on the geometry moved by that
+// offset (VeloGeometry::withSensorOffsets), fitted on the first pass's round trip
+// (DigitisationCheck), and chooses pixels on the grid the positions were made on.
 #include <array>
 #include <cstdint>
 #include <vector>
 
 #include "events/Event.h"
 #include "events/Geometry.h"
-#include "events/SensorOffsetMap.h"
 
 namespace velobench {
 
@@ -25,8 +25,8 @@ struct DigitiserOptions {
   int maxPixelsPerCluster = 8;
   // In-plane distance within which a pixel count "reproduces" a position. The JSON positions are
   // rounded to 1 um in each global coordinate (up to 0.7 um in the plane); their per-sensor
-  // offset from this geometry's grid (up to about 2 um) is removed first when the importer gives
-  // it (digitise's inputOffset).
+  // offset from the nominal geometry's grid (up to about 2 um) is removed by digitising on the
+  // geometry moved by it.
   float positionToleranceMm = 0.0012f;
   // Real VELO raw data, data/minbias_2018_10events.mdf (20085 clusters, 2.005 pixels each):
   // the fraction of clusters of 1, 2, ..., 7 and 8 or more pixels (`velobench info` prints it),
@@ -49,10 +49,9 @@ class Digitiser {
 public:
   explicit Digitiser(const VeloGeometry& geometry, DigitiserOptions options = {});
 
-  // Fills ev.banks and ev.truth.pixelLinks from ev.truth.clusters. With `inputOffset`, the
-  // pixels are chosen for each position minus the input's offset at that point (its frame's
-  // pixel grid); the truth positions stay as they are.
-  void digitise(Event& ev, DigitiserStats* stats = nullptr, const SensorOffsetMap* inputOffset = nullptr) const;
+  // Fills ev.banks and ev.truth.pixelLinks from ev.truth.clusters; the truth positions stay as
+  // they are.
+  void digitise(Event& ev, DigitiserStats* stats = nullptr) const;
 
   // The sensor of `module` whose plane and area hold the global point, or -1.
   int findSensor(int module, Point3 global) const;

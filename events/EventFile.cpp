@@ -1,6 +1,7 @@
 #include "events/EventFile.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 
@@ -18,6 +19,19 @@ constexpr std::uint32_t kRecordMagic = 0x56455645;  // "EVEV"
 constexpr std::size_t kFileHeaderSize = 32;
 constexpr std::size_t kRecordHeaderSize = 24;
 constexpr std::size_t kIndexEntrySize = 24;
+constexpr std::uint32_t kSensorOffsetsMagic = 0x46464f53;  // "SOFF"
+constexpr std::size_t kSensorOffsetsTerms = std::size_t(kNumSensors) * 9;
+constexpr std::size_t kSensorOffsetsSize = 8 + 8 * kSensorOffsetsTerms;
+constexpr std::uint32_t kFileHasSensorOffsets = 1u;
+
+std::vector<std::uint8_t> sensorOffsetTermBytes(const SensorOffsetMap& map) {
+  std::vector<std::uint8_t> out(8 * kSensorOffsetsTerms);
+  std::size_t k = 0;
+  for (const auto& sensor : map.terms)
+    for (const auto& term : sensor)
+      for (double v : term) std::memcpy(out.data() + 8 * k++, &v, 8);
+  return out;
+}
 
 class ByteWriter {
 public:
@@ -147,6 +161,13 @@ void EventFileWriter::add(const Event& ev) {
 
 void EventFileWriter::finish() {
   if (m_bytes.empty()) m_bytes.resize(kFileHeaderSize, 0);
+  if (m_sensorOffsets) {
+    const auto terms = sensorOffsetTermBytes(*m_sensorOffsets);
+    ByteWriter w(m_bytes);
+    w.put<std::uint32_t>(kSensorOffsetsMagic);
+    w.put<std::uint32_t>(crc32(terms));
+    m_bytes.insert(m_bytes.end(), terms.begin(), terms.end());
+  }
   const std::uint64_t indexOffset = m_bytes.size();
   std::vector<std::uint8_t> index;
   ByteWriter iw(index);
@@ -160,7 +181,7 @@ void EventFileWriter::finish() {
   m_bytes.insert(m_bytes.end(), index.begin(), index.end());
   ByteWriter(m_bytes).put(indexCrc);
   std::memcpy(m_bytes.data(), kEventFileMagic, 8);
-  const std::uint32_t version = kEventFileVersion, flags = 0;
+  const std::uint32_t version = kEventFileVersion, flags = m_sensorOffsets ? kFileHasSensorOffsets : 0u;
   const std::uint64_t count = m_index.size();
   std::memcpy(m_bytes.data() + 8, &version, 4);
   std::memcpy(m_bytes.data() + 12, &flags, 4);
@@ -182,14 +203,38 @@ EventFileReader::EventFileReader(std::string path) : m_path(std::move(path)), m_
   if (std::memcmp(header.data(), kEventFileMagic, 8) != 0) throwInputError(m_path, "bad magic: not a .vpev event file");
   h.skip(8, "magic");
   const auto version = h.read<std::uint32_t>("version");
-  if (version != kEventFileVersion) throwInputError(m_path, "unsupported .vpev version " + std::to_string(version));
-  h.read<std::uint32_t>("flags");
+  if (version != 1 && version != kEventFileVersion) throwInputError(m_path, "unsupported .vpev version " + std::to_string(version));
+  const auto fileFlags = h.read<std::uint32_t>("flags");
+  if (version == 1 ? fileFlags != 0 : (fileFlags & ~kFileHasSensorOffsets) != 0)
+    throwInputError(m_path, "unknown header flags " + std::to_string(fileFlags) + " for .vpev version " + std::to_string(version));
   const auto count = h.read<std::uint64_t>("event count");
   const auto indexOffset = h.read<std::uint64_t>("index offset");
-  if (indexOffset < kFileHeaderSize || indexOffset > m_fileSize || count > (m_fileSize - indexOffset) / kIndexEntrySize ||
+  // Events end where the sensor offsets begin, when there are any, else at the index.
+  const std::uint64_t offsetsSize = (fileFlags & kFileHasSensorOffsets) ? kSensorOffsetsSize : 0;
+  if (indexOffset < kFileHeaderSize + offsetsSize || indexOffset > m_fileSize || count > (m_fileSize - indexOffset) / kIndexEntrySize ||
       m_fileSize - indexOffset != count * kIndexEntrySize + 4)
     throwInputError(m_path, "truncated or corrupted: the index of " + std::to_string(count) + " events at byte offset " +
                                 std::to_string(indexOffset) + " does not fit a file of " + std::to_string(m_fileSize) + " bytes");
+  const std::uint64_t eventsEnd = indexOffset - offsetsSize;
+  if (offsetsSize) {
+    std::vector<std::uint8_t> block(offsetsSize);
+    m_in.seekg(static_cast<std::streamoff>(eventsEnd));
+    m_in.read(reinterpret_cast<char*>(block.data()), static_cast<std::streamsize>(block.size()));
+    ByteReader b(block, m_path, eventsEnd);
+    if (b.read<std::uint32_t>("sensor offsets magic") != kSensorOffsetsMagic) b.fail("bad sensor offsets magic");
+    const auto storedCrc = b.read<std::uint32_t>("sensor offsets checksum");
+    if (storedCrc != crc32(std::span(block).subspan(8)))
+      throwInputError(m_path, "sensor offsets checksum mismatch at byte offset " + std::to_string(eventsEnd));
+    SensorOffsetMap map;
+    for (auto& sensor : map.terms)
+      for (auto& term : sensor)
+        for (double& v : term) {
+          v = b.read<double>("sensor offsets");
+          if (!std::isfinite(v) || std::abs(v) > 1e3)
+            throwInputError(m_path, "sensor offset out of range (" + std::to_string(v) + " um) at byte offset " + std::to_string(eventsEnd));
+        }
+    m_sensorOffsets = map;
+  }
   std::vector<std::uint8_t> index(m_fileSize - indexOffset);
   m_in.seekg(static_cast<std::streamoff>(indexOffset));
   m_in.read(reinterpret_cast<char*>(index.data()), static_cast<std::streamsize>(index.size()));
@@ -200,8 +245,8 @@ EventFileReader::EventFileReader(std::string path) : m_path(std::move(path)), m_
     e.size = in.read<std::uint64_t>("index");
     e.crc32 = in.read<std::uint32_t>("index");
     e.flags = in.read<std::uint32_t>("index");
-    if (e.offset < kFileHeaderSize || e.offset > indexOffset || indexOffset - e.offset < kRecordHeaderSize ||
-        e.size > indexOffset - e.offset - kRecordHeaderSize)
+    if (e.offset < kFileHeaderSize || e.offset > eventsEnd || eventsEnd - e.offset < kRecordHeaderSize ||
+        e.size > eventsEnd - e.offset - kRecordHeaderSize)
       throwInputError(m_path, "corrupted index entry for event " + std::to_string(&e - m_index.data()));
   }
   const auto storedCrc = in.read<std::uint32_t>("index checksum");
@@ -259,34 +304,48 @@ std::vector<std::string> jsonFilesIn(const std::string& folder) {
 }
 }  // namespace
 
-std::vector<Event> loadEvents(const std::string& path, const std::string& geometryPath, std::size_t maxEvents) {
+std::vector<Event> importVelopixEvents(const std::vector<std::string>& inputs, const std::string& geometryPath,
+                                       std::size_t maxEvents, SensorOffsetMap& offsets) {
   std::vector<Event> events;
-  auto full = [&] { return maxEvents && events.size() >= maxEvents; };
-  if (std::filesystem::is_directory(path) || endsWith(path, ".json")) {
-    const auto geometry = VeloGeometry::load(geometryPath);
-    const Digitiser digitiser(geometry);
+  const auto geometry = VeloGeometry::load(geometryPath);
+  const Digitiser nominal(geometry);
+  for (const auto& path : inputs) {
     const auto files = std::filesystem::is_directory(path) ? jsonFilesIn(path) : std::vector<std::string>{path};
     if (files.empty()) throwInputError(path, "no .json event files in this folder");
     for (const auto& f : files) {
-      if (full()) break;
+      if (maxEvents && events.size() >= maxEvents) break;
       Event ev = importVelopixJson(f);
       ev.number = events.size();
-      digitiser.digitise(ev);
+      nominal.digitise(ev);
       events.push_back(std::move(ev));
     }
-    // Second pass on the grid the positions were made on: the input's per-sensor offset from
-    // this geometry, fitted on the first pass's round trip (DigitisationCheck.h).
-    DigitisationCheck check;
-    for (const auto& ev : events) check.addEvent(ev, geometry);
-    const SensorOffsetMap inputOffset = check.fitInputGridOffset();
-    for (auto& ev : events) digitiser.digitise(ev, nullptr, &inputOffset);
+  }
+  // Second pass on the grid the positions were made on (DigitisationCheck.h).
+  DigitisationCheck check;
+  for (const auto& ev : events) check.addEvent(ev, geometry);
+  offsets = check.fitInputGridOffset();
+  const VeloGeometry moved = geometry.withSensorOffsets(offsets);
+  const Digitiser digitiser(moved);
+  for (auto& ev : events) digitiser.digitise(ev);
+  return events;
+}
+
+std::vector<Event> loadEvents(const std::string& path, const std::string& geometryPath, std::size_t maxEvents,
+                              SensorOffsetMap* offsets) {
+  SensorOffsetMap found;
+  std::vector<Event> events;
+  auto full = [&] { return maxEvents && events.size() >= maxEvents; };
+  if (std::filesystem::is_directory(path) || endsWith(path, ".json")) {
+    events = importVelopixEvents({path}, geometryPath, maxEvents, found);
   } else if (endsWith(path, ".mdf")) {
     MdfReader mdf(path);
     for (std::size_t i = 0; i < mdf.eventCount() && !full(); ++i) events.push_back(mdf.vpEvent(i));
   } else {
     EventFileReader reader(path);
+    found = reader.sensorOffsets();
     for (std::size_t i = 0; i < reader.eventCount() && !full(); ++i) events.push_back(reader.read(i));
   }
+  if (offsets) *offsets = found;
   return events;
 }
 

@@ -2,15 +2,17 @@
 // The native event file (.vpev). Layout and rules: events/EventFile.md.
 #include <cstdint>
 #include <fstream>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "events/Event.h"
+#include "events/SensorOffsetMap.h"
 
 namespace velobench {
 
 inline constexpr char kEventFileMagic[8] = {'V', 'P', 'E', 'V', 'E', 'N', 'T', '\0'};
-inline constexpr std::uint32_t kEventFileVersion = 1;
+inline constexpr std::uint32_t kEventFileVersion = 2;  // 1 is read too (no sensor offsets)
 
 struct EventIndexEntry {
   std::uint64_t offset;  // of the event record header, from the start of the file
@@ -28,11 +30,14 @@ class EventFileWriter {
 public:
   explicit EventFileWriter(std::string path) : m_path(std::move(path)) {}
   void add(const Event& ev);
+  // The frame the events' positions were made in (velobench import of velopix JSON).
+  void setSensorOffsets(const SensorOffsetMap& offsets) { m_sensorOffsets = offsets; }
   void finish();
   std::size_t eventCount() const { return m_index.size(); }
 
 private:
   std::string m_path;
+  std::optional<SensorOffsetMap> m_sensorOffsets;
   std::vector<std::uint8_t> m_bytes;
   std::vector<EventIndexEntry> m_index;
 };
@@ -46,16 +51,28 @@ public:
   Event read(std::size_t i);  // verifies the checksum; InputError when it does not match
   std::vector<Event> readAll();
   const std::string& path() const { return m_path; }
+  // Zero for a file without them (MDF imports, version 1).
+  const SensorOffsetMap& sensorOffsets() const { return m_sensorOffsets; }
 
 private:
   std::string m_path;
+  SensorOffsetMap m_sensorOffsets;
   std::ifstream m_in;
   std::uint64_t m_fileSize = 0;
   std::vector<EventIndexEntry> m_index;
 };
 
-// Reads events from a .vpev file, an MDF file or velopix JSON (a file or a folder of them;
-// JSON events are digitised with `geometryPath`), chosen by extension.
-std::vector<Event> loadEvents(const std::string& path, const std::string& geometryPath, std::size_t maxEvents = 0);
+// Imports velopix JSON events (files or folders of them, in order) and digitises them with the
+// geometry of `geometryPath` twice: the second time on that geometry moved by the input's
+// per-sensor offsets, fitted on the first pass's round trip and returned in `offsets`.
+std::vector<Event> importVelopixEvents(const std::vector<std::string>& inputs, const std::string& geometryPath,
+                                       std::size_t maxEvents, SensorOffsetMap& offsets);
+
+// Reads events from a .vpev file, an MDF file or velopix JSON (a file or a folder of them,
+// imported as above), chosen by extension. `offsets`, when given, receives the sensor offsets of
+// the frame the events' positions were made in: the file's (a .vpev), the fitted ones (JSON), or
+// zero (MDF). Reconstruct them on VeloGeometry::withSensorOffsets of those.
+std::vector<Event> loadEvents(const std::string& path, const std::string& geometryPath, std::size_t maxEvents = 0,
+                              SensorOffsetMap* offsets = nullptr);
 
 }  // namespace velobench

@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "events/ByteReader.h"
+#include "events/SensorOffsetMap.h"
 
 namespace velobench {
 
@@ -32,8 +33,10 @@ VeloGeometry VeloGeometry::load(const std::string& path) {
   const auto nTrans = in.read<std::uint64_t>("n_trans");
   if (nSensors != kNumSensors || nTrans != 12) in.fail("sensor transforms: expected 208 x 12");
   for (auto& s : g.m_sensors) {
-    for (auto& r : s.rotation) r = in.read<float>("rotation");
+    for (auto& r : s.matrix) r = in.read<float>("rotation");
     for (auto& t : s.translation) t = in.read<float>("translation");
+    for (int i = 0; i < 3; ++i)
+      for (int k = 0; k < 3; ++k) s.inverse[3 * i + k] = s.matrix[3 * k + i];
   }
   for (int c = 0; c < kSensorColumns; ++c) {
     if (!(g.m_xPitch[c] > 0.f) || (c > 0 && !(g.m_localX[c] > g.m_localX[c - 1])))
@@ -55,19 +58,47 @@ float VeloGeometry::columnOfLocalX(float localX) const {
   return static_cast<float>(cx) + (localX - m_localX[cx]) / m_xPitch[cx];
 }
 
+VeloGeometry VeloGeometry::withSensorOffsets(const SensorOffsetMap& offsets) const {
+  VeloGeometry g = *this;
+  for (int s = 0; s < kNumSensors; ++s) {
+    const auto& c = offsets.terms[s];  // um: constant, per mm of local x, per mm of local y
+    bool zero = true;
+    for (const auto& row : c)
+      for (double v : row) zero = zero && v == 0.0;
+    if (zero) continue;
+    auto& t = g.m_sensors[s];
+    std::array<double, 9> m{};
+    for (int k = 0; k < 3; ++k) {
+      m[3 * k + 0] = double(t.matrix[3 * k + 0]) + 1e-3 * c[1][k];
+      m[3 * k + 1] = double(t.matrix[3 * k + 1]) + 1e-3 * c[2][k];
+      m[3 * k + 2] = t.matrix[3 * k + 2];
+      t.translation[k] = static_cast<float>(double(t.translation[k]) + 1e-3 * c[0][k]);
+    }
+    // The inverse by cofactors; M stays within a few 1e-6 of a rotation, far from singular.
+    const double det = m[0] * (m[4] * m[8] - m[5] * m[7]) - m[1] * (m[3] * m[8] - m[5] * m[6]) + m[2] * (m[3] * m[7] - m[4] * m[6]);
+    const std::array<double, 9> inv = {(m[4] * m[8] - m[5] * m[7]) / det, (m[2] * m[7] - m[1] * m[8]) / det, (m[1] * m[5] - m[2] * m[4]) / det,
+                                       (m[5] * m[6] - m[3] * m[8]) / det, (m[0] * m[8] - m[2] * m[6]) / det, (m[2] * m[3] - m[0] * m[5]) / det,
+                                       (m[3] * m[7] - m[4] * m[6]) / det, (m[1] * m[6] - m[0] * m[7]) / det, (m[0] * m[4] - m[1] * m[3]) / det};
+    for (int i = 0; i < 9; ++i) {
+      t.matrix[i] = static_cast<float>(m[i]);
+      t.inverse[i] = static_cast<float>(inv[i]);
+    }
+  }
+  return g;
+}
+
 Point3 VeloGeometry::localToGlobal(int s, float lx, float ly) const {
   const auto& t = m_sensors[s];
-  const auto& r = t.rotation;
+  const auto& r = t.matrix;
   return {r[0] * lx + r[1] * ly + t.translation[0], r[3] * lx + r[4] * ly + t.translation[1],
           r[6] * lx + r[7] * ly + t.translation[2]};
 }
 
 Point3 VeloGeometry::globalToLocal(int s, Point3 g) const {
   const auto& t = m_sensors[s];
-  const auto& r = t.rotation;
+  const auto& q = t.inverse;
   const float dx = g.x - t.translation[0], dy = g.y - t.translation[1], dz = g.z - t.translation[2];
-  // R is a rotation: its inverse is its transpose.
-  return {r[0] * dx + r[3] * dy + r[6] * dz, r[1] * dx + r[4] * dy + r[7] * dz, r[2] * dx + r[5] * dy + r[8] * dz};
+  return {q[0] * dx + q[1] * dy + q[2] * dz, q[3] * dx + q[4] * dy + q[5] * dz, q[6] * dx + q[7] * dy + q[8] * dz};
 }
 
 }  // namespace velobench

@@ -28,9 +28,13 @@ struct Point3 {
 };
 
 struct SensorTransform {
-  std::array<float, 9> rotation;     // row-major R, global = R * local + T
+  std::array<float, 9> matrix;       // row-major M, global = M * local + T: the file's rotation,
+                                     // plus the sensor's offset map when one is applied
   std::array<float, 3> translation;  // mm
+  std::array<float, 9> inverse;      // M^-1: the transpose while M is a rotation
 };
+
+struct SensorOffsetMap;
 
 class VeloGeometry {
 public:
@@ -53,6 +57,10 @@ public:
   // Inverse of the above for the digitiser.
   float columnOfLocalX(float localX) const;
   static float rowOfLocalY(float localY) { return localY / kPixelSize - 0.5f; }
+
+  // This geometry with every sensor moved by its affine offset map (SensorOffsetMap.h): the frame
+  // an input's positions were made in. A sensor whose map is zero keeps its transform.
+  VeloGeometry withSensorOffsets(const SensorOffsetMap& offsets) const;
 
   Point3 localToGlobal(int sensor, float localX, float localY) const;
   Point3 globalToLocal(int sensor, Point3 global) const;  // z = distance from the sensor plane

@@ -1,8 +1,9 @@
 #pragma once
 // How far positions given in one frame sit from this geometry's: per sensor, an affine map from
-// the local (u, v) in mm to an offset (x, y, z) in um, global axes. Fitted by DigitisationCheck
-// from the residuals of digitised clusters; used by the Digitiser to choose pixels on the grid
-// the input positions were made on.
+// the local (u, v) in mm to an offset (x, y, z) in um, global axes (an alignment of the input's
+// simulation against velo_geometry.bin). Fitted by DigitisationCheck from the residuals of
+// digitised clusters, folded into the sensor transforms by VeloGeometry::withSensorOffsets (the
+// digitiser's second pass, and every command that clusters the events), stored in the .vpev file.
 #include <array>
 
 #include "events/Geometry.h"

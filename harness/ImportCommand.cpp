@@ -22,20 +22,32 @@ void addImportCommand(CLI::App& app, Common& common) {
   cmd->add_option("inputs", opt->inputs, "Input files or folders")->required()->check(CLI::ExistingPath);
   cmd->callback([opt, &common] {
     EventFileWriter writer(opt->output);
-    std::size_t truth = 0;
+    const bool isMdf = opt->format == "mdf";
     for (const auto& in : opt->inputs) {
-      const bool isMdf = opt->format == "mdf";
       if (isMdf && std::filesystem::is_directory(in)) throwInputError(in, "--format mdf takes MDF files, not folders");
       if (!isMdf && !std::filesystem::is_directory(in) && std::filesystem::path(in).extension() != ".json")
         throwInputError(in, "--format velopix-json takes .json files or folders of them");
       if (isMdf && std::filesystem::path(in).extension() != ".mdf") throwInputError(in, "--format mdf takes .mdf files");
-      const std::size_t left = opt->maxEvents ? opt->maxEvents - writer.eventCount() : 0;
-      if (opt->maxEvents && left == 0) break;
-      for (auto& ev : loadEvents(in, common.geometryPath, left)) {
+    }
+    std::size_t truth = 0;
+    auto add = [&](std::vector<Event> events) {
+      for (auto& ev : events) {
         ev.number = writer.eventCount();
         truth += ev.hasTruth;
         writer.add(ev);
       }
+    };
+    if (isMdf) {
+      for (const auto& in : opt->inputs) {
+        const std::size_t left = opt->maxEvents ? opt->maxEvents - writer.eventCount() : 0;
+        if (opt->maxEvents && left == 0) break;
+        add(loadEvents(in, common.geometryPath, left));
+      }
+    } else {
+      // One import of every input: one fit of the sensor offsets of the frame they were made in.
+      SensorOffsetMap offsets;
+      add(importVelopixEvents(opt->inputs, common.geometryPath, opt->maxEvents, offsets));
+      writer.setSensorOffsets(offsets);
     }
     writer.finish();
     std::printf("wrote %zu events (%zu with truth) to %s\n", writer.eventCount(), truth, opt->output.c_str());

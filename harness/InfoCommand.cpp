@@ -29,13 +29,17 @@ void addInfoCommand(CLI::App& app, Common& common) {
   cmd->add_flag("--json", opt->json, "Print JSON instead of text");
   cmd->add_option("--max-events", opt->maxEvents, "Read at most this many events (0: all)");
   cmd->callback([opt, &common] {
-    const auto geometry = VeloGeometry::load(common.geometryPath);
-    const auto events = loadEvents(opt->input, common.geometryPath, opt->maxEvents);
+    // The events are clustered in the frame their positions were made in: the nominal geometry
+    // moved by the file's sensor offsets (zero for raw data).
+    SensorOffsetMap offsets;
+    const auto events = loadEvents(opt->input, common.geometryPath, opt->maxEvents, &offsets);
+    const auto nominal = VeloGeometry::load(common.geometryPath);
+    const auto geometry = nominal.withSensorOffsets(offsets);
     std::uint64_t clusters = 0, sps = 0, banks = 0, withTruth = 0, withLinks = 0, particles = 0, refClusters = 0, refPixels = 0;
     std::uint64_t isolated = 0, bankErrors = 0;
     // sizeHistogram[k]: reference clusters of k pixels, the last bin holds every larger one.
     std::vector<std::uint64_t> sizeHistogram(kClusterSizeBins + 1, 0);
-    DigitisationCheck check;
+    DigitisationCheck check, nominalCheck;
     nlohmann::json found = nlohmann::json::array();
     ClusteringWorkspace workspace;
     for (const auto& ev : events) {
@@ -61,6 +65,7 @@ void addInfoCommand(CLI::App& app, Common& common) {
         if (!ev.truth.pixelLinks.empty()) {
           ++withLinks;
           check.addEvent(ev, geometry);
+          nominalCheck.addEvent(ev, nominal);
         }
       } else {
         clusters += ref.size();
@@ -86,6 +91,8 @@ void addInfoCommand(CLI::App& app, Common& common) {
     const ResidualSummary inPlane = summarise(check.inPlaneResidualsUm);
     const auto gridOffset = withLinks ? check.inputGridOffset() : DigitisationCheck::GridOffset{};
     const ResidualSummary digitiserResidual = summarise(gridOffset.residualsUm);
+    const ResidualSummary nominalResidual = summarise(nominalCheck.residualsUm);
+    const double fileOffsetMax = check.largestOffsetUm(offsets);
     if (withLinks) {
       j["digitisation"] = {{"events", withLinks},
                            {"mc_clusters", check.mcClusters},
@@ -95,6 +102,9 @@ void addInfoCommand(CLI::App& app, Common& common) {
                            {"input_grid_offset_max_um", gridOffset.maxSensorOffsetUm},
                            {"position_residual_without_input_offset_um",
                             {{"rms", digitiserResidual.rms}, {"p99", digitiserResidual.p99}, {"max", digitiserResidual.max}}},
+                           {"sensor_offsets_max_um", fileOffsetMax},
+                           {"position_residual_nominal_geometry_um",
+                            {{"rms", nominalResidual.rms}, {"p99", nominalResidual.p99}, {"max", nominalResidual.max}}},
                            {"pixels_per_cluster_mean", check.pixelsPerCluster()}};
     }
     if (opt->json) {
@@ -114,9 +124,12 @@ void addInfoCommand(CLI::App& app, Common& common) {
     if (withLinks) {
       std::printf("  digitisation     %.3f%% of %llu MC clusters recovered as exactly one cluster\n", 100.0 * check.recoveredFraction(),
                   (unsigned long long)check.mcClusters);
-      std::printf("                   position residual rms %.3f um, p99 %.3f um, max %.3f um\n", residual.rms, residual.p99, residual.max);
+      std::printf("                   position residual rms %.3f um, p99 %.3f um, max %.3f um (the input's frame: this\n",
+                  residual.rms, residual.p99, residual.max);
+      std::printf("                   geometry with the file's sensor offsets, up to %.3f um; on the nominal geometry\n", fileOffsetMax);
+      std::printf("                   rms %.3f um, p99 %.3f um, max %.3f um)\n", nominalResidual.rms, nominalResidual.p99, nominalResidual.max);
       std::printf("                   in the sensor plane rms %.3f um, p99 %.3f um, max %.3f um\n", inPlane.rms, inPlane.p99, inPlane.max);
-      std::printf("                   of which the input's offset from this geometry's pixel grid, up to %.3f um\n",
+      std::printf("                   of which an offset left between the input and that frame's pixel grid, up to %.3f um\n",
                   gridOffset.maxSensorOffsetUm);
       std::printf("                   (a fitted affine map per sensor); without it rms %.3f um, p99 %.3f um, max %.3f um\n",
                   digitiserResidual.rms, digitiserResidual.p99, digitiserResidual.max);

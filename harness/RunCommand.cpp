@@ -37,8 +37,9 @@ void addRunCommand(CLI::App& app, Common& common) {
   cmd->add_option("--json", opt->json, "Write the result as JSON to this file");
   opt->pipeline.add(cmd, "0.07");
   cmd->callback([opt, &common] {
-    const auto geometry = VeloGeometry::load(common.geometryPath);
-    const auto all = loadEvents(opt->input, common.geometryPath);
+    SensorOffsetMap offsets;  // the frame the events were made in (EventFile.h)
+    const auto all = loadEvents(opt->input, common.geometryPath, 0, &offsets);
+    const auto geometry = VeloGeometry::load(common.geometryPath).withSensorOffsets(offsets);
     if (all.empty()) throwInputError(opt->input, "no events");
     std::vector<std::uint64_t> sps;
     for (const auto& ev : all) sps.push_back(ev.banks.superPixelCount());

@@ -65,7 +65,8 @@ void addValidateCommand(CLI::App& app, Common& common) {
   cmd->add_option("--max-events", opt->maxEvents, "Validate at most this many events (0: all)");
   opt->pipeline.add(cmd, "");
   cmd->callback([opt, &common] {
-    auto events = loadEvents(opt->input, common.geometryPath, opt->maxEvents);
+    SensorOffsetMap offsets;  // the frame the events were made in (EventFile.h)
+    auto events = loadEvents(opt->input, common.geometryPath, opt->maxEvents, &offsets);
     for (const auto& ev : events)
       if (!ev.hasTruth) throwInputError(opt->input, "event " + std::to_string(ev.number) + " has no Monte-Carlo truth to validate against");
     std::vector<std::uint64_t> sps;
@@ -78,7 +79,7 @@ void addValidateCommand(CLI::App& app, Common& common) {
       for (const auto& ev : events)
         if (ev.truth.pixelLinks.empty())
           throwInputError(opt->input, "--hits raw needs digitised events with pixel truth links; use --hits mc");
-    const auto geometry = VeloGeometry::load(common.geometryPath);
+    const auto geometry = VeloGeometry::load(common.geometryPath).withSensorOffsets(offsets);
     const BackendChoice choice = opt->pipeline.chooseBackend();
 
     LossAnalyser losses;

@@ -49,6 +49,28 @@ TEST(Geometry, LoadsTheVeloGeometry) {
   EXPECT_NEAR(g.columnOfLocalX(g.localXOfColumn(300.25f)), 300.25f, 1e-3);
 }
 
+TEST(Geometry, SensorOffsetsMoveEachSensorByItsAffineMap) {
+  const auto g = VeloGeometry::load(dataPath("velo_geometry.bin"));
+  SensorOffsetMap offsets;
+  offsets.terms[101] = {{{1.0, -0.5, 2.0}, {0.05, 0.0, -0.02}, {0.0, 0.03, 0.01}}};  // um; per mm of u; per mm of v
+  const auto moved = g.withSensorOffsets(offsets);
+  const float u = 12.3f, v = 4.5f;
+  const Point3 p = g.localToGlobal(101, u, v), q = moved.localToGlobal(101, u, v);
+  const auto o = offsets.offsetUm(101, u, v);
+  EXPECT_NEAR(1000.f * (q.x - p.x), o[0], 0.1);  // float mm near z = 400 mm: 0.03 um steps
+  EXPECT_NEAR(1000.f * (q.y - p.y), o[1], 0.1);
+  EXPECT_NEAR(1000.f * (q.z - p.z), o[2], 0.1);
+  const Point3 back = moved.globalToLocal(101, q);
+  EXPECT_NEAR(back.x, u, 1e-4);
+  EXPECT_NEAR(back.y, v, 1e-4);
+  EXPECT_NEAR(back.z, 0.f, 1e-4);
+  // Sensors without a map keep their transform exactly.
+  const Point3 a = g.localToGlobal(100, u, v), b = moved.localToGlobal(100, u, v);
+  EXPECT_EQ(a.x, b.x);
+  EXPECT_EQ(a.y, b.y);
+  EXPECT_EQ(a.z, b.z);
+}
+
 TEST(Geometry, RefusesWrongSizeWithBothSizes) {
   auto bytes = readWholeFile(dataPath("velo_geometry.bin"));
   bytes.resize(bytes.size() - 10);
@@ -163,6 +185,40 @@ TEST(EventFile, RoundTripsAndDetectsCorruption) {
   EXPECT_EQ(back.truth.particles.size(), events[2].truth.particles.size());
   EXPECT_EQ(back.truth.pixelLinks.size(), events[2].truth.pixelLinks.size());
 
+  EXPECT_EQ(r.sensorOffsets().terms[5][0][0], 0.0);  // none written
+  {
+    // Version 1 (before sensor offsets) reads the same; its flags must stay 0.
+    auto v1 = readWholeFile(path);
+    v1[8] = 1;
+    const auto old = test::tempPath("roundtrip-v1.vpev");
+    writeBytes(old, v1);
+    EXPECT_EQ(EventFileReader(old).read(2).banks.words, events[2].banks.words);
+    v1[12] = 1;
+    writeBytes(old, v1);
+    EXPECT_NE(errorOf([&] { EventFileReader rr(old); }).find("unknown header flags"), std::string::npos);
+  }
+
+  // The sensor offsets of the input's frame travel with the file and are checked like events.
+  SensorOffsetMap offsets;
+  offsets.terms[5][0] = {0.5, -1.25, 0.75};
+  offsets.terms[207][2] = {0.01, 0.0, -0.02};
+  {
+    const auto withOffsets = test::tempPath("roundtrip-offsets.vpev");
+    EventFileWriter wo(withOffsets);
+    for (const auto& e : events) wo.add(e);
+    wo.setSensorOffsets(offsets);
+    wo.finish();
+    EventFileReader ro(withOffsets);
+    EXPECT_EQ(ro.sensorOffsets().terms, offsets.terms);
+    EXPECT_EQ(ro.read(1).banks.words, events[1].banks.words);
+    auto bytes = readWholeFile(withOffsets);
+    const std::size_t termAt = bytes.size() - (24 * 3 + 4) - 8 * 208 * 9 + 8 * 45;  // sensor 5's first term
+    bytes[termAt + 3] ^= 0x10;
+    writeBytes(withOffsets, bytes);
+    const auto msg = errorOf([&] { EventFileReader rr(withOffsets); });
+    EXPECT_NE(msg.find("sensor offsets checksum"), std::string::npos) << msg;
+  }
+
   const auto good = readWholeFile(path);
   auto flipped = good;
   flipped[good.size() / 2] ^= 0x01;
@@ -176,19 +232,23 @@ TEST(EventFile, RoundTripsAndDetectsCorruption) {
 }
 
 TEST(Digitiser, RoundTripMeetsTargetsOnBundledEvents) {
-  const auto g = VeloGeometry::load(dataPath("velo_geometry.bin"));
-  auto events = loadEvents(dataPath("bsphiphi.vpev"), dataPath("velo_geometry.bin"), 20);
+  // The foundation issue's targets: 99.5% of MC clusters back as one cluster, their positions
+  // within 2 um, in the frame the input was made in (the file's sensor offsets).
+  SensorOffsetMap offsets;
+  auto events = loadEvents(dataPath("bsphiphi.vpev"), dataPath("velo_geometry.bin"), 20, &offsets);
+  const auto g = VeloGeometry::load(dataPath("velo_geometry.bin")).withSensorOffsets(offsets);
   DigitisationCheck check;
   for (const auto& ev : events) check.addEvent(ev, g);
   EXPECT_GE(check.recoveredFraction(), 0.995);
-  EXPECT_LT(summarise(check.residualsUm).rms, 2.0);
+  EXPECT_LT(summarise(check.residualsUm).p99, 2.0);
+  EXPECT_GT(check.largestOffsetUm(offsets), 0.5);  // the bundled Upgrade 1 events have them
   EXPECT_GT(check.pixelsPerCluster(), 1.0);
 }
 
 // A cluster placed at a chosen centroid (in pixel units of sensor 8, module 2) comes back with
 // the pixel count real clusters make most likely among those that reproduce the centroid.
 // `shiftUm` moves the position along global x, as an input made with another alignment would;
-// `offset` is the map the digitiser is told of.
+// `offset` moves the geometry the digitiser works on.
 std::size_t digitisedPixels(float meanColumn, float meanRow, float shiftUm = 0.f, const SensorOffsetMap* offset = nullptr) {
   const auto g = VeloGeometry::load(dataPath("velo_geometry.bin"));
   const int sensor = 8;
@@ -201,7 +261,8 @@ std::size_t digitisedPixels(float meanColumn, float meanRow, float shiftUm = 0.f
   c.y = {p.y};
   c.z = {p.z};
   for (int m = sensor / kSensorsPerModule + 1; m <= kNumModules; ++m) c.modulePrefix[m] = 1;
-  Digitiser(g).digitise(ev, nullptr, offset);
+  const VeloGeometry moved = offset ? g.withSensorOffsets(*offset) : g;
+  Digitiser(moved).digitise(ev);
   DigitisationCheck check;
   check.addEvent(ev, g);
   EXPECT_EQ(check.recovered, 1u);

@@ -15,7 +15,7 @@ py=/usr/bin/python3
 
 "$vb" info "$src/data/bsphiphi.vpev" --json --max-events 5 >"$tmp/info.json"
 check "info exits 0" "[ $? -eq 0 ]"
-check "info JSON keys" "$py -c 'import json,sys; j=json.load(open(\"$tmp/info.json\")); assert all(k in j for k in (\"events\",\"clusters\",\"super_pixels\",\"banks\",\"truth\",\"clusters_found\")); d=j[\"digitisation\"]; assert d[\"clusters_recovered_fraction\"]>=0.995; assert all(k in d[\"position_residual_um\"] for k in (\"rms\",\"p99\",\"max\")); assert j[\"events\"]==5 and j[\"truth\"] is True'"
+check "info JSON keys" "$py -c 'import json,sys; j=json.load(open(\"$tmp/info.json\")); assert all(k in j for k in (\"events\",\"clusters\",\"super_pixels\",\"banks\",\"truth\",\"clusters_found\")); d=j[\"digitisation\"]; assert d[\"clusters_recovered_fraction\"]>=0.995; assert all(k in d[\"position_residual_um\"] for k in (\"rms\",\"p99\",\"max\")); assert d[\"position_residual_um\"][\"p99\"]<2.0; assert d[\"sensor_offsets_max_um\"]>0.5; assert all(k in d[\"position_residual_nominal_geometry_um\"] for k in (\"rms\",\"p99\",\"max\")); assert j[\"events\"]==5 and j[\"truth\"] is True'"
 
 "$vb" validate --input "$src/data/bsphiphi.vpev" --tracker truth --max-events 20 --json "$tmp/truth.json" >/dev/null
 check "validate truth exits 0" "[ $? -eq 0 ]"
