@@ -217,6 +217,11 @@ TEST(EventFile, RoundTripsAndDetectsCorruption) {
     writeBytes(withOffsets, bytes);
     const auto msg = errorOf([&] { EventFileReader rr(withOffsets); });
     EXPECT_NE(msg.find("sensor offsets checksum"), std::string::npos) << msg;
+    bytes[termAt + 3] ^= 0x10;
+    for (std::size_t cut : {bytes.size() - 80, bytes.size() - 80 - 8 * 208 * 9, bytes.size() - 1}) {
+      writeBytes(withOffsets, std::vector<std::uint8_t>(bytes.begin(), bytes.begin() + cut));
+      EXPECT_NE(errorOf([&] { EventFileReader rr(withOffsets); rr.readAll(); }), "") << "cut at " << cut;
+    }
   }
 
   const auto good = readWholeFile(path);
