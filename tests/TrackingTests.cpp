@@ -299,10 +299,12 @@ TEST_P(EveryBackend, OverlapSeedsMakeThreeHitTracksFromAPairInOnePlane) {
   addTrack(tracks, {hitAt(32, 5.f), hitAt(30, 5.f)});  // holds a hit of pair C and C's third hit
   TrackingParameters params;
   OverlapSeedWorkspace ws;
+  FreeHits free;
+  free.collect(hits, tracks);
   params.overlapSeeds = false;
-  EXPECT_EQ(seedOverlapPairs(impl(), hits, params, ws, tracks), 0);
+  EXPECT_EQ(seedOverlapPairs(impl(), hits, params, free, ws, tracks), 0);
   params.overlapSeeds = true;
-  EXPECT_EQ(seedOverlapPairs(impl(), hits, params, ws, tracks), 1);
+  EXPECT_EQ(seedOverlapPairs(impl(), hits, params, free, ws, tracks), 1);
   ASSERT_EQ(tracks.size(), 2u);
   const std::vector<std::int32_t> expected = {hitAt(22, 1.f + 0.01f * 275.f), hitAt(21, 1.f + 0.01f * 262.5f), hitAt(20, 1.f + 0.01f * 250.f)};
   EXPECT_EQ(std::vector<std::int32_t>(tracks.hits.begin() + tracks.offset[1], tracks.hits.end()), expected);
@@ -324,10 +326,12 @@ TEST_P(EveryBackend, SharedHitSeedsPairFreeHitsWithTheFirstHitOfATrack) {
   const TrackList before = tracks;
   TrackingParameters params;
   SharedHitSeedWorkspace ws;
+  FreeHits free;
+  free.collect(ev.hits, tracks);
   params.sharedHitSeeds = false;
-  EXPECT_EQ(seedFromTrackFirstHits(ev.hits, params, ws, tracks), 0);
+  EXPECT_EQ(seedFromTrackFirstHits(ev.hits, params, free, ws, tracks), 0);
   params.sharedHitSeeds = true;
-  EXPECT_EQ(seedFromTrackFirstHits(ev.hits, params, ws, tracks), 2);
+  EXPECT_EQ(seedFromTrackFirstHits(ev.hits, params, free, ws, tracks), 2);
   std::vector<std::vector<std::int32_t>> expected = tracksOf(before);
   for (int line : {1, 2}) expected.push_back({ev.at.at({line, 12}), ev.at.at({line, 11}), ev.at.at({0, 10})});
   std::sort(expected.begin(), expected.end());

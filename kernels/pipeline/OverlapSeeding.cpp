@@ -5,14 +5,12 @@
 
 namespace velobench {
 
-int seedOverlapPairs(const BackendImpl& impl, const EventHits& hits, const TrackingParameters& params, OverlapSeedWorkspace& ws,
-                     TrackList& tracks) {
+int seedOverlapPairs(const BackendImpl& impl, const EventHits& hits, const TrackingParameters& params, FreeHits& free,
+                     OverlapSeedWorkspace& ws, TrackList& tracks) {
   if (!params.overlapSeeds) return 0;
-  ws.available.assign(hits.size(), 1);
-  for (std::int32_t h : tracks.hits) ws.available[h] = 0;
   ws.triplets.clear();
-  auto& f = ws.free;
-  f.select(hits, [&](std::int32_t h) { return ws.available[h] != 0; });
+  auto& available = free.available;
+  const auto& f = free.byPlane;
   const float window = params.overlapSeedWindow;
   for (int plane = 0; plane < kNumPlanes; ++plane) {
     const std::int32_t begin = f.planeStart[plane], end = f.planeStart[plane + 1];
@@ -55,9 +53,9 @@ int seedOverlapPairs(const BackendImpl& impl, const EventHits& hits, const Track
   });
   int added = 0;
   for (const auto& t : ws.triplets) {
-    if (!ws.available[t.hits[0]] || !ws.available[t.hits[1]] || !ws.available[t.hits[2]]) continue;
+    if (!available[t.hits[0]] || !available[t.hits[1]] || !available[t.hits[2]]) continue;
     for (std::int32_t h : t.hits) {
-      ws.available[h] = 0;
+      available[h] = 0;
       tracks.hits.push_back(h);
     }
     tracks.offset.push_back(static_cast<std::uint32_t>(tracks.hits.size()));

@@ -30,12 +30,11 @@ struct OverlapSeedWorkspace {
     float scatter;
     std::int32_t hits[3];  // traversal order: decreasing z
   };
-  std::vector<std::int32_t> available;  // 1: on no track
-  SelectedHits free;                     // the same, compacted by plane (never taken from)
   std::vector<Triplet> triplets;
 };
 
-int seedOverlapPairs(const BackendImpl& impl, const EventHits& hits, const TrackingParameters& params, OverlapSeedWorkspace& ws,
-                     TrackList& tracks);
+// `free` holds the hits on no track (FreeHits::collect); the hits taken are cleared from it.
+int seedOverlapPairs(const BackendImpl& impl, const EventHits& hits, const TrackingParameters& params, FreeHits& free,
+                     OverlapSeedWorkspace& ws, TrackList& tracks);
 
 }  // namespace velobench

@@ -67,6 +67,7 @@ private:
   ClusteringWorkspace m_clustering;
   TrackingWorkspace m_tracking;
   MergeWorkspace m_merging;
+  FreeHits m_freeHits;  // for the overlap and shared-hit seeds
   OverlapSeedWorkspace m_overlapSeeds;
   SharedHitSeedWorkspace m_sharedHitSeeds;
   EventHits m_hits;

@@ -1,12 +1,14 @@
 #pragma once
 // A subset of an event's hits, compacted by plane in hit order, for the closest-hit searches after
-// the tracking (end extension, overlap seeds): they scan the hits they may take, not whole planes.
+// the tracking (end extension, overlap and shared-hit seeds): they scan the hits they may take,
+// not whole planes.
 // Included only by translation units built without backend flags (see Containers.h).
 #include <array>
 #include <cstdint>
 #include <vector>
 
 #include "kernels/pipeline/EventHits.h"
+#include "kernels/pipeline/Tracking.h"
 
 namespace velobench {
 
@@ -34,6 +36,20 @@ struct SelectedHits {
     }
     planeStart[kNumPlanes] = n;
     available.assign(static_cast<std::size_t>(n), 1);
+  }
+};
+
+// The hits on no track, collected once for the seeding steps that follow the tracking (overlap
+// seeds, then shared-hit seeds): each clears `available` for the hits it takes, so a later step
+// sees them taken, while `byPlane` keeps the hits as collected.
+struct FreeHits {
+  std::vector<std::int32_t> available;  // per EventHits index: 1 while on no track
+  SelectedHits byPlane;
+
+  void collect(const EventHits& hits, const TrackList& tracks) {
+    available.assign(hits.size(), 1);
+    for (std::int32_t h : tracks.hits) available[h] = 0;
+    byPlane.select(hits, [&](std::int32_t h) { return available[h] != 0; });
   }
 };
 

@@ -7,20 +7,16 @@
 
 namespace velobench {
 
-int seedFromTrackFirstHits(const EventHits& hits, const TrackingParameters& params, SharedHitSeedWorkspace& ws,
+int seedFromTrackFirstHits(const EventHits& hits, const TrackingParameters& params, FreeHits& free, SharedHitSeedWorkspace& ws,
                            TrackList& tracks) {
   if (!params.sharedHitSeeds) return 0;
-  // The first hit of every track, by plane (a counting sort: a track's first hit is its own).
-  ws.available.assign(hits.size(), 1);
+  // The first hit of every track, by plane (a counting sort).
   ws.firstStart.fill(0);
   ws.firstHit.resize(tracks.size());
   for (std::size_t t = 0; t < tracks.size(); ++t) {
     std::int32_t first = tracks.hits[tracks.offset[t]];
-    for (auto k = tracks.offset[t]; k < tracks.offset[t + 1]; ++k) {
-      const std::int32_t h = tracks.hits[k];
-      ws.available[h] = 0;
-      if (hits.z[h] < hits.z[first]) first = h;
-    }
+    for (auto k = tracks.offset[t]; k < tracks.offset[t + 1]; ++k)
+      if (hits.z[tracks.hits[k]] < hits.z[first]) first = tracks.hits[k];
     ws.firstHit[t] = first;
     ++ws.firstStart[planeOfModule(hits.module[first]) + 1];
   }
@@ -30,8 +26,8 @@ int seedFromTrackFirstHits(const EventHits& hits, const TrackingParameters& para
     auto next = ws.firstStart;
     for (std::int32_t h : ws.firstHit) ws.firstByPlane[next[planeOfModule(hits.module[h])]++] = h;
   }
-  auto& f = ws.free;
-  f.select(hits, [&](std::int32_t h) { return ws.available[h] != 0; });
+  auto& available = free.available;
+  const auto& f = free.byPlane;  // may hold hits taken since: the take below checks them
   ws.triplets.clear();
   const float maxSlope = params.sharedHitSeedMaxSlope, cut = params.maxScatterSharedHitSeed;
   // From the shared hit c (plane p-2) and a free hit b (p-1) out to the free hits a of plane p:
@@ -83,8 +79,8 @@ int seedFromTrackFirstHits(const EventHits& hits, const TrackingParameters& para
   });
   int added = 0;
   for (const auto& t : ws.triplets) {
-    if (!ws.available[t.hits[0]] || !ws.available[t.hits[1]]) continue;
-    ws.available[t.hits[0]] = ws.available[t.hits[1]] = 0;
+    if (!available[t.hits[0]] || !available[t.hits[1]]) continue;
+    available[t.hits[0]] = available[t.hits[1]] = 0;
     tracks.hits.insert(tracks.hits.end(), t.hits, t.hits + 3);
     tracks.offset.push_back(static_cast<std::uint32_t>(tracks.hits.size()));
     tracks.scatter.push_back(t.scatter);

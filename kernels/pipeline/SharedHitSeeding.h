@@ -33,8 +33,6 @@ struct SharedHitSeedWorkspace {
     float scatter;
     std::int32_t hits[3];  // traversal order: decreasing z; the last one is shared
   };
-  std::vector<std::int32_t> available;  // 1: on no track
-  SelectedHits free;                     // the same, compacted by plane
   std::vector<std::int32_t> firstHit;      // of each track: its lowest-z hit
   std::vector<std::int32_t> firstByPlane;  // the same, by plane
   std::array<std::int32_t, kNumPlanes + 1> firstStart{};
@@ -42,7 +40,9 @@ struct SharedHitSeedWorkspace {
   std::vector<Triplet> triplets;
 };
 
-int seedFromTrackFirstHits(const EventHits& hits, const TrackingParameters& params,
+// `free` holds the hits on no track (FreeHits::collect, then cleared of those other steps took);
+// the hits taken are cleared from it.
+int seedFromTrackFirstHits(const EventHits& hits, const TrackingParameters& params, FreeHits& free,
                            SharedHitSeedWorkspace& ws, TrackList& tracks);
 
 }  // namespace velobench
