@@ -32,8 +32,9 @@ struct Inputs {
 
 Inputs& inputs() {
   static Inputs in = [] {
-    Inputs d{VeloGeometry::load(cli::defaultDataPath("velo_geometry.bin")), {}, {}, {}, {}, 0};
-    d.events = loadEvents(cli::defaultDataPath("minbias.vpev"), cli::defaultDataPath("velo_geometry.bin"), 20);
+    SensorOffsetMap offsets;  // the frame the events were made in, as `velobench run` clusters them
+    std::vector<Event> events = loadEvents(cli::defaultDataPath("minbias.vpev"), cli::defaultDataPath("velo_geometry.bin"), 20, &offsets);
+    Inputs d{VeloGeometry::load(cli::defaultDataPath("velo_geometry.bin")).withSensorOffsets(offsets), std::move(events), {}, {}, {}, 0};
     MdfReader mdf(cli::defaultDataPath("minbias_2018_10events.mdf"));
     for (std::size_t i = 0; i < mdf.eventCount(); ++i) d.mdf.push_back(mdf.vpEvent(i));
     // The median-sized event of the sample.

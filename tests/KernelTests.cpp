@@ -218,8 +218,9 @@ TEST(Gec, DropsTheLargestFraction) {
 
 namespace {
 ValidationResult validateBundled(Backend b, HitSource hits, int events) {
-  const VeloGeometry g = VeloGeometry::load(dataPath("velo_geometry.bin"));
-  const auto evs = loadEvents(dataPath("bsphiphi.vpev"), dataPath("velo_geometry.bin"), events);
+  SensorOffsetMap offsets;  // clustered in the frame the events were made in, as validate does
+  const auto evs = loadEvents(dataPath("bsphiphi.vpev"), dataPath("velo_geometry.bin"), events, &offsets);
+  const VeloGeometry g = VeloGeometry::load(dataPath("velo_geometry.bin")).withSensorOffsets(offsets);
   PipelineConfig cfg;
   cfg.backend = b;
   cfg.hits = hits;
