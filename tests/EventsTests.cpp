@@ -236,6 +236,29 @@ TEST(EventFile, RoundTripsAndDetectsCorruption) {
   }
 }
 
+TEST(SensorOffsets, FittedOnTwoBundledSamplesAgree) {
+  // Minimum bias and Bs->phi phi are two samples of one simulation: the frames fitted at their
+  // import, each on its own 100 events, must agree far better than the offsets' own size, or the
+  // fit follows the events rather than the geometry they were made with.
+  const auto a = EventFileReader(dataPath("bsphiphi.vpev")).sensorOffsets();
+  const auto b = EventFileReader(dataPath("minbias.vpev")).sensorOffsets();
+  std::vector<double> size, difference;
+  for (int s = 0; s < kNumSensors; ++s)
+    for (float u : {0.f, 14.f, 28.f, 42.f})
+      for (float v : {0.f, 7.f, 14.f}) {
+        const auto oa = a.offsetUm(s, u, v), ob = b.offsetUm(s, u, v);
+        size.push_back(std::hypot(oa[0], oa[1], oa[2]));
+        difference.push_back(std::hypot(oa[0] - ob[0], oa[1] - ob[1], oa[2] - ob[2]));
+      }
+  auto median = [](std::vector<double> v) {
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    return v[v.size() / 2];
+  };
+  EXPECT_GT(median(size), 0.5);
+  EXPECT_LT(median(difference), 0.15);
+  EXPECT_LT(*std::max_element(difference.begin(), difference.end()), 1.0);
+}
+
 TEST(Digitiser, RoundTripMeetsTargetsOnBundledEvents) {
   // The foundation issue's targets: 99.5% of MC clusters back as one cluster, their positions
   // within 2 um, in the frame the input was made in (the file's sensor offsets).
