@@ -15,9 +15,11 @@
 namespace velobench {
 
 struct TrackingParameters {
-  float maxScatterSeeding = 0.08f;   // mm^2, squared distance of the third hit to the extrapolation (paper: 0.1)
-  float maxScatterExtending = 0.08f;  // mm^2 (the paper: 0.1; tuned on the shared events, see README)
-  float maxScatter3Hits = 0.018f;    // mm^2: three-hit tracks are kept only below this
+  // Defaults of the paper's implementation in LHCb (VeloClusterTrackingSIMD): 0.1, 0.1 and 0.02
+  // mm^2; these are tuned on the shared events with the additions below (README).
+  float maxScatterSeeding = 0.08f;    // mm^2, squared distance of the third hit to the extrapolation
+  float maxScatterExtending = 0.08f;  // mm^2
+  float maxScatter3Hits = 0.018f;     // mm^2: three-hit tracks are kept only below this
   int maxSkippedPlanes = 1;          // planes without a hit a candidate survives
   int seedingRounds = 2;             // best-first seeding rounds per plane triple, while one takes seeds (1: no retry)
   bool overlapHits = true;           // also attach the hit of the other module of a plane (overlap)
