@@ -33,7 +33,7 @@ int seedFromTrackFirstHits(const EventHits& hits, const TrackingParameters& para
   // From the shared hit c (plane p-2) and a free hit b (p-1) out to the free hits a of plane p:
   // there are fewer first hits than free ones. With the offsets u = a - b, v = c - b in (x, y)
   // and da, dc in z, c's offset from the line ab is (v da - u dc) / da: tested before dividing.
-  // The tests fill flags first, in loops the compiler vectorises; few pass either.
+  // The tests run in loops the compiler vectorises, over flags; few pass either.
   ws.flags.resize(hits.size());
   std::int32_t* const flag = ws.flags.data();
   for (int plane = 2; plane < kNumPlanes; ++plane) {
@@ -54,19 +54,18 @@ int seedFromTrackFirstHits(const EventHits& hits, const TrackingParameters& para
       for (std::int32_t j = 0; j < nb; ++j) {
         if (!flag[j]) continue;
         const float dc = cz - bz[j], vx = cx - bx[j], vy = cy - by[j];
-        std::int32_t* const ok = flag + nb;
-        std::int32_t found = 0;
+        // The x part of the cut first: almost no pair has a hit of plane p within it.
+        std::int32_t near = 0;
+        for (std::int32_t i = 0; i < na; ++i) {
+          const float da = az[i] - bz[j], ex = vx * da - (ax[i] - bx[j]) * dc;
+          near |= ex * ex < cut * da * da;
+        }
+        if (!near) continue;
         for (std::int32_t i = 0; i < na; ++i) {
           const float da = az[i] - bz[j], ux = ax[i] - bx[j], uy = ay[i] - by[j];
           const float ex = vx * da - ux * dc, ey = vy * da - uy * dc;
           const float r = maxSlope * std::abs(da);
-          ok[i] = (ex * ex + ey * ey < cut * da * da) & (std::abs(ux) <= r) & (std::abs(uy) <= r);
-          found |= ok[i];
-        }
-        if (!found) continue;
-        for (std::int32_t i = 0; i < na; ++i) {
-          if (!ok[i]) continue;
-          const float da = az[i] - bz[j], ex = vx * da - (ax[i] - bx[j]) * dc, ey = vy * da - (ay[i] - by[j]) * dc;
+          if (ex * ex + ey * ey >= cut * da * da || std::abs(ux) > r || std::abs(uy) > r) continue;
           ws.triplets.push_back({(ex * ex + ey * ey) / (da * da), {f.hit[aBegin + i], f.hit[bBegin + j], c}});
         }
       }
