@@ -1,6 +1,5 @@
 #include "kernels/pipeline/OverlapSeeding.h"
 
-#include <algorithm>
 #include <cmath>
 
 namespace velobench {
@@ -39,18 +38,12 @@ int seedOverlapPairs(const BackendImpl& impl, const EventHits& hits, const Track
           const float ex = hits.x[from] + tx * (hits.z[c] - hits.z[from]) - hits.x[c];
           const float ey = hits.y[from] + ty * (hits.z[c] - hits.z[from]) - hits.y[c];
           const float scatter = ex * ex + ey * ey;
-          ws.triplets.push_back(step > 0 ? OverlapSeedWorkspace::Triplet{scatter, {c, down, up}}
-                                         : OverlapSeedWorkspace::Triplet{scatter, {down, up, c}});
+          ws.triplets.push_back(step > 0 ? ScoredTriplet{scatter, {c, down, up}} : ScoredTriplet{scatter, {down, up, c}});
         }
       }
     }
   }
-  // Best first; ties by hit indices, so every backend makes the same choice (std::sort, unlike
-  // std::stable_sort, needs no buffer).
-  std::sort(ws.triplets.begin(), ws.triplets.end(), [](const auto& l, const auto& r) {
-    if (l.scatter != r.scatter) return l.scatter < r.scatter;
-    return std::lexicographical_compare(l.hits, l.hits + 3, r.hits, r.hits + 3);
-  });
+  sortBestFirst(ws.triplets);
   int added = 0;
   for (const auto& t : ws.triplets) {
     if (!available[t.hits[0]] || !available[t.hits[1]] || !available[t.hits[2]]) continue;

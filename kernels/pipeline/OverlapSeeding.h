@@ -26,11 +26,7 @@
 namespace velobench {
 
 struct OverlapSeedWorkspace {
-  struct Triplet {
-    float scatter;
-    std::int32_t hits[3];  // traversal order: decreasing z
-  };
-  std::vector<Triplet> triplets;
+  std::vector<ScoredTriplet> triplets;
 };
 
 // `free` holds the hits on no track (FreeHits::collect); the hits taken are cleared from it.

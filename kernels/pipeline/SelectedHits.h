@@ -3,6 +3,7 @@
 // the tracking (end extension, overlap and shared-hit seeds): they scan the hits they may take,
 // not whole planes.
 // Included only by translation units built without backend flags (see Containers.h).
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -52,5 +53,20 @@ struct FreeHits {
     byPlane.select(hits, [&](std::int32_t h) { return available[h] != 0; });
   }
 };
+
+// A 3-hit track proposed by those seeding steps: hits in traversal order (decreasing z).
+struct ScoredTriplet {
+  float scatter;
+  std::int32_t hits[3];
+};
+
+// Best first; ties by hit indices, so every backend makes the same choice (std::sort, unlike
+// std::stable_sort, needs no buffer).
+inline void sortBestFirst(std::vector<ScoredTriplet>& triplets) {
+  std::sort(triplets.begin(), triplets.end(), [](const ScoredTriplet& l, const ScoredTriplet& r) {
+    if (l.scatter != r.scatter) return l.scatter < r.scatter;
+    return std::lexicographical_compare(l.hits, l.hits + 3, r.hits, r.hits + 3);
+  });
+}
 
 }  // namespace velobench

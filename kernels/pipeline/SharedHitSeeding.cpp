@@ -1,6 +1,5 @@
 #include "kernels/pipeline/SharedHitSeeding.h"
 
-#include <algorithm>
 #include <cmath>
 
 #include "events/Geometry.h"
@@ -71,11 +70,7 @@ int seedFromTrackFirstHits(const EventHits& hits, const TrackingParameters& para
       }
     }
   }
-  // Best first; ties by hit indices, so every backend makes the same choice.
-  std::sort(ws.triplets.begin(), ws.triplets.end(), [](const auto& l, const auto& r) {
-    if (l.scatter != r.scatter) return l.scatter < r.scatter;
-    return std::lexicographical_compare(l.hits, l.hits + 3, r.hits, r.hits + 3);
-  });
+  sortBestFirst(ws.triplets);
   int added = 0;
   for (const auto& t : ws.triplets) {
     if (!available[t.hits[0]] || !available[t.hits[1]]) continue;

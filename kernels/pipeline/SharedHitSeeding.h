@@ -29,15 +29,11 @@
 namespace velobench {
 
 struct SharedHitSeedWorkspace {
-  struct Triplet {
-    float scatter;
-    std::int32_t hits[3];  // traversal order: decreasing z; the last one is shared
-  };
   std::vector<std::int32_t> firstHit;      // of each track: its lowest-z hit
   std::vector<std::int32_t> firstByPlane;  // the same, by plane
   std::array<std::int32_t, kNumPlanes + 1> firstStart{};
   std::vector<std::int32_t> flags;  // scratch of the searches
-  std::vector<Triplet> triplets;
+  std::vector<ScoredTriplet> triplets;  // the last hit is the shared one
 };
 
 // `free` holds the hits on no track (FreeHits::collect, then cleared of those other steps took);
