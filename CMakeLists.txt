@@ -18,19 +18,22 @@ set(CMAKE_SHARED_LINKER_FLAGS_ASAN "-fsanitize=address,undefined")
 
 add_compile_options(-Wall -Wextra)
 
-# The scalar backend is compiled without auto-vectorisation by default so that it
-# measures scalar code, as the paper's scalar backend does; the choice is recorded
-# in every result (see kernels/simd/BackendFlags.h.in).
 option(VELOBENCH_SCALAR_AUTOVEC "Let the compiler auto-vectorise the scalar backend" OFF)
+include(CTest)
 
 include(cmake/Dependencies.cmake)
+include(cmake/Layers.cmake)
+include(cmake/Backends.cmake)
 
+# Bottom to top: each folder's library may use only those below it (cmake/Layers.cmake).
 add_subdirectory(events)
 add_subdirectory(kernels)
+add_subdirectory(reco)
+add_subdirectory(validation)
 add_subdirectory(topology)
 add_subdirectory(harness)
+velobench_check_layers()
 
-include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()

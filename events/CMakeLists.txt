@@ -1,16 +1,17 @@
+# Geometry, the event model, the formats, import and digitisation.
 add_library(velobench_events
   ByteReader.cpp
-  Geometry.cpp
-  RawBanks.cpp
-  MdfReader.cpp
-  VelopixJson.cpp
-  EventFile.cpp
+  DigitisationRoundTrip.cpp
   Digitiser.cpp
+  EventFile.cpp
+  Geometry.cpp
+  MdfReader.cpp
+  RawBanks.cpp
   ReferenceClustering.cpp
-  TruthMatching.cpp
-  Validation.cpp
-  LossBreakdown.cpp
-  DigitisationCheck.cpp
+  TruthLinks.cpp
+  VelopixJson.cpp
 )
+add_library(velobench::events ALIAS velobench_events)
 target_include_directories(velobench_events PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(velobench_events PUBLIC nlohmann_json::nlohmann_json)
+target_link_libraries(velobench_events PRIVATE nlohmann_json::nlohmann_json)
+velobench_layer(velobench_events events)

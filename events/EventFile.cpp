@@ -7,7 +7,7 @@
 
 #include "events/ByteReader.h"
 #include "events/Crc32.h"
-#include "events/DigitisationCheck.h"
+#include "events/DigitisationRoundTrip.h"
 #include "events/Digitiser.h"
 #include "events/MdfReader.h"
 #include "events/VelopixJson.h"
@@ -320,8 +320,8 @@ std::vector<Event> importVelopixEvents(const std::vector<std::string>& inputs, c
       events.push_back(std::move(ev));
     }
   }
-  // Second pass on the grid the positions were made on (DigitisationCheck.h).
-  DigitisationCheck check;
+  // Second pass on the grid the positions were made on (DigitisationRoundTrip.h).
+  DigitisationRoundTrip check;
   for (const auto& ev : events) check.addEvent(ev, geometry);
   offsets = check.fitInputGridOffset();
   const VeloGeometry moved = geometry.withSensorOffsets(offsets);

@@ -1,20 +1,27 @@
-add_executable(velobench
-  main.cpp
+# The harness: the runner pieces (a library), the `velobench` subcommands (cli/) and the kernel
+# benchmarks (benchmarks/, Google Benchmark).
+add_library(velobench_harness
   Clock.cpp
-  PipelineOptions.cpp
-  ImportCommand.cpp
-  InfoCommand.cpp
-  ValidateCommand.cpp
-  RunCommand.cpp
-  TopologyCommand.cpp
   DataPath.cpp
 )
-target_compile_definitions(velobench PRIVATE VELOBENCH_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
-target_link_libraries(velobench PRIVATE velobench_kernels velobench_events velobench_topology CLI11::CLI11 TBB::tbb Threads::Threads)
+add_library(velobench::harness ALIAS velobench_harness)
+target_compile_definitions(velobench_harness PRIVATE VELOBENCH_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+target_link_libraries(velobench_harness PUBLIC nlohmann_json::nlohmann_json)
+velobench_layer(velobench_harness harness DEPENDS reco validation topology kernels events)
 
-# Kernels alone, with their peers (Google Benchmark). The Highway peer is built for AVX-512 in
-# its own translation unit and only run where the CPU has it.
-add_executable(velobench-kernels KernelsBenchmark.cpp HwyCompress.cpp DataPath.cpp)
-set_source_files_properties(HwyCompress.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-mavx512vl;-mavx512bw;-mavx512dq;-mfma;-Wno-maybe-uninitialized")
-target_compile_definitions(velobench-kernels PRIVATE VELOBENCH_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
-target_link_libraries(velobench-kernels PRIVATE velobench_kernels velobench_events benchmark::benchmark PkgConfig::HWY Threads::Threads)
+add_executable(velobench
+  cli/main.cpp
+  cli/PipelineOptions.cpp
+  cli/ImportCommand.cpp
+  cli/InfoCommand.cpp
+  cli/ValidateCommand.cpp
+  cli/RunCommand.cpp
+  cli/TopologyCommand.cpp
+)
+target_link_libraries(velobench PRIVATE velobench::harness CLI11::CLI11 TBB::tbb Threads::Threads)
+
+# Kernels alone, with their peers (Google Benchmark); the Highway peer uses Highway's own
+# dynamic dispatch.
+add_executable(velobench-kernels benchmarks/KernelsBenchmark.cpp benchmarks/HwyCompress.cpp)
+target_include_directories(velobench-kernels PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(velobench-kernels PRIVATE velobench::harness benchmark::benchmark PkgConfig::HWY Threads::Threads)

@@ -1,84 +1,97 @@
-// Compress-store of SoA hit fields under a mask, in every form the backend has (included by
-// kernels/backends/*.cpp inside the backend's namespace; VB_MASK_REGISTERS is 1 for the
-// AVX-512 family, VB_COMPRESS_TABLE for SSE and AVX2, VB_SCALAR for the scalar backend).
+// Compress-store of a plane's hit columns (paper section 2.3, figure 9), in every form the
+// backend's SIMD wrapper has (hasCompressMethod next to its compressStore). The tracking removes
+// used hits with the Default form (reco/Tracking-inl.h, removeUsedHits); velobench-kernels
+// measures every form through KernelSet::compressHits.
+#include <cstdint>
+#include <stdexcept>
 
-inline bool hasCompressMethod(CompressMethod m) {
-  switch (m) {
-    case CompressMethod::Default: return true;
-    case CompressMethod::Memory:
-    case CompressMethod::RegZeroed:
-    case CompressMethod::RegMerged:
-    case CompressMethod::RegMasked: return VB_MASK_REGISTERS;
-    case CompressMethod::Table: return VB_COMPRESS_TABLE;
-    case CompressMethod::Branchy:
-    case CompressMethod::Branchless: return VB_SCALAR;
-  }
-  return false;
-}
+#include "kernels/KernelSet.h"
+#include "kernels/simd/TargetRegion.h"
+#include "kernels/simd/Wrappers.h"
 
-template <CompressMethod M, typename V, typename T>
-inline int compressOne(T* dst, s::Mask m, V v) {
-#if VB_MASK_REGISTERS
-  if constexpr (M == CompressMethod::Memory) return s::compressStoreMemory(dst, m, v);
-  if constexpr (M == CompressMethod::RegZeroed) return s::compressStoreZeroed(dst, m, v);
-  if constexpr (M == CompressMethod::RegMasked) return s::compressStoreMasked(dst, m, v);
-  if constexpr (M == CompressMethod::RegMerged) return s::compressStoreMerged(dst, m, v);
+#ifndef VELOBENCH_TARGET_NS
+#error "select the backend first: include kernels/simd/ForTarget.h"
 #endif
-  return s::compressStore(dst, m, v);
-}
 
+#if defined(VELOBENCH_COMPRESS_STORE_INL_H_) != defined(VELOBENCH_TARGET_TOGGLE)
+#ifdef VELOBENCH_COMPRESS_STORE_INL_H_
+#undef VELOBENCH_COMPRESS_STORE_INL_H_
+#else
+#define VELOBENCH_COMPRESS_STORE_INL_H_
+#endif
+
+VELOBENCH_BEGIN_TARGET(VELOBENCH_TARGET)
+namespace velobench::VELOBENCH_TARGET_NS {
+namespace s = ::velobench::simd::VELOBENCH_TARGET;
+
+// Keeps the hits whose drop flag is 0; dst may be src (k never passes i).
 template <CompressMethod M>
-int compressSoAWith(ConstHitFieldsView src, const std::int32_t* keep, int n, HitFieldsView dst) {
-#if VB_SCALAR
+int compressHitsWith(ConstHitColumns src, const std::int32_t* drop, int n, HitColumns dst) {
+  static_assert(s::hasCompressMethod(M));
   if constexpr (M == CompressMethod::Branchy) {
     int k = 0;
     for (int i = 0; i < n; ++i)
-      if (keep[i]) {
+      if (!drop[i]) {
         dst.x[k] = src.x[i];
         dst.y[k] = src.y[i];
         dst.z[k] = src.z[i];
         dst.phi[k] = src.phi[i];
-        dst.id[k] = src.id[i];
+        dst.hit[k] = src.hit[i];
+        dst.module[k] = src.module[i];
         ++k;
       }
     return k;
-  }
-  if constexpr (M == CompressMethod::Branchless) {
+  } else if constexpr (M == CompressMethod::Branchless) {
     int k = 0;
     for (int i = 0; i < n; ++i) {
       dst.x[k] = src.x[i];
       dst.y[k] = src.y[i];
       dst.z[k] = src.z[i];
       dst.phi[k] = src.phi[i];
-      dst.id[k] = src.id[i];
-      k += keep[i] != 0;
+      dst.hit[k] = src.hit[i];
+      dst.module[k] = src.module[i];
+      k += drop[i] == 0;
+    }
+    return k;
+  } else {
+    int k = 0;
+    for (int i = 0; i < n; i += s::kLanes) {
+      const s::Mask tail = s::firstN(n - i);
+      const s::Mask keep = tail & (s::loadI(drop + i, tail, s::setI(1)) == s::setI(0));
+      s::compressStoreAs<M>(dst.x + k, keep, s::loadF(src.x + i, tail, s::setF(0.f)));
+      s::compressStoreAs<M>(dst.y + k, keep, s::loadF(src.y + i, tail, s::setF(0.f)));
+      s::compressStoreAs<M>(dst.z + k, keep, s::loadF(src.z + i, tail, s::setF(0.f)));
+      s::compressStoreAs<M>(dst.phi + k, keep, s::loadF(src.phi + i, tail, s::setF(0.f)));
+      s::compressStoreAs<M>(dst.module + k, keep, s::loadI(src.module + i, tail, s::setI(0)));
+      k += s::compressStoreAs<M>(dst.hit + k, keep, s::loadI(src.hit + i, tail, s::setI(0)));
     }
     return k;
   }
-#endif
-  int k = 0;
-  for (int i = 0; i < n; i += s::kLanes) {
-    const s::Mask tail = s::firstN(n - i);
-    const s::Mask m = tail & (s::loadI(keep + i, tail, s::setI(0)) > s::setI(0));
-    compressOne<M>(dst.x + k, m, s::loadF(src.x + i, tail, s::setF(0.f)));
-    compressOne<M>(dst.y + k, m, s::loadF(src.y + i, tail, s::setF(0.f)));
-    compressOne<M>(dst.z + k, m, s::loadF(src.z + i, tail, s::setF(0.f)));
-    compressOne<M>(dst.phi + k, m, s::loadF(src.phi + i, tail, s::setF(0.f)));
-    k += compressOne<M>(dst.id + k, m, s::loadI(src.id + i, tail, s::setI(0)));
-  }
-  return k;
 }
 
-inline int compressSoA(CompressMethod method, ConstHitFieldsView src, const std::int32_t* keep, int n, HitFieldsView dst) {
+inline bool hasCompressMethod(CompressMethod m) { return s::hasCompressMethod(m); }
+
+inline int compressHits(CompressMethod method, ConstHitColumns src, const std::int32_t* drop, int n, HitColumns dst) {
   switch (method) {
-    case CompressMethod::Default: return compressSoAWith<CompressMethod::Default>(src, keep, n, dst);
-    case CompressMethod::Memory: return compressSoAWith<CompressMethod::Memory>(src, keep, n, dst);
-    case CompressMethod::RegZeroed: return compressSoAWith<CompressMethod::RegZeroed>(src, keep, n, dst);
-    case CompressMethod::RegMerged: return compressSoAWith<CompressMethod::RegMerged>(src, keep, n, dst);
-    case CompressMethod::RegMasked: return compressSoAWith<CompressMethod::RegMasked>(src, keep, n, dst);
-    case CompressMethod::Table: return compressSoAWith<CompressMethod::Table>(src, keep, n, dst);
-    case CompressMethod::Branchy: return compressSoAWith<CompressMethod::Branchy>(src, keep, n, dst);
-    case CompressMethod::Branchless: return compressSoAWith<CompressMethod::Branchless>(src, keep, n, dst);
+#define VELOBENCH_CASE_(M)                                                      \
+  case CompressMethod::M:                                                       \
+    if constexpr (s::hasCompressMethod(CompressMethod::M))                      \
+      return compressHitsWith<CompressMethod::M>(src, drop, n, dst);            \
+    break;
+    VELOBENCH_CASE_(Default)
+    VELOBENCH_CASE_(Memory)
+    VELOBENCH_CASE_(RegZeroed)
+    VELOBENCH_CASE_(RegMerged)
+    VELOBENCH_CASE_(RegMasked)
+    VELOBENCH_CASE_(Table)
+    VELOBENCH_CASE_(Branchy)
+    VELOBENCH_CASE_(Branchless)
+#undef VELOBENCH_CASE_
   }
-  return 0;
+  throw std::invalid_argument(std::string("compress method ") + compressMethodName(method) + " is not in backend " + s::kName);
 }
+
+}  // namespace velobench::VELOBENCH_TARGET_NS
+VELOBENCH_END_TARGET()
+
+#endif  // per-target guard

@@ -1,7 +1,24 @@
-// Fast atan2 for phi, per backend (included by kernels/backends/*.cpp inside the backend's
-// namespace, with `s` naming its SIMD types). Octant reduction to [0, 1], then the degree-11
-// odd polynomial of Abramowitz and Stegun 4.4.49 (error bound 1e-5 rad); the maximum error
-// against std::atan2 over the full range is measured by tests/KernelTests.cpp.
+// Fast atan2 for phi, per backend. Octant reduction to [0, 1], then the degree-11 odd
+// polynomial of Abramowitz and Stegun 4.4.49 (error bound 1e-5 rad); the maximum error against
+// std::atan2 over the full range is measured by tests/kernels/KernelsTest.cpp. The tracking's
+// computePhi (reco/Tracking-inl.h) is atan2Array over the event's hits.
+#include "kernels/simd/TargetRegion.h"
+#include "kernels/simd/Wrappers.h"
+
+#ifndef VELOBENCH_TARGET_NS
+#error "select the backend first: include kernels/simd/ForTarget.h"
+#endif
+
+#if defined(VELOBENCH_FAST_ATAN2_INL_H_) != defined(VELOBENCH_TARGET_TOGGLE)
+#ifdef VELOBENCH_FAST_ATAN2_INL_H_
+#undef VELOBENCH_FAST_ATAN2_INL_H_
+#else
+#define VELOBENCH_FAST_ATAN2_INL_H_
+#endif
+
+VELOBENCH_BEGIN_TARGET(VELOBENCH_TARGET)
+namespace velobench::VELOBENCH_TARGET_NS {
+namespace s = ::velobench::simd::VELOBENCH_TARGET;
 
 inline s::Vf fastAtan2(s::Vf y, s::Vf x) {
   const s::Vf ax = s::absF(x), ay = s::absF(y);
@@ -27,3 +44,8 @@ inline void atan2Array(const float* y, const float* x, float* out, int n) {
     s::storeF(out + i, m, fastAtan2(vy, vx));
   }
 }
+
+}  // namespace velobench::VELOBENCH_TARGET_NS
+VELOBENCH_END_TARGET()
+
+#endif  // per-target guard

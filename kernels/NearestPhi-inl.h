@@ -1,7 +1,30 @@
 // Nearest-in-phi candidate search (paper section 2.4), per backend: for a vector of P1 hits,
 // the N nearest P0 hits in phi, kept sorted in N registers of distances and indices (N is a
-// compile-time constant, so the insertion network is unrolled into registers). Hits already
-// used are not in the P0 container: they were compressed away.
+// compile-time constant, kernels/CandidateCounts.h, so the insertion network is unrolled into
+// registers). Hits already used are not in the P0 container: they were compressed away. The
+// seeding (reco/Tracking-inl.h, bestTriplets) calls nearestInPhi; KernelSet::nearestPhi writes
+// its lanes out for the benchmarks and tests.
+#include <cstddef>
+#include <cstdint>
+
+#include "kernels/CandidateCounts.h"
+#include "kernels/simd/TargetRegion.h"
+#include "kernels/simd/Wrappers.h"
+
+#ifndef VELOBENCH_TARGET_NS
+#error "select the backend first: include kernels/simd/ForTarget.h"
+#endif
+
+#if defined(VELOBENCH_NEAREST_PHI_INL_H_) != defined(VELOBENCH_TARGET_TOGGLE)
+#ifdef VELOBENCH_NEAREST_PHI_INL_H_
+#undef VELOBENCH_NEAREST_PHI_INL_H_
+#else
+#define VELOBENCH_NEAREST_PHI_INL_H_
+#endif
+
+VELOBENCH_BEGIN_TARGET(VELOBENCH_TARGET)
+namespace velobench::VELOBENCH_TARGET_NS {
+namespace s = ::velobench::simd::VELOBENCH_TARGET;
 
 inline s::Vf phiDistance(s::Vf a, s::Vf b) {
   const s::Vf d = s::absF(a - b);
@@ -48,10 +71,11 @@ void nearestPhiArray(const float* phi1, int n1, const float* phi0, int n0, std::
   }
 }
 
-inline void nearestPhiDispatch(int n, const float* phi1, int n1, const float* phi0, int n0, std::int32_t* out) {
-  switch (n) {
-#define VB_CASE(K) case K: return nearestPhiArray<K>(phi1, n1, phi0, n0, out);
-    VB_CASE(1) VB_CASE(2) VB_CASE(3) VB_CASE(4) VB_CASE(6) VB_CASE(8) VB_CASE(10) VB_CASE(12) VB_CASE(16)
-#undef VB_CASE
-  }
+inline void nearestPhi(int n, const float* phi1, int n1, const float* phi0, int n0, std::int32_t* out) {
+  withCandidateCount(n, [&](auto N) { nearestPhiArray<decltype(N)::value>(phi1, n1, phi0, n0, out); });
 }
+
+}  // namespace velobench::VELOBENCH_TARGET_NS
+VELOBENCH_END_TARGET()
+
+#endif  // per-target guard

@@ -8,7 +8,7 @@
 #include <new>
 
 #include "events/EventFile.h"
-#include "kernels/pipeline/Pipeline.h"
+#include "reco/Pipeline.h"
 #include "tests/TestData.h"
 
 namespace {

@@ -7,12 +7,12 @@
 #include <set>
 
 #include "events/ByteReader.h"
-#include "events/DigitisationCheck.h"
+#include "validation/DigitisationCheck.h"
 #include "events/Digitiser.h"
 #include "events/EventFile.h"
 #include "events/MdfReader.h"
 #include "events/SuperPixel.h"
-#include "events/Validation.h"
+#include "validation/Validation.h"
 #include "events/VelopixJson.h"
 #include "tests/TestData.h"
 

@@ -11,75 +11,85 @@
 #include "events/MdfReader.h"
 #include "events/ReferenceClustering.h"
 #include "events/SuperPixel.h"
-#include "events/Validation.h"
-#include "kernels/BackendImpl.h"
+#include "validation/Validation.h"
+#include "kernels/CandidateCounts.h"
+#include "kernels/KernelSet.h"
 #include "kernels/SpTables.h"
-#include "kernels/pipeline/Clustering.h"
-#include "kernels/pipeline/Gec.h"
-#include "kernels/pipeline/Pipeline.h"
+#include "reco/Clustering.h"
+#include "reco/Gec.h"
+#include "reco/Pipeline.h"
 #include "tests/EveryBackend.h"
 #include "tests/TestData.h"
 
 using namespace velobench;
 using velobench::test::dataPath;
 
-INSTANTIATE_TEST_SUITE_P(Backends, EveryBackend, ::testing::ValuesIn(kAllBackends),
-                         [](const auto& info) { return std::string(backendName(info.param)); });
 
 namespace {
-struct Fields {
+// Hits whose every column is a distinct function of the input index, so that a field moved with
+// another hit's value, or left behind, is seen.
+struct Columns {
   std::vector<float> x, y, z, phi;
-  std::vector<std::int32_t> id;
-  explicit Fields(int n) : x(n + kSlack), y(n + kSlack), z(n + kSlack), phi(n + kSlack), id(n + kSlack) {}
-  HitFieldsView view() { return {x.data(), y.data(), z.data(), phi.data(), id.data()}; }
-  ConstHitFieldsView cview() const { return {x.data(), y.data(), z.data(), phi.data(), id.data()}; }
+  std::vector<std::int32_t> hit, module;
+  explicit Columns(int n) : x(n + kSlack), y(n + kSlack), z(n + kSlack), phi(n + kSlack), hit(n + kSlack), module(n + kSlack) {}
+  HitColumns view() { return {x.data(), y.data(), z.data(), phi.data(), hit.data(), module.data()}; }
+  ConstHitColumns cview() const { return {x.data(), y.data(), z.data(), phi.data(), hit.data(), module.data()}; }
 };
 
-void checkCompress(const BackendImpl& impl, CompressMethod m, const std::vector<std::int32_t>& keep) {
-  const int n = static_cast<int>(keep.size());
-  Fields in(n), out(n);
+void checkCompress(const KernelSet& kernels, CompressMethod m, const std::vector<std::int32_t>& drop, bool inPlace) {
+  const int n = static_cast<int>(drop.size());
+  Columns in(n), out(n);
   for (int i = 0; i < n; ++i) {
     in.x[i] = float(i) + 0.5f;
     in.y[i] = -float(i);
     in.z[i] = float(i * i);
-    in.phi[i] = 0.01f * i;
-    in.id[i] = 1000 + i;
+    in.phi[i] = 0.01f * float(i);
+    in.hit[i] = 1000 + i;
+    in.module[i] = i % 52;
   }
-  const int k = impl.compressSoA(m, in.cview(), keep.data(), n, out.view());
-  std::vector<std::int32_t> expected;
+  Columns& dst = inPlace ? in : out;
+  const int k = kernels.compressHits(m, in.cview(), drop.data(), n, dst.view());
+  std::vector<int> kept;
   for (int i = 0; i < n; ++i)
-    if (keep[i]) expected.push_back(1000 + i);
-  ASSERT_EQ(k, int(expected.size())) << compressMethodName(m);
-  for (int i = 0; i < k; ++i) {
-    ASSERT_EQ(out.id[i], expected[i]) << compressMethodName(m);
-    ASSERT_EQ(out.x[i], float(expected[i] - 1000) + 0.5f);
-    ASSERT_EQ(out.z[i], float((expected[i] - 1000) * (expected[i] - 1000)));
+    if (!drop[i]) kept.push_back(i);
+  ASSERT_EQ(k, int(kept.size())) << compressMethodName(m);
+  for (int j = 0; j < k; ++j) {
+    const int i = kept[j];
+    ASSERT_EQ(dst.x[j], float(i) + 0.5f) << compressMethodName(m) << " hit " << j;
+    ASSERT_EQ(dst.y[j], -float(i)) << compressMethodName(m);
+    ASSERT_EQ(dst.z[j], float(i * i)) << compressMethodName(m);
+    ASSERT_EQ(dst.phi[j], 0.01f * float(i)) << compressMethodName(m);
+    ASSERT_EQ(dst.hit[j], 1000 + i) << compressMethodName(m);
+    ASSERT_EQ(dst.module[j], i % 52) << compressMethodName(m);
   }
 }
-const CompressMethod kMethods[] = {CompressMethod::Default,   CompressMethod::Memory, CompressMethod::RegZeroed,
-                                   CompressMethod::RegMerged, CompressMethod::RegMasked, CompressMethod::Table,
-                                   CompressMethod::Branchy,   CompressMethod::Branchless};
 }  // namespace
 
-TEST_P(EveryBackend, CompressEveryMaskOf8LanesAndSamplesOf16) {
-  for (CompressMethod m : kMethods) {
-    if (!impl().hasCompressMethod(m)) continue;
-    for (int mask = 0; mask < 256; ++mask) {
-      std::vector<std::int32_t> keep(8);
-      for (int b = 0; b < 8; ++b) keep[b] = (mask >> b) & 1;
-      checkCompress(impl(), m, keep);
+TEST_P(EveryBackend, CompressEveryMaskOf8LanesAndSamplesOf16InEveryFieldAndInPlace) {
+  for (CompressMethod m : kAllCompressMethods) {
+    if (!kernels().hasCompressMethod(m)) {
+      std::vector<std::int32_t> drop(4, 0);
+      EXPECT_THROW(checkCompress(kernels(), m, drop, false), std::invalid_argument) << compressMethodName(m);
+      continue;
     }
-    std::mt19937 rng(7);
-    for (int s = 0; s < 300; ++s) {
-      std::vector<std::int32_t> keep(16);
-      const auto mask = rng() & 0xFFFF;
-      for (int b = 0; b < 16; ++b) keep[b] = (mask >> b) & 1;
-      checkCompress(impl(), m, keep);
-    }
-    for (int n : {0, 1, 3, 5, 7, 13, 15, 17, 100}) {  // empty input and tails shorter than a vector
-      std::vector<std::int32_t> keep(n);
-      for (int i = 0; i < n; ++i) keep[i] = (i * 7 + 3) % 3 != 0;
-      checkCompress(impl(), m, keep);
+    for (const bool inPlace : {false, true}) {
+      for (int mask = 0; mask < 256; ++mask) {
+        std::vector<std::int32_t> drop(8);
+        for (int b = 0; b < 8; ++b) drop[b] = (mask >> b) & 1;
+        checkCompress(kernels(), m, drop, inPlace);
+      }
+      std::mt19937 rng(7);
+      for (int s = 0; s < 300; ++s) {
+        std::vector<std::int32_t> drop(16);
+        const auto mask = rng() & 0xFFFF;
+        for (int b = 0; b < 16; ++b) drop[b] = (mask >> b) & 1;
+        checkCompress(kernels(), m, drop, inPlace);
+      }
+      for (int n : {0, 1, 3, 5, 7, 13, 15, 17, 100}) {  // empty input and tails shorter than a vector
+        std::vector<std::int32_t> drop(n);
+        for (int i = 0; i < n; ++i) drop[i] = (i * 7 + 3) % 3 == 0;
+        checkCompress(kernels(), m, drop, inPlace);
+      }
     }
   }
 }
@@ -94,7 +104,7 @@ TEST_P(EveryBackend, NearestPhiMatchesBruteForceForEveryN) {
       for (auto& v : p1) v = phi(rng);
       for (auto& v : p0) v = phi(rng);
       std::vector<std::int32_t> out(std::size_t(std::max(n1, 1)) * n);
-      impl().nearestPhi(n, p1.data(), n1, p0.data(), n0, out.data());
+      kernels().nearestPhi(n, p1.data(), n1, p0.data(), n0, out.data());
       for (int i = 0; i < n1; ++i) {
         std::vector<int> order(n0);
         std::iota(order.begin(), order.end(), 0);
@@ -120,7 +130,7 @@ TEST_P(EveryBackend, FastAtan2MaximumErrorOverTheFullRange) {
   x.push_back(0.f), y.push_back(1.f);
   x.push_back(-1.f), y.push_back(0.f);
   std::vector<float> out(x.size() + kSlack);
-  impl().atan2(y.data(), x.data(), out.data(), int(x.size()));
+  kernels().atan2(y.data(), x.data(), out.data(), int(x.size()));
   double maxErr = 0;
   for (std::size_t i = 0; i < x.size(); ++i) {
     double d = std::fabs(double(out[i]) - std::atan2(double(y[i]), double(x[i])));

@@ -7,11 +7,11 @@
 #include <cmath>
 #include <map>
 
-#include "events/LossBreakdown.h"
-#include "kernels/Containers.h"
-#include "kernels/pipeline/OverlapSeeding.h"
-#include "kernels/pipeline/SharedHitSeeding.h"
-#include "kernels/pipeline/TrackMerging.h"
+#include "validation/LossBreakdown.h"
+#include "reco/TrackingContainers.h"
+#include "reco/OverlapSeeding.h"
+#include "reco/SharedHitSeeding.h"
+#include "reco/TrackMerging.h"
 #include "tests/EveryBackend.h"
 
 using namespace velobench;
@@ -51,7 +51,7 @@ struct SeedRun {
   std::vector<std::vector<std::int32_t>> seeds;
   int left0, left1, left2;
 };
-SeedRun seedTriple(const BackendImpl& impl, int candidates, int rounds, const std::vector<Hit>& p0, const std::vector<Hit>& p1,
+SeedRun seedTriple(const TrackingBackend& tracker, int candidates, int rounds, const std::vector<Hit>& p0, const std::vector<Hit>& p1,
                    const std::vector<Hit>& p2) {
   TrackingWorkspace ws;
   TrackingParameters params;
@@ -62,7 +62,7 @@ SeedRun seedTriple(const BackendImpl& impl, int candidates, int rounds, const st
   fillPlane(c, p2);
   Candidates out;
   out.n = 0;
-  impl.seedCore(candidates, a, b, c, params, ws, out);
+  tracker.seedCore(candidates, a, b, c, params, ws, out);
   return {seedsOf(ws, out), a.n, b.n, c.n};
 }
 }  // namespace
@@ -74,10 +74,10 @@ TEST_P(EveryBackend, SeedsAreTakenBestFirstAndRefusedOnesRetry) {
   const std::vector<Hit> p0 = {{10.f, 0.f, 100.f, 100}, {10.f, 0.3f, 100.f, 101}};
   const std::vector<Hit> p1 = {{7.5f, 0.05f, 75.f, 200}, {7.5f, 0.f, 75.f, 201}};
   const std::vector<Hit> p2 = {{5.f, 0.f, 50.f, 300}, {5.2f, -0.2f, 50.f, 301}};
-  const SeedRun one = seedTriple(impl(), 3, 1, p0, p1, p2);
+  const SeedRun one = seedTriple(tracker(), 3, 1, p0, p1, p2);
   EXPECT_EQ(one.seeds, (std::vector<std::vector<std::int32_t>>{{100, 201, 300}}));
   EXPECT_EQ(one.left1, 1);  // b is still free
-  const SeedRun two = seedTriple(impl(), 3, 2, p0, p1, p2);
+  const SeedRun two = seedTriple(tracker(), 3, 2, p0, p1, p2);
   EXPECT_EQ(two.seeds, (std::vector<std::vector<std::int32_t>>{{100, 201, 300}, {101, 200, 301}}));
   EXPECT_EQ(two.left0 + two.left1 + two.left2, 0);  // every used hit compressed away
 }
@@ -88,8 +88,8 @@ TEST_P(EveryBackend, ASecondSeedingRoundTestsTheNextNearestHitsOnceTheNearestAre
   const std::vector<Hit> p0 = {{10.f, 0.f, 100.f, 100}, {10.f, 2.f, 100.f, 101}};
   const std::vector<Hit> p1 = {{7.5f, 0.f, 75.f, 200}, {7.5f, 0.5f, 75.f, 201}};
   const std::vector<Hit> p2 = {{5.f, 0.f, 50.f, 300}, {5.f, -1.f, 50.f, 301}};
-  EXPECT_EQ(seedTriple(impl(), 1, 1, p0, p1, p2).seeds, (std::vector<std::vector<std::int32_t>>{{100, 200, 300}}));
-  EXPECT_EQ(seedTriple(impl(), 1, 2, p0, p1, p2).seeds,
+  EXPECT_EQ(seedTriple(tracker(), 1, 1, p0, p1, p2).seeds, (std::vector<std::vector<std::int32_t>>{{100, 200, 300}}));
+  EXPECT_EQ(seedTriple(tracker(), 1, 2, p0, p1, p2).seeds,
             (std::vector<std::vector<std::int32_t>>{{100, 200, 300}, {101, 201, 301}}));
 }
 
@@ -116,7 +116,7 @@ TEST_P(EveryBackend, ExtensionGivesEachHitToTheClosestCandidate) {
   }
   PlaneHits plane;
   fillPlane(plane, {{10.f, 0.f, 50.f, 400}, {10.3f, 0.f, 50.f, 401}});
-  impl().extendCore(in, plane, params, ws, next);
+  tracker().extendCore(in, plane, params, ws, next);
   ASSERT_EQ(next.n, 2);
   EXPECT_EQ(ws.pool.row(in.track[0])[3], 401);  // b
   EXPECT_EQ(ws.pool.row(in.track[1])[3], 400);  // a
@@ -259,10 +259,10 @@ TEST_P(EveryBackend, TrackEndsGrowBothWaysAndDissolveTheThreeHitTrackTheyTakeFro
   TrackingParameters params;
   params.extendEnds = false;
   MergeWorkspace ws;
-  EXPECT_EQ(extendTrackEnds(impl(), ev.hits, params, ws, tracks), 0);
+  EXPECT_EQ(extendTrackEnds(kernels(), ev.hits, params, ws, tracks), 0);
   EXPECT_EQ(tracks.size(), 2u);
   params.extendEnds = true;
-  EXPECT_EQ(extendTrackEnds(impl(), ev.hits, params, ws, tracks), 15);
+  EXPECT_EQ(extendTrackEnds(kernels(), ev.hits, params, ws, tracks), 15);
   EXPECT_EQ(tracksOf(tracks), (std::vector<std::vector<std::int32_t>>{ev.segment(0, 25, 0)}));
 }
 
@@ -302,9 +302,9 @@ TEST_P(EveryBackend, OverlapSeedsMakeThreeHitTracksFromAPairInOnePlane) {
   FreeHits free;
   free.collect(hits, tracks);
   params.overlapSeeds = false;
-  EXPECT_EQ(seedOverlapPairs(impl(), hits, params, free, ws, tracks), 0);
+  EXPECT_EQ(seedOverlapPairs(kernels(), hits, params, free, ws, tracks), 0);
   params.overlapSeeds = true;
-  EXPECT_EQ(seedOverlapPairs(impl(), hits, params, free, ws, tracks), 1);
+  EXPECT_EQ(seedOverlapPairs(kernels(), hits, params, free, ws, tracks), 1);
   ASSERT_EQ(tracks.size(), 2u);
   const std::vector<std::int32_t> expected = {hitAt(22, 1.f + 0.01f * 275.f), hitAt(21, 1.f + 0.01f * 262.5f), hitAt(20, 1.f + 0.01f * 250.f)};
   EXPECT_EQ(std::vector<std::int32_t>(tracks.hits.begin() + tracks.offset[1], tracks.hits.end()), expected);

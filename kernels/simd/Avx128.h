@@ -8,6 +8,4 @@
 #define VB_MASK __mmask8
 #define VB_IOTA _mm_setr_epi32(0, 1, 2, 3)
 #define VB_GATHER(base, idx) _mm_i32gather_ps(base, idx, 4)
-#define VB_GATHERI(base, idx) _mm_i32gather_epi32(base, idx, 4)
 #include "kernels/simd/AvxMasked-inl.h"
-namespace velobench::simd::avx128 { inline constexpr const char* kName = "avx128"; }

@@ -7,6 +7,10 @@
 #include <array>
 #include <cstdint>
 
+#include "kernels/CompressMethod.h"
+#include "kernels/simd/TargetRegion.h"
+
+VELOBENCH_BEGIN_TARGET(avx2)
 namespace velobench::simd::avx2 {
 
 inline constexpr int kLanes = 8;
@@ -38,7 +42,6 @@ inline void storeI(std::int32_t* p, Mask m, Vi a) { _mm256_maskstore_epi32(p, _m
 inline float lane(Vf a, int i) { alignas(32) float t[8]; _mm256_store_ps(t, a.v); return t[i]; }
 inline std::int32_t lane(Vi a, int i) { alignas(32) std::int32_t t[8]; _mm256_store_si256(reinterpret_cast<__m256i*>(t), a.v); return t[i]; }
 inline Vf gatherF(const float* base, Vi idx) { return {_mm256_i32gather_ps(base, idx.v, 4)}; }
-inline Vi gatherI(const std::int32_t* base, Vi idx) { return {_mm256_i32gather_epi32(base, idx.v, 4)}; }
 
 inline Vf operator+(Vf a, Vf b) { return {_mm256_add_ps(a.v, b.v)}; }
 inline Vf operator-(Vf a, Vf b) { return {_mm256_sub_ps(a.v, b.v)}; }
@@ -49,16 +52,10 @@ inline Vf minF(Vf a, Vf b) { return {_mm256_min_ps(b.v, a.v)}; }
 inline Vf maxF(Vf a, Vf b) { return {_mm256_max_ps(b.v, a.v)}; }
 inline Vf absF(Vf a) { return {_mm256_andnot_ps(_mm256_set1_ps(-0.0f), a.v)}; }
 inline Vi operator+(Vi a, Vi b) { return {_mm256_add_epi32(a.v, b.v)}; }
-inline Vi operator-(Vi a, Vi b) { return {_mm256_sub_epi32(a.v, b.v)}; }
-inline Vi minI(Vi a, Vi b) { return {_mm256_min_epi32(a.v, b.v)}; }
-inline Vi maxI(Vi a, Vi b) { return {_mm256_max_epi32(a.v, b.v)}; }
-inline Vf toFloat(Vi a) { return {_mm256_cvtepi32_ps(a.v)}; }
 
 inline Mask operator<(Vf a, Vf b) { return {_mm256_cmp_ps(a.v, b.v, _CMP_LT_OQ)}; }
 inline Mask operator<=(Vf a, Vf b) { return {_mm256_cmp_ps(a.v, b.v, _CMP_LE_OQ)}; }
 inline Mask operator>(Vf a, Vf b) { return {_mm256_cmp_ps(a.v, b.v, _CMP_GT_OQ)}; }
-inline Mask operator>=(Vf a, Vf b) { return {_mm256_cmp_ps(a.v, b.v, _CMP_GE_OQ)}; }
-inline Mask operator<(Vi a, Vi b) { return {_mm256_castsi256_ps(_mm256_cmpgt_epi32(b.v, a.v))}; }
 inline Mask operator>(Vi a, Vi b) { return {_mm256_castsi256_ps(_mm256_cmpgt_epi32(a.v, b.v))}; }
 inline Mask operator==(Vi a, Vi b) { return {_mm256_castsi256_ps(_mm256_cmpeq_epi32(a.v, b.v))}; }
 inline Mask operator&(Mask a, Mask b) { return {_mm256_and_ps(a.m, b.m)}; }
@@ -66,39 +63,13 @@ inline Mask operator|(Mask a, Mask b) { return {_mm256_or_ps(a.m, b.m)}; }
 inline Mask andNot(Mask a, Mask b) { return {_mm256_andnot_ps(a.m, b.m)}; }
 inline Mask operator!(Mask a) { return {_mm256_xor_ps(a.m, _mm256_castsi256_ps(_mm256_set1_epi32(-1)))}; }
 inline bool any(Mask m) { return bits(m) != 0; }
-inline bool all(Mask m) { return bits(m) == 0xFF; }
 inline bool none(Mask m) { return bits(m) == 0; }
-inline int popcount(Mask m) { return __builtin_popcount(bits(m)); }
 
 inline float hmin(Vf a) {
   __m128 t = _mm_min_ps(_mm256_castps256_ps128(a.v), _mm256_extractf128_ps(a.v, 1));
   t = _mm_min_ps(t, _mm_movehl_ps(t, t));
   t = _mm_min_ss(t, _mm_shuffle_ps(t, t, 1));
   return _mm_cvtss_f32(t);
-}
-inline float hmax(Vf a) {
-  __m128 t = _mm_max_ps(_mm256_castps256_ps128(a.v), _mm256_extractf128_ps(a.v, 1));
-  t = _mm_max_ps(t, _mm_movehl_ps(t, t));
-  t = _mm_max_ss(t, _mm_shuffle_ps(t, t, 1));
-  return _mm_cvtss_f32(t);
-}
-inline float hsum(Vf a) {
-  __m128 t = _mm_add_ps(_mm256_castps256_ps128(a.v), _mm256_extractf128_ps(a.v, 1));
-  t = _mm_add_ps(t, _mm_movehl_ps(t, t));
-  t = _mm_add_ss(t, _mm_shuffle_ps(t, t, 1));
-  return _mm_cvtss_f32(t);
-}
-inline std::int32_t hmin(Vi a) {
-  __m128i t = _mm_min_epi32(_mm256_castsi256_si128(a.v), _mm256_extracti128_si256(a.v, 1));
-  t = _mm_min_epi32(t, _mm_shuffle_epi32(t, 0x4E));
-  t = _mm_min_epi32(t, _mm_shuffle_epi32(t, 0xB1));
-  return _mm_cvtsi128_si32(t);
-}
-inline std::int32_t hmax(Vi a) {
-  __m128i t = _mm_max_epi32(_mm256_castsi256_si128(a.v), _mm256_extracti128_si256(a.v, 1));
-  t = _mm_max_epi32(t, _mm_shuffle_epi32(t, 0x4E));
-  t = _mm_max_epi32(t, _mm_shuffle_epi32(t, 0xB1));
-  return _mm_cvtsi128_si32(t);
 }
 
 // For each 8-bit mask, the lane indices that move the selected lanes to the front.
@@ -118,6 +89,8 @@ inline constexpr CompressTable kCompressTable{};
 inline __m256i compressPermutation(std::uint32_t m) {
   return _mm256_load_si256(reinterpret_cast<const __m256i*>(kCompressTable.permutation[m].data()));
 }
+// Compress-store: one form, the table.
+constexpr bool hasCompressMethod(CompressMethod m) { return m == CompressMethod::Default || m == CompressMethod::Table; }
 inline int compressStore(float* dst, Mask m, Vf a) {
   const auto b = bits(m);
   _mm256_storeu_ps(dst, _mm256_permutevar8x32_ps(a.v, compressPermutation(b)));
@@ -129,4 +102,8 @@ inline int compressStore(std::int32_t* dst, Mask m, Vi a) {
   return __builtin_popcount(b);
 }
 
+template <CompressMethod M, typename T, typename V>
+inline int compressStoreAs(T* dst, Mask m, V a) { return compressStore(dst, m, a); }
+
 }  // namespace velobench::simd::avx2
+VELOBENCH_END_TARGET()

@@ -8,6 +8,4 @@
 #define VB_MASK __mmask16
 #define VB_IOTA _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15)
 #define VB_GATHER(base, idx) _mm512_i32gather_ps(idx, base, 4)
-#define VB_GATHERI(base, idx) _mm512_i32gather_epi32(idx, base, 4)
 #include "kernels/simd/AvxMasked-inl.h"
-namespace velobench::simd::avx512 { inline constexpr const char* kName = "avx512"; }

@@ -9,13 +9,18 @@
 
 #include <cstdint>
 
+#include "kernels/CompressMethod.h"
+#include "kernels/simd/TargetRegion.h"
+
 #define VB_CAT2(a, b) a##b
 #define VB_CAT(a, b) VB_CAT2(a, b)
 #define VB_I(name) VB_CAT(VB_PREFIX, name)
 
+VELOBENCH_BEGIN_TARGET(VB_NS)
 namespace velobench::simd::VB_NS {
 
 inline constexpr int kLanes = VB_LANES;
+inline constexpr const char* kName = VELOBENCH_STR(VB_NS);
 inline constexpr std::uint32_t kFullMask = (kLanes == 32) ? 0xFFFFFFFFu : ((1u << kLanes) - 1u);
 
 struct Vf { VB_FLOAT v; };
@@ -34,7 +39,6 @@ inline Vf setF(float a) { return {VB_I(_set1_ps)(a)}; }
 inline Vi setI(std::int32_t a) { return {VB_I(_set1_epi32)(a)}; }
 inline Vi iota() { return {VB_IOTA}; }
 inline Vf gatherF(const float* base, Vi idx) { return {VB_GATHER(base, idx.v)}; }
-inline Vi gatherI(const std::int32_t* base, Vi idx) { return {VB_GATHERI(base, idx.v)}; }
 inline float lane(Vf a, int i) { alignas(64) float t[kLanes]; VB_I(_storeu_ps)(t, a.v); return t[i]; }
 inline std::int32_t lane(Vi a, int i) { alignas(64) std::int32_t t[kLanes]; VB_I(_storeu_epi32)(t, a.v); return t[i]; }
 
@@ -47,16 +51,10 @@ inline Vf minF(Vf a, Vf b) { return {VB_I(_min_ps)(b.v, a.v)}; }
 inline Vf maxF(Vf a, Vf b) { return {VB_I(_max_ps)(b.v, a.v)}; }
 inline Vf absF(Vf a) { return {VB_I(_andnot_ps)(VB_I(_set1_ps)(-0.0f), a.v)}; }
 inline Vi operator+(Vi a, Vi b) { return {VB_I(_add_epi32)(a.v, b.v)}; }
-inline Vi operator-(Vi a, Vi b) { return {VB_I(_sub_epi32)(a.v, b.v)}; }
-inline Vi minI(Vi a, Vi b) { return {VB_I(_min_epi32)(a.v, b.v)}; }
-inline Vi maxI(Vi a, Vi b) { return {VB_I(_max_epi32)(a.v, b.v)}; }
-inline Vf toFloat(Vi a) { return {VB_I(_cvtepi32_ps)(a.v)}; }
 
 inline Mask operator<(Vf a, Vf b) { return {VB_I(_cmp_ps_mask)(a.v, b.v, _CMP_LT_OQ)}; }
 inline Mask operator<=(Vf a, Vf b) { return {VB_I(_cmp_ps_mask)(a.v, b.v, _CMP_LE_OQ)}; }
 inline Mask operator>(Vf a, Vf b) { return {VB_I(_cmp_ps_mask)(a.v, b.v, _CMP_GT_OQ)}; }
-inline Mask operator>=(Vf a, Vf b) { return {VB_I(_cmp_ps_mask)(a.v, b.v, _CMP_GE_OQ)}; }
-inline Mask operator<(Vi a, Vi b) { return {VB_I(_cmplt_epi32_mask)(a.v, b.v)}; }
 inline Mask operator>(Vi a, Vi b) { return {VB_I(_cmpgt_epi32_mask)(a.v, b.v)}; }
 inline Mask operator==(Vi a, Vi b) { return {VB_I(_cmpeq_epi32_mask)(a.v, b.v)}; }
 inline Mask operator&(Mask a, Mask b) { return {VB_MASK(a.m & b.m)}; }
@@ -67,21 +65,16 @@ inline Vf select(Mask m, Vf a, Vf b) { return {VB_I(_mask_blend_ps)(m.m, b.v, a.
 inline Vi select(Mask m, Vi a, Vi b) { return {VB_I(_mask_blend_epi32)(m.m, b.v, a.v)}; }
 inline std::uint32_t bits(Mask m) { return std::uint32_t(m.m) & kFullMask; }
 inline bool any(Mask m) { return bits(m) != 0; }
-inline bool all(Mask m) { return bits(m) == kFullMask; }
 inline bool none(Mask m) { return bits(m) == 0; }
 inline int popcount(Mask m) { return __builtin_popcount(bits(m)); }
 inline Mask firstN(int n) {
   return {VB_MASK(n >= kLanes ? kFullMask : (n <= 0 ? 0u : (1u << n) - 1u))};
 }
 
-// Reductions are off the hot paths: through memory keeps one definition for all widths.
+// A reduction off the hot paths: through memory keeps one definition for all widths.
 inline float hmin(Vf a) { alignas(64) float t[kLanes]; storeF(t, a); float r = t[0]; for (int i = 1; i < kLanes; ++i) r = t[i] < r ? t[i] : r; return r; }
-inline float hmax(Vf a) { alignas(64) float t[kLanes]; storeF(t, a); float r = t[0]; for (int i = 1; i < kLanes; ++i) r = r < t[i] ? t[i] : r; return r; }
-inline float hsum(Vf a) { alignas(64) float t[kLanes]; storeF(t, a); float r = 0; for (int i = 0; i < kLanes; ++i) r += t[i]; return r; }
-inline std::int32_t hmin(Vi a) { alignas(64) std::int32_t t[kLanes]; storeI(t, a); std::int32_t r = t[0]; for (int i = 1; i < kLanes; ++i) r = t[i] < r ? t[i] : r; return r; }
-inline std::int32_t hmax(Vi a) { alignas(64) std::int32_t t[kLanes]; storeI(t, a); std::int32_t r = t[0]; for (int i = 1; i < kLanes; ++i) r = r < t[i] ? t[i] : r; return r; }
 
-// Compress-store, every form worth comparing (kernels/CompressStore.h benchmarks them):
+// Compress-store, every form worth comparing (velobench-kernels measures each on CompressStore-inl.h):
 // vcompressps straight to memory (microcoded, slow on AMD Zen 4);
 inline int compressStoreMemory(float* dst, Mask m, Vf a) { VB_I(_mask_compressstoreu_ps)(dst, m.m, a.v); return popcount(m); }
 inline int compressStoreMemory(std::int32_t* dst, Mask m, Vi a) { VB_I(_mask_compressstoreu_epi32)(dst, m.m, a.v); return popcount(m); }
@@ -107,7 +100,20 @@ inline int compressStoreMasked(std::int32_t* dst, Mask m, Vi a) {
 inline int compressStore(float* dst, Mask m, Vf a) { return compressStoreMerged(dst, m, a); }
 inline int compressStore(std::int32_t* dst, Mask m, Vi a) { return compressStoreMerged(dst, m, a); }
 
+constexpr bool hasCompressMethod(CompressMethod m) {
+  return m == CompressMethod::Default || m == CompressMethod::Memory || m == CompressMethod::RegZeroed ||
+         m == CompressMethod::RegMerged || m == CompressMethod::RegMasked;
+}
+template <CompressMethod M, typename T, typename V>
+inline int compressStoreAs(T* dst, Mask m, V a) {
+  if constexpr (M == CompressMethod::Memory) return compressStoreMemory(dst, m, a);
+  else if constexpr (M == CompressMethod::RegZeroed) return compressStoreZeroed(dst, m, a);
+  else if constexpr (M == CompressMethod::RegMasked) return compressStoreMasked(dst, m, a);
+  else return compressStoreMerged(dst, m, a);
+}
+
 }  // namespace velobench::simd::VB_NS
+VELOBENCH_END_TARGET()
 
 #undef VB_I
 #undef VB_CAT
@@ -120,4 +126,3 @@ inline int compressStore(std::int32_t* dst, Mask m, Vi a) { return compressStore
 #undef VB_MASK
 #undef VB_IOTA
 #undef VB_GATHER
-#undef VB_GATHERI

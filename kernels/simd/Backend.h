@@ -1,29 +1,43 @@
 #pragma once
-// The six x86 backends, their lane counts, the CPU features each needs and the fallback chain
-// (paper figure 7):  avx512 -> avx256 -> avx2 -> sse -> scalar,  avx128 -> sse -> scalar.
-// The dispatch that picks one lives in Dispatch.cpp, in one place.
+// The backends as values (their table is simd/Targets.h) and the choice of one at run time
+// (simd/Dispatch.cpp, the one place that looks at the CPU).
 #include <optional>
 #include <string>
-#include <vector>
+
+#include "kernels/simd/Targets.h"
 
 namespace velobench {
 
-enum class Backend { Scalar, Sse, Avx2, Avx512, Avx256, Avx128 };
+#define VELOBENCH_ENUM_(Id, name, lanes, next, isa, tune, what) Id,
+enum class Backend { VELOBENCH_BACKENDS(VELOBENCH_ENUM_) };
+#undef VELOBENCH_ENUM_
 
-inline constexpr Backend kAllBackends[] = {Backend::Scalar, Backend::Sse,    Backend::Avx2,
-                                           Backend::Avx512, Backend::Avx256, Backend::Avx128};
+#define VELOBENCH_ENUM_(Id, name, lanes, next, isa, tune, what) Backend::Id,
+inline constexpr Backend kAllBackends[] = {VELOBENCH_BACKENDS(VELOBENCH_ENUM_)};
+#undef VELOBENCH_ENUM_
 
-const char* backendName(Backend b);
+// A backend's row of simd/Targets.h.
+struct BackendInfo {
+  Backend backend;
+  const char* name;
+  int lanes;
+  std::optional<Backend> next;  // fallback
+  const char* isa;              // GCC target features = CPU features needed
+  const char* tune;
+  const char* what;
+};
+const BackendInfo& backendInfo(Backend b);
+inline const char* backendName(Backend b) { return backendInfo(b).name; }
 std::optional<Backend> parseBackend(const std::string& name);
-int backendLanes(Backend b);
-// Compiler flags its translation units were built with (recorded with every result).
-const char* backendCompileFlags(Backend b);
+std::string backendNameList();  // "scalar, sse, avx2, avx512, avx256, avx128"
+
+// How its translation units were compiled: the target options and, for scalar, the
+// auto-vectorisation flags (recorded with every result).
+std::string backendCompileFlags(Backend b);
 bool scalarAutoVectorised();
 
-// Whether this CPU (and OS) runs the backend: cpuid feature bits checked once.
+// Whether this CPU (and OS) has every feature of the backend's isa; cpuid is read once.
 bool cpuSupports(Backend b);
-// The next backend to try when b is not supported, or nullopt for scalar.
-std::optional<Backend> fallbackOf(Backend b);
 
 struct BackendChoice {
   Backend requested;
@@ -34,8 +48,11 @@ struct BackendChoice {
 
 // Follows the fallback chain from `requested` to the first backend the CPU runs.
 BackendChoice resolveBackend(Backend requested);
-// The best backend of this machine in priority order (avx512, avx256, avx2, avx128, sse,
-// scalar), unless the environment variable VELOBENCH_BACKEND names one (then resolved).
-BackendChoice defaultBackend();
+// The choice for an override value (VELOBENCH_BACKEND): null or empty gives the best backend of
+// this machine in priority order; a backend name is resolved; anything else is an InputError
+// naming the valid values.
+BackendChoice chooseBackend(const char* overrideValue);
+// chooseBackend(getenv("VELOBENCH_BACKEND")), made once on first use.
+const BackendChoice& defaultBackend();
 
 }  // namespace velobench

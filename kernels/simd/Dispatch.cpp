@@ -1,105 +1,112 @@
-// Runtime backend selection: cpuid feature checks, fallback chain, environment override.
+// Runtime backend selection, all of it: the CPU's features (cpuid through GCC's builtins, read
+// once), the fallback chain and the VELOBENCH_BACKEND override. The backends' rows are in
+// simd/Targets.h.
 #include <cstdlib>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
 
+#include "events/Error.h"
 #include "kernels/simd/Backend.h"
 #include "kernels/simd/BackendFlags.h"
 
 namespace velobench {
 
-const char* backendName(Backend b) {
-  switch (b) {
-    case Backend::Scalar: return "scalar";
-    case Backend::Sse: return "sse";
-    case Backend::Avx2: return "avx2";
-    case Backend::Avx512: return "avx512";
-    case Backend::Avx256: return "avx256";
-    case Backend::Avx128: return "avx128";
+namespace {
+
+// The `next` column names an enum constant, or None.
+namespace fallback {
+using enum Backend;
+constexpr std::optional<Backend> None = std::nullopt;
+}  // namespace fallback
+#define VELOBENCH_INFO_(Id, name, lanes, next, isa, tune, what) \
+  BackendInfo{Backend::Id, #name, lanes, fallback::next, isa, tune, what},
+const BackendInfo kInfo[] = {VELOBENCH_BACKENDS(VELOBENCH_INFO_)};
+#undef VELOBENCH_INFO_
+
+// Every feature a row of Targets.h may name, with its check (the builtin needs a literal).
+#define VELOBENCH_FEATURES(X) \
+  X("sse2") X("sse4.2") X("popcnt") X("avx2") X("fma") X("bmi") X("bmi2") X("avx512f") X("avx512vl") X("avx512bw") X("avx512dq")
+
+struct CpuFeatures {
+  std::vector<std::pair<std::string, bool>> known;
+  CpuFeatures() {
+    __builtin_cpu_init();
+#define VELOBENCH_CHECK_(f) known.emplace_back(f, __builtin_cpu_supports(f) != 0);
+    VELOBENCH_FEATURES(VELOBENCH_CHECK_)
+#undef VELOBENCH_CHECK_
   }
-  return "?";
+  bool has(const std::string& feature) const {
+    for (const auto& [name, present] : known)
+      if (name == feature) return present;
+    throw std::logic_error("simd/Targets.h names the CPU feature '" + feature + "' that Dispatch.cpp cannot check");
+  }
+};
+
+const CpuFeatures& cpuFeatures() {
+  static const CpuFeatures features;
+  return features;
 }
 
+}  // namespace
+
+const BackendInfo& backendInfo(Backend b) { return kInfo[static_cast<int>(b)]; }
+
 std::optional<Backend> parseBackend(const std::string& name) {
-  for (Backend b : kAllBackends)
-    if (name == backendName(b)) return b;
+  for (const auto& info : kInfo)
+    if (name == info.name) return info.backend;
   return std::nullopt;
 }
 
-int backendLanes(Backend b) {
-  switch (b) {
-    case Backend::Scalar: return 1;
-    case Backend::Sse: return 4;
-    case Backend::Avx2: return 8;
-    case Backend::Avx512: return 16;
-    case Backend::Avx256: return 8;
-    case Backend::Avx128: return 4;
-  }
-  return 1;
+std::string backendNameList() {
+  std::string out;
+  for (const auto& info : kInfo) out += (out.empty() ? "" : ", ") + std::string(info.name);
+  return out;
 }
 
-const char* backendCompileFlags(Backend b) {
-  switch (b) {
-    case Backend::Scalar: return VELOBENCH_FLAGS_SCALAR;
-    case Backend::Sse: return VELOBENCH_FLAGS_SSE;
-    case Backend::Avx2: return VELOBENCH_FLAGS_AVX2;
-    case Backend::Avx512: return VELOBENCH_FLAGS_AVX512;
-    case Backend::Avx256: return VELOBENCH_FLAGS_AVX256;
-    case Backend::Avx128: return VELOBENCH_FLAGS_AVX128;
-  }
-  return "";
+std::string backendCompileFlags(Backend b) {
+  const auto& info = backendInfo(b);
+  std::string flags = std::string("target(") + info.isa + "," + info.tune + ")";
+  if (b == Backend::Scalar && *VELOBENCH_FLAGS_SCALAR) flags += std::string(" ") + VELOBENCH_FLAGS_SCALAR;
+  return flags;
 }
 
 bool scalarAutoVectorised() { return VELOBENCH_SCALAR_AUTOVEC_ON != 0; }
 
 bool cpuSupports(Backend b) {
-  __builtin_cpu_init();
-  const bool avx512 = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
-                      __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512dq");
-  switch (b) {
-    case Backend::Scalar: return true;
-    case Backend::Sse: return __builtin_cpu_supports("sse4.2");
-    case Backend::Avx2: return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-    case Backend::Avx512:
-    case Backend::Avx256:
-    case Backend::Avx128: return avx512 && __builtin_cpu_supports("fma");
-  }
-  return false;
-}
-
-std::optional<Backend> fallbackOf(Backend b) {
-  switch (b) {
-    case Backend::Avx512: return Backend::Avx256;
-    case Backend::Avx256: return Backend::Avx2;
-    case Backend::Avx2: return Backend::Sse;
-    case Backend::Avx128: return Backend::Sse;
-    case Backend::Sse: return Backend::Scalar;
-    case Backend::Scalar: return std::nullopt;
-  }
-  return std::nullopt;
+  std::stringstream isa(backendInfo(b).isa);
+  std::string feature;
+  while (std::getline(isa, feature, ','))
+    if (!cpuFeatures().has(feature)) return false;
+  return true;
 }
 
 BackendChoice resolveBackend(Backend requested) {
   BackendChoice c{requested, requested, {}};
-  while (!cpuSupports(c.selected)) {
-    const auto next = fallbackOf(c.selected);
-    if (!next) break;
-    c.selected = *next;
-  }
+  while (!cpuSupports(c.selected)) c.selected = *backendInfo(c.selected).next;  // scalar always runs
   if (c.fellBack())
     c.note = std::string(backendName(requested)) + " not supported by this CPU: using " + backendName(c.selected);
   return c;
 }
 
-BackendChoice defaultBackend() {
-  if (const char* env = std::getenv("VELOBENCH_BACKEND")) {
-    if (auto b = parseBackend(env)) {
-      auto c = resolveBackend(*b);
-      c.note = "VELOBENCH_BACKEND=" + std::string(env) + (c.note.empty() ? "" : "; " + c.note);
-      return c;
-    }
+BackendChoice chooseBackend(const char* overrideValue) {
+  if (overrideValue && *overrideValue) {
+    const auto b = parseBackend(overrideValue);
+    if (!b)
+      throw InputError(std::string("VELOBENCH_BACKEND=") + overrideValue + ": not a backend (valid: " + backendNameList() + ")");
+    auto c = resolveBackend(*b);
+    c.note = "VELOBENCH_BACKEND=" + std::string(overrideValue) + (c.note.empty() ? "" : "; " + c.note);
+    return c;
   }
-  for (Backend b : {Backend::Avx512, Backend::Avx256, Backend::Avx2, Backend::Avx128, Backend::Sse, Backend::Scalar})
+  using enum Backend;
+  for (Backend b : {VELOBENCH_BACKEND_PRIORITY})
     if (cpuSupports(b)) return {b, b, {}};
   return {Backend::Scalar, Backend::Scalar, {}};
+}
+
+const BackendChoice& defaultBackend() {
+  static const BackendChoice choice = chooseBackend(std::getenv("VELOBENCH_BACKEND"));
+  return choice;
 }
 
 }  // namespace velobench

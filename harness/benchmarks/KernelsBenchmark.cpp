@@ -1,0 +1,372 @@
+// velobench-kernels: every kernel on every backend this CPU runs, with its peers, on inputs
+// drawn from the bundled real events (data/minbias.vpev, data/minbias_2018_10events.mdf).
+// Google Benchmark's own flags, repetitions, aggregates and JSON output all apply.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numeric>
+
+#include "events/EventFile.h"
+#include "events/MdfReader.h"
+#include "events/ReferenceClustering.h"
+#include "harness/DataPath.h"
+#include "harness/benchmarks/HwyCompress.h"
+#include "kernels/CandidateCounts.h"
+#include "kernels/KernelSet.h"
+#include "reco/Clustering.h"
+#include "reco/Pipeline.h"
+#include "reco/TrackingBackend.h"
+
+using namespace velobench;
+
+namespace {
+
+struct Inputs {
+  VeloGeometry geometry;
+  std::vector<Event> events;
+  std::vector<Event> mdf;
+  EventHits hits;  // one busy event, with phi
+  std::vector<std::int32_t> used;  // hits of the busy event taken by a track (the compress drops them)
+  int plane = 0;                   // the busiest plane: its hits are the P1 hits
+};
+
+Inputs& inputs() {
+  static Inputs in = [] {
+    SensorOffsetMap offsets;  // the frame the events were made in, as `velobench run` clusters them
+    std::vector<Event> events = loadEvents(defaultDataPath("minbias.vpev"), defaultDataPath("velo_geometry.bin"), 20, &offsets);
+    Inputs d{VeloGeometry::load(defaultDataPath("velo_geometry.bin")).withSensorOffsets(offsets), std::move(events), {}, {}, {}, 0};
+    MdfReader mdf(defaultDataPath("minbias_2018_10events.mdf"));
+    for (std::size_t i = 0; i < mdf.eventCount(); ++i) d.mdf.push_back(mdf.vpEvent(i));
+    // The median-sized event of the sample.
+    std::vector<std::size_t> order(d.events.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [&](auto a, auto b) { return d.events[a].banks.words.size() < d.events[b].banks.words.size(); });
+    const Event& ev = d.events[order[order.size() / 2]];
+    // The pipeline's own clustering and phi, then one tracking pass to know which hits tracks take.
+    ClusteringWorkspace cws;
+    clusterEvent(ev.banks, d.geometry, cws, d.hits);
+    const auto& scalar = trackingBackend(Backend::Scalar);
+    scalar.computePhi(d.hits);
+    TrackingWorkspace tws;
+    TrackList tracks;
+    scalar.findTracks(3, d.hits, TrackingParameters{}, tws, tracks);
+    d.used.assign(d.hits.size() + kSlack, 0);
+    for (auto h : tracks.hits) d.used[h] = 1;
+    // The busiest plane with a plane after it (P0) and two before it (P2, extension).
+    int best = 2;
+    for (int p = 2; p + 1 < kNumPlanes; ++p)
+      if (d.hits.planePrefix[p + 1] - d.hits.planePrefix[p] > d.hits.planePrefix[best + 1] - d.hits.planePrefix[best]) best = p;
+    d.plane = best;
+    std::printf("inputs: %zu minimum-bias events; kernel inputs from an event of %zu clusters, plane %d with %u hits\n",
+                d.events.size(), d.hits.size(), best, d.hits.planePrefix[best + 1] - d.hits.planePrefix[best]);
+    return d;
+  }();
+  return in;
+}
+
+void perItem(benchmark::State& state, std::int64_t items) {
+  state.SetItemsProcessed(state.iterations() * items);
+  state.counters["s_per_item"] = benchmark::Counter(double(items), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+// --- compress-store -------------------------------------------------------------------------
+// The whole busy event as one PlaneHits: the columns and the used flags the tracking's
+// removeUsedHits compacts, through the same KernelSet::compressHits.
+PlaneHits eventAsPlane(const Inputs& in) {
+  PlaneHits p;
+  const int n = int(in.hits.size());
+  p.reserve(std::size_t(n));
+  for (int i = 0; i < n; ++i) {
+    p.x[i] = in.hits.x[i];
+    p.y[i] = in.hits.y[i];
+    p.z[i] = in.hits.z[i];
+    p.phi[i] = in.hits.phi[i];
+    p.hit[i] = i;
+    p.module[i] = in.hits.module[i];
+  }
+  p.n = n;
+  return p;
+}
+
+void compressBench(benchmark::State& state, Backend b, CompressMethod m) {
+  auto& in = inputs();
+  const PlaneHits src = eventAsPlane(in);
+  PlaneHits dst = src;
+  const auto& kernels = kernelSet(b);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(kernels.compressHits(m, src.columns(), in.used.data(), src.n, dst.columns()));
+    benchmark::ClobberMemory();
+  }
+  perItem(state, src.n);
+}
+
+void compressCopyIf(benchmark::State& state) {
+  auto& in = inputs();
+  const PlaneHits src = eventAsPlane(in);
+  PlaneHits dst = src;
+  const int n = src.n;
+  for (auto _ : state) {
+    auto copy = [&](const auto& from, auto& to) {
+      const auto* base = from.get();
+      return std::copy_if(base, base + n, to.get(), [&](const auto& v) { return in.used[&v - base] == 0; });
+    };
+    copy(src.x, dst.x);
+    copy(src.y, dst.y);
+    copy(src.z, dst.z);
+    copy(src.phi, dst.phi);
+    copy(src.module, dst.module);
+    benchmark::DoNotOptimize(copy(src.hit, dst.hit));
+    benchmark::ClobberMemory();
+  }
+  perItem(state, n);
+}
+
+void compressHighway(benchmark::State& state) {
+  auto& in = inputs();
+  const PlaneHits src = eventAsPlane(in);
+  PlaneHits dst = src;
+  const int n = src.n;
+  std::vector<std::int32_t> keep(in.used.size());
+  for (std::size_t i = 0; i < keep.size(); ++i) keep[i] = in.used[i] == 0;
+  auto asFloats = [](const PaddedArray<std::int32_t>& a) { return reinterpret_cast<const float*>(a.get()); };
+  auto asFloatsOut = [](PaddedArray<std::int32_t>& a) { return reinterpret_cast<float*>(a.get()); };
+  for (auto _ : state) {
+    peers::hwyCompressFloats(src.x.get(), keep.data(), n, dst.x.get());
+    peers::hwyCompressFloats(src.y.get(), keep.data(), n, dst.y.get());
+    peers::hwyCompressFloats(src.z.get(), keep.data(), n, dst.z.get());
+    peers::hwyCompressFloats(src.phi.get(), keep.data(), n, dst.phi.get());
+    peers::hwyCompressFloats(asFloats(src.module), keep.data(), n, asFloatsOut(dst.module));
+    benchmark::DoNotOptimize(peers::hwyCompressFloats(asFloats(src.hit), keep.data(), n, asFloatsOut(dst.hit)));
+    benchmark::ClobberMemory();
+  }
+  perItem(state, n);
+}
+
+// --- nearest in phi -------------------------------------------------------------------------
+struct PhiPair {
+  std::vector<float> p1, p0;
+};
+PhiPair phiPair() {
+  auto& in = inputs();
+  const auto& h = in.hits;
+  PhiPair p;
+  p.p1.assign(h.phi.begin() + h.planePrefix[in.plane], h.phi.begin() + h.planePrefix[in.plane + 1]);
+  p.p0.assign(h.phi.begin() + h.planePrefix[in.plane + 1], h.phi.begin() + h.planePrefix[in.plane + 2]);
+  p.p1.resize(p.p1.size() + kSlack);
+  return p;
+}
+
+void nearestPhiBench(benchmark::State& state, Backend b, int N) {
+  const auto p = phiPair();
+  const int n1 = int(p.p1.size()) - kSlack, n0 = int(p.p0.size());
+  std::vector<std::int32_t> out(std::size_t(n1) * N);
+  const auto& kernels = kernelSet(b);
+  for (auto _ : state) {
+    kernels.nearestPhi(N, p.p1.data(), n1, p.p0.data(), n0, out.data());
+    benchmark::ClobberMemory();
+  }
+  perItem(state, n1);
+}
+
+float phiDist(float a, float b) {
+  const float d = std::fabs(a - b);
+  return std::min(d, 6.28318531f - d);
+}
+
+void nearestPhiPartialSort(benchmark::State& state, int N, bool nth) {
+  const auto p = phiPair();
+  const int n1 = int(p.p1.size()) - kSlack, n0 = int(p.p0.size());
+  std::vector<int> idx(n0);
+  std::vector<std::int32_t> out(std::size_t(n1) * N);
+  for (auto _ : state) {
+    for (int i = 0; i < n1; ++i) {
+      std::iota(idx.begin(), idx.end(), 0);
+      auto less = [&](int a, int b) { return phiDist(p.p1[i], p.p0[a]) < phiDist(p.p1[i], p.p0[b]); };
+      const int k = std::min(N, n0);
+      if (nth) std::nth_element(idx.begin(), idx.begin() + (k - 1), idx.end(), less);
+      else std::partial_sort(idx.begin(), idx.begin() + k, idx.end(), less);
+      std::copy(idx.begin(), idx.begin() + k, out.begin() + std::size_t(i) * N);
+    }
+    benchmark::ClobberMemory();
+  }
+  perItem(state, n1);
+}
+
+// P0 sorted by phi once per plane (its cost included), then a window grown from a binary search.
+void nearestPhiSortedWindow(benchmark::State& state, int N) {
+  const auto p = phiPair();
+  const int n1 = int(p.p1.size()) - kSlack, n0 = int(p.p0.size());
+  std::vector<float> sorted(n0);
+  std::vector<std::int32_t> out(std::size_t(n1) * N);
+  for (auto _ : state) {
+    std::copy(p.p0.begin(), p.p0.end(), sorted.begin());
+    std::sort(sorted.begin(), sorted.end());
+    for (int i = 0; i < n1; ++i) {
+      const int at = int(std::lower_bound(sorted.begin(), sorted.end(), p.p1[i]) - sorted.begin());
+      int lo = at - 1, hi = at;
+      for (int k = 0; k < N && k < n0; ++k) {
+        const int l = (lo % n0 + n0) % n0, h = hi % n0;
+        const bool takeLow = phiDist(p.p1[i], sorted[l]) < phiDist(p.p1[i], sorted[h]);
+        out[std::size_t(i) * N + k] = takeLow ? l : h;
+        if (takeLow) --lo;
+        else ++hi;
+      }
+    }
+    benchmark::ClobberMemory();
+  }
+  perItem(state, n1);
+}
+
+// --- fast atan2 -----------------------------------------------------------------------------
+void atan2Bench(benchmark::State& state, Backend b) {
+  auto& in = inputs();
+  const int n = int(in.hits.size());
+  std::vector<float> out(n + kSlack);
+  const auto& kernels = kernelSet(b);
+  for (auto _ : state) {
+    kernels.atan2(in.hits.y.data(), in.hits.x.data(), out.data(), n);
+    benchmark::ClobberMemory();
+  }
+  perItem(state, n);
+}
+
+void atan2Std(benchmark::State& state) {
+  auto& in = inputs();
+  const int n = int(in.hits.size());
+  std::vector<float> out(n);
+  for (auto _ : state) {
+    for (int i = 0; i < n; ++i) out[i] = std::atan2(in.hits.y[i], in.hits.x[i]);
+    benchmark::ClobberMemory();
+  }
+  perItem(state, n);
+}
+
+// --- scattering minimisation ----------------------------------------------------------------
+void seedBench(benchmark::State& state, Backend b, int N) {
+  auto& in = inputs();
+  const auto& tracker = trackingBackend(b);
+  TrackingWorkspace ws;
+  PlaneHits p0, p1, p2;
+  Candidates out;
+  const TrackingParameters params;
+  const int n1 = int(in.hits.planePrefix[in.plane + 1] - in.hits.planePrefix[in.plane]);
+  for (auto _ : state) {
+    state.PauseTiming();
+    loadPlane(in.hits, in.plane + 1, p0);
+    loadPlane(in.hits, in.plane, p1);
+    loadPlane(in.hits, in.plane - 1, p2);
+    out.n = 0;
+    ws.pool.rows = 0;
+    state.ResumeTiming();
+    tracker.seedCore(N, p0, p1, p2, params, ws, out);
+    benchmark::DoNotOptimize(out.n);
+  }
+  perItem(state, n1);
+}
+
+void extendBench(benchmark::State& state, Backend b) {
+  auto& in = inputs();
+  const auto& tracker = trackingBackend(b);
+  TrackingWorkspace ws;
+  PlaneHits p0, p1, p2, p3;
+  Candidates seeds, cand, next;
+  const TrackingParameters params;
+  loadPlane(in.hits, in.plane + 1, p0);
+  loadPlane(in.hits, in.plane, p1);
+  loadPlane(in.hits, in.plane - 1, p2);
+  tracker.seedCore(3, p0, p1, p2, params, ws, seeds);
+  const int rows = ws.pool.rows;
+  for (auto _ : state) {
+    state.PauseTiming();
+    cand = seeds;
+    loadPlane(in.hits, in.plane - 2, p3);
+    ws.pool.rows = rows;
+    ws.finished.n = 0;
+    state.ResumeTiming();
+    tracker.extendCore(cand, p3, params, ws, next);
+    benchmark::DoNotOptimize(next.n);
+  }
+  perItem(state, seeds.n);
+}
+
+// --- closest hit ------------------------------------------------------------------------------
+// The search of the track-end extension and the overlap seeds: the free hits of the busy plane
+// against lines through the hits of the next plane.
+void closestHitBench(benchmark::State& state, Backend b) {
+  auto& in = inputs();
+  const auto& h = in.hits;
+  const int begin = int(h.planePrefix[in.plane]), n = int(h.planePrefix[in.plane + 1]) - begin;
+  const int fromBegin = int(h.planePrefix[in.plane + 1]), fromEnd = int(h.planePrefix[in.plane + 2]);
+  std::vector<std::int32_t> available(std::size_t(n), 1);
+  const auto& kernels = kernelSet(b);
+  for (auto _ : state)
+    for (int f = fromBegin; f < fromEnd; ++f) {
+      const float tx = h.x[f] / h.z[f], ty = h.y[f] / h.z[f];  // a line from the origin
+      benchmark::DoNotOptimize(kernels.closestHit(h.x.data() + begin, h.y.data() + begin, h.z.data() + begin, available.data(), n,
+                                                  h.x[f], h.y[f], h.z[f], tx, ty, 0.08f));
+    }
+  perItem(state, std::int64_t(fromEnd - fromBegin) * n);
+}
+
+// --- super-pixel clustering -----------------------------------------------------------------
+void clusteringTables(benchmark::State& state) {
+  auto& in = inputs();
+  ClusteringWorkspace ws;
+  EventHits hits;
+  std::int64_t sps = 0;
+  for (const auto& ev : in.mdf) sps += ev.banks.superPixelCount();
+  for (auto _ : state)
+    for (const auto& ev : in.mdf) benchmark::DoNotOptimize(clusterEvent(ev.banks, in.geometry, ws, hits).clusters);
+  perItem(state, sps);
+}
+
+void clusteringReference(benchmark::State& state) {
+  auto& in = inputs();
+  std::int64_t sps = 0;
+  for (const auto& ev : in.mdf) sps += ev.banks.superPixelCount();
+  for (auto _ : state)
+    for (const auto& ev : in.mdf) benchmark::DoNotOptimize(referenceClusters(ev.banks, in.geometry).size());
+  perItem(state, sps);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+
+  for (Backend b : kAllBackends) {
+    if (!cpuSupports(b)) {
+      std::printf("skipping backend %s: not supported by this CPU\n", backendName(b));
+      continue;
+    }
+    const std::string name = backendName(b);
+    for (CompressMethod m : kAllCompressMethods)
+      if (kernelSet(b).hasCompressMethod(m))
+        benchmark::RegisterBenchmark(("compress/" + name + "/" + compressMethodName(m)).c_str(), compressBench, b, m);
+    for (int n : kCandidateCounts)
+      benchmark::RegisterBenchmark(("nearest_phi/" + name + "/N:" + std::to_string(n)).c_str(), nearestPhiBench, b, n);
+    benchmark::RegisterBenchmark(("atan2/" + name).c_str(), atan2Bench, b);
+    for (int n : {1, 3, 6, 10})
+      benchmark::RegisterBenchmark(("seeding/" + name + "/N:" + std::to_string(n)).c_str(), seedBench, b, n);
+    benchmark::RegisterBenchmark(("extending/" + name).c_str(), extendBench, b);
+    benchmark::RegisterBenchmark(("closest_hit/" + name).c_str(), closestHitBench, b);
+  }
+  benchmark::RegisterBenchmark("compress/peer/std_copy_if", compressCopyIf);
+  benchmark::RegisterBenchmark((std::string("compress/peer/highway_") + peers::hwyTargetName()).c_str(), compressHighway);
+  for (int n : kCandidateCounts) {
+    benchmark::RegisterBenchmark(("nearest_phi/peer_partial_sort/N:" + std::to_string(n)).c_str(), nearestPhiPartialSort, n, false);
+    benchmark::RegisterBenchmark(("nearest_phi/peer_nth_element/N:" + std::to_string(n)).c_str(), nearestPhiPartialSort, n, true);
+    benchmark::RegisterBenchmark(("nearest_phi/peer_sorted_window/N:" + std::to_string(n)).c_str(), nearestPhiSortedWindow, n);
+  }
+  benchmark::RegisterBenchmark("atan2/peer/std_atan2", atan2Std);
+  benchmark::RegisterBenchmark("sp_clustering/tables", clusteringTables);
+  benchmark::RegisterBenchmark("sp_clustering/peer/reference_pixels", clusteringReference);
+  benchmark::AddCustomContext("scalar_autovectorised", scalarAutoVectorised() ? "yes" : "no");
+  for (Backend b : kAllBackends) benchmark::AddCustomContext(std::string("flags_") + backendName(b), backendCompileFlags(b));
+  benchmark::AddCustomContext("highway_target", peers::hwyTargetName());
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -1,0 +1,149 @@
+#include <cstdio>
+#include <algorithm>
+#include <set>
+#include <sstream>
+
+#include "events/Error.h"
+#include "events/EventFile.h"
+#include "validation/LossBreakdown.h"
+#include "validation/Validation.h"
+#include "harness/cli/Commands.h"
+#include "kernels/CandidateCounts.h"
+#include "harness/JsonOutput.h"
+#include "harness/cli/PipelineOptions.h"
+
+namespace velobench::cli {
+
+namespace {
+// Perfect tracks from the truth: the clusters of every reconstructible particle, once for
+// each distinct cluster set (particles that left the very same clusters give one track).
+std::vector<std::vector<std::int32_t>> truthTracks(const Truth& truth) {
+  std::set<std::vector<std::int32_t>> seen;
+  std::vector<std::vector<std::int32_t>> tracks;
+  for (const auto& p : truth.particles) {
+    if (!isReconstructible(p)) continue;
+    std::vector<std::int32_t> t(p.clusters.begin(), p.clusters.end());
+    std::vector<std::int32_t> key = t;
+    std::sort(key.begin(), key.end());
+    if (seen.insert(key).second) tracks.push_back(std::move(t));
+  }
+  return tracks;
+}
+
+std::vector<int> parseList(const std::string& s) {
+  std::vector<int> out;
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    try {
+      out.push_back(std::stoi(item));
+    } catch (const std::exception&) {
+      throw InputError("--scan-candidates: '" + item + "' is not a number");
+    }
+    if (!isCompiledCandidateCount(out.back()))
+      throw InputError("--scan-candidates: N = " + item + " is not compiled in (" + candidateCountList() + ")");
+  }
+  return out;
+}
+}  // namespace
+
+void addValidateCommand(CLI::App& app, Common& common) {
+  struct Options {
+    std::string input, tracker = "simd", json, dump, scan;
+    std::size_t maxEvents = 0;
+    bool explain = false;
+    PipelineOptions pipeline;
+  };
+  auto opt = std::make_shared<Options>();
+  auto* cmd = app.add_subcommand("validate", "Physics performance against Monte-Carlo truth (paper tables 2-4)");
+  cmd->add_option("--input", opt->input, "Events with truth (.vpev, velopix .json or folder)")->required()->check(CLI::ExistingPath);
+  cmd->add_option("--tracker", opt->tracker, "simd: the reconstruction; truth: perfect tracks from the truth")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"simd", "truth"}));
+  cmd->add_option("--json", opt->json, "Write the figures as JSON to this file");
+  cmd->add_option("--dump-tracks", opt->dump, "Write every event's tracks as lists of input cluster indices (JSON)");
+  cmd->add_option("--scan-candidates", opt->scan, "Comma-separated N values: efficiencies and fake rate against N");
+  cmd->add_flag("--explain", opt->explain, "Also sort the clones, missed particles, lost last hits and fakes by cause");
+  cmd->add_option("--max-events", opt->maxEvents, "Validate at most this many events (0: all)");
+  opt->pipeline.add(cmd, "");
+  cmd->callback([opt, &common] {
+    SensorOffsetMap offsets;  // the frame the events were made in (EventFile.h)
+    auto events = loadEvents(opt->input, common.geometryPath, opt->maxEvents, &offsets);
+    for (const auto& ev : events)
+      if (!ev.hasTruth) throwInputError(opt->input, "event " + std::to_string(ev.number) + " has no Monte-Carlo truth to validate against");
+    std::vector<std::uint64_t> sps;
+    for (const auto& ev : events) sps.push_back(ev.banks.superPixelCount());
+    const GecConfig gec = opt->pipeline.gecConfig();
+    const GecResult kept = applyGec(sps, gec);
+    std::printf("global event cut: %s (%zu of %zu events tracked)\n", gec.mode == GecConfig::Mode::Off ? "off (every event is tracked)" : gec.describe().c_str(),
+                kept.kept.size(), events.size());
+    if (opt->pipeline.hits == "raw")
+      for (const auto& ev : events)
+        if (ev.truth.pixelLinks.empty())
+          throwInputError(opt->input, "--hits raw needs digitised events with pixel truth links; use --hits mc");
+    const auto geometry = VeloGeometry::load(common.geometryPath).withSensorOffsets(offsets);
+    const BackendChoice choice = opt->pipeline.chooseBackend();
+
+    LossAnalyser losses;
+    auto validateWith = [&](int n, nlohmann::json* dump) {
+      Validator validator;
+      Reconstruction reco(geometry, opt->pipeline.pipelineConfig(choice.selected, n));
+      for (auto i : kept.kept) {
+        const Event& ev = events[i];
+        if (opt->tracker == "truth") {
+          const auto tracks = truthTracks(ev.truth);
+          validator.addEvent(ev.truth, tracks);
+          if (dump) (*dump)["events"].push_back({{"event", ev.number}, {"tracks", tracks}});
+        } else {
+          reco.run(ev);
+          const auto tracks = reco.trackMcClusters(ev.truth);
+          validator.addEvent(ev.truth, tracks);
+          if (opt->explain) losses.addEvent(ev.truth, tracks);
+          if (dump) (*dump)["events"].push_back({{"event", ev.number}, {"tracks", tracks}});
+        }
+      }
+      return std::make_pair(validator.result(), reco.bankErrors().total());
+    };
+
+    if (!opt->scan.empty()) {
+      std::printf("%4s %8s %8s %8s %8s %8s %8s\n", "N", "Velo", "Long", "From B", "From D", "Strange", "fakes");
+      for (int n : parseList(opt->scan)) {
+        const auto [r, errs] = validateWith(n, nullptr);
+        std::printf("%4d", n);
+        for (int c = 0; c < kNumCategories; ++c) std::printf(" %8.2f", 100.0 * r.cut[c].efficiency());
+        std::printf(" %8.2f\n", 100.0 * r.fakeRate());
+      }
+      return;
+    }
+    nlohmann::json dump;
+    dump["input"] = opt->input;
+    dump["events"] = nlohmann::json::array();
+    const auto [result, bankErrors] = validateWith(opt->pipeline.candidates, opt->dump.empty() ? nullptr : &dump);
+    if (opt->tracker == "simd")
+      std::printf("tracker simd: backend %s%s%s, N = %d, hits %s\n", backendName(choice.selected), choice.note.empty() ? "" : " - ",
+                  choice.note.c_str(), opt->pipeline.candidates, opt->pipeline.hits.c_str());
+    else
+      std::printf("tracker truth: perfect tracks from the Monte-Carlo truth\n");
+    std::printf("%s", toText(result).c_str());
+    if (opt->explain) std::printf("\n%s", toText(losses.result()).c_str());
+    if (!opt->json.empty()) {
+      nlohmann::json j = toJson(result);
+      j["tracker"] = opt->tracker;
+      j["input"] = opt->input;
+      j["gec"] = gec.describe();
+      j["events_input"] = events.size();
+      if (opt->tracker == "simd") {
+        j["backend"] = backendName(choice.selected);
+        j["backend_requested"] = backendName(choice.requested);
+        j["candidates"] = opt->pipeline.candidates;
+        j["parameters"] = opt->pipeline.parametersJson();
+        j["bank_errors"] = bankErrors;
+        if (opt->explain) j["losses"] = toJson(losses.result());
+      }
+      writeJsonFile(opt->json, j);
+    }
+    if (!opt->dump.empty()) writeJsonFile(opt->dump, dump);
+  });
+}
+
+}  // namespace velobench::cli

@@ -1,0 +1,36 @@
+// velobench: import events, inspect them, validate trackers, run the throughput benchmark.
+#include <cstdio>
+
+#include "events/Error.h"
+#include "harness/cli/Commands.h"
+
+int main(int argc, char** argv) {
+  using namespace velobench;
+  CLI::App app{"VeloBench: SIMD VELO-PIX track reconstruction benchmark and validation"};
+  app.require_subcommand(1);
+  cli::Common common;
+  common.geometryPath = defaultDataPath("velo_geometry.bin");
+  app.add_option("--geometry", common.geometryPath, "VELO geometry file (Allen format)")->capture_default_str();
+  cli::addImportCommand(app, common);
+  cli::addInfoCommand(app, common);
+  cli::addValidateCommand(app, common);
+  cli::addRunCommand(app, common);
+  cli::addTopologyCommand(app, common);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "velobench: %s (see velobench --help)\n", e.what());
+    return 2;
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "velobench: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "velobench: error: %s\n", e.what());
+    return 1;
+  }
+  return common.exitCode;
+}

@@ -1,0 +1,61 @@
+// The hit closest to a straight line among a plane's available hits, per backend (see
+// KernelSet::closestHit): the search of the track-end extension and of the overlap seeds.
+#include <cstdint>
+
+#include "kernels/simd/TargetRegion.h"
+#include "kernels/simd/Wrappers.h"
+
+#ifndef VELOBENCH_TARGET_NS
+#error "select the backend first: include kernels/simd/ForTarget.h"
+#endif
+
+#if defined(VELOBENCH_CLOSEST_HIT_INL_H_) != defined(VELOBENCH_TARGET_TOGGLE)
+#ifdef VELOBENCH_CLOSEST_HIT_INL_H_
+#undef VELOBENCH_CLOSEST_HIT_INL_H_
+#else
+#define VELOBENCH_CLOSEST_HIT_INL_H_
+#endif
+
+VELOBENCH_BEGIN_TARGET(VELOBENCH_TARGET)
+namespace velobench::VELOBENCH_TARGET_NS {
+namespace s = ::velobench::simd::VELOBENCH_TARGET;
+
+inline int closestHit(const float* x, const float* y, const float* z, const std::int32_t* available, int n, float fromX, float fromY,
+                      float fromZ, float tx, float ty, float maxScatter) {
+  const s::Vf ax = s::setF(fromX), ay = s::setF(fromY), az = s::setF(fromZ), vtx = s::setF(tx), vty = s::setF(ty);
+  s::Vf best = s::setF(maxScatter);
+  s::Vi bestJ = s::setI(-1);
+  auto step = [&](int j, s::Mask ok, s::Vf hx, s::Vf hy, s::Vf hz) {
+    const s::Vf dz = hz - az;
+    const s::Vf dx = s::fmadd(vtx, dz, ax - hx), dy = s::fmadd(vty, dz, ay - hy);
+    const s::Vf scatter = s::fmadd(dx, dx, dy * dy);
+    const s::Mask better = ok & (scatter < best);
+    best = s::select(better, scatter, best);
+    bestJ = s::select(better, s::iota() + s::setI(j), bestJ);
+  };
+  // Full vectors with plain loads, then the tail masked: the hit arrays have no slack past
+  // their end.
+  int j = 0;
+  for (; j + s::kLanes <= n; j += s::kLanes) {
+    const s::Mask ok = s::loadI(available + j) == s::setI(1);
+    if (s::any(ok)) step(j, ok, s::loadF(x + j), s::loadF(y + j), s::loadF(z + j));
+  }
+  if (j < n) {
+    const s::Mask tail = s::firstN(n - j);
+    const s::Mask ok = tail & (s::loadI(available + j, tail, s::setI(0)) == s::setI(1));
+    if (s::any(ok)) step(j, ok, s::loadF(x + j, tail, s::setF(0.f)), s::loadF(y + j, tail, s::setF(0.f)), s::loadF(z + j, tail, s::setF(0.f)));
+  }
+  const float m = s::hmin(best);
+  if (!(m < maxScatter)) return -1;
+  int index = -1;
+  for (int l = 0; l < s::kLanes; ++l) {
+    const int k = s::lane(bestJ, l);
+    if (s::lane(best, l) == m && k >= 0 && (index < 0 || k < index)) index = k;
+  }
+  return index;
+}
+
+}  // namespace velobench::VELOBENCH_TARGET_NS
+VELOBENCH_END_TARGET()
+
+#endif  // per-target guard

@@ -1,0 +1,50 @@
+#pragma once
+// The isolated hot kernels of one backend, as one object per backend (simdjson's
+// implementation objects): each is compiled from the same sources (kernels/*-inl.h) in that
+// backend's generated translation unit (kernels/backends/, from Backend.cpp.in). The pipeline
+// calls these very functions, or the -inl.h templates they wrap; velobench-kernels measures
+// them through this table (the README names the pipeline call of each benchmark).
+#include <cstdint>
+
+#include "kernels/CompressMethod.h"
+#include "kernels/simd/Backend.h"
+
+namespace velobench {
+
+// The columns of a plane's hits (reco/TrackingContainers.h, PlaneHits) that travel together
+// when hits are compacted.
+struct HitColumns {
+  float *x, *y, *z, *phi;
+  std::int32_t *hit, *module;
+};
+struct ConstHitColumns {
+  const float *x, *y, *z, *phi;
+  const std::int32_t *hit, *module;
+};
+
+struct KernelSet {
+  Backend backend;
+  int lanes;             // the SIMD wrapper's kLanes, as compiled
+  const char* compiledFor;  // the wrapper's kName, as compiled: the dispatch test checks it
+  bool (*hasCompressMethod)(CompressMethod);
+  // Compress-store (paper section 2.3): keeps the hits whose drop flag is 0, in order, writing
+  // `dst` (which may be `src`: the compaction runs forward); returns how many. dst needs kSlack
+  // elements of slack. The tracking's removal of used hits is this call with the Default method.
+  // A method the backend lacks is a std::invalid_argument.
+  int (*compressHits)(CompressMethod, ConstHitColumns src, const std::int32_t* drop, int n, HitColumns dst);
+  // For each of n1 hits, the N nearest in phi of the n0 others: indices (-1 when fewer), N per
+  // hit. The seeding's nearestInPhi<N>, with its lanes written out.
+  void (*nearestPhi)(int N, const float* phi1, int n1, const float* phi0, int n0, std::int32_t* outIndex);
+  // phi = fastAtan2(y, x) over n hits.
+  void (*atan2)(const float* y, const float* x, float* out, int n);
+  // Index in [0, n) of the hit flagged available (1) closest to the straight line through
+  // (fromX, fromY, fromZ) with slopes (tx, ty), if its squared distance is under maxScatter; -1
+  // otherwise. Ties go to the lowest index on every backend. The end extension of tracks
+  // (reco/TrackMerging.cpp) and the overlap seeds (reco/OverlapSeeding.cpp) call it.
+  int (*closestHit)(const float* x, const float* y, const float* z, const std::int32_t* available, int n, float fromX,
+                    float fromY, float fromZ, float tx, float ty, float maxScatter);
+};
+
+const KernelSet& kernelSet(Backend b);
+
+}  // namespace velobench

@@ -1,0 +1,61 @@
+#include "reco/OverlapSeeding.h"
+
+#include <cmath>
+
+namespace velobench {
+
+int seedOverlapPairs(const KernelSet& kernels, const EventHits& hits, const TrackingParameters& params, FreeHits& free,
+                     OverlapSeedWorkspace& ws, TrackList& tracks) {
+  if (!params.overlapSeeds) return 0;
+  ws.triplets.clear();
+  auto& available = free.available;
+  const auto& f = free.byPlane;
+  const float window = params.overlapSeedWindow;
+  for (int plane = 0; plane < kNumPlanes; ++plane) {
+    const std::int32_t begin = f.planeStart[plane], end = f.planeStart[plane + 1];
+    // Free hits keep the module order: the plane's first module, then its second.
+    std::int32_t second = begin;
+    while (second < end && hits.module[f.hit[second]] == hits.module[f.hit[begin]]) ++second;
+    for (std::int32_t ia = begin; ia < second; ++ia) {
+      for (std::int32_t ib = second; ib < end; ++ib) {
+        if (std::abs(f.x[ib] - f.x[ia]) > window || std::abs(f.y[ib] - f.y[ia]) > window) continue;
+        const float dz = f.z[ib] - f.z[ia];
+        if (std::abs(dz) < 1.f) continue;  // the two modules of a plane are 12.5 mm apart
+        const std::int32_t a = f.hit[ia], b = f.hit[ib];
+        const std::int32_t down = dz > 0 ? b : a, up = dz > 0 ? a : b;  // larger z, smaller z
+        const float tx = (f.x[ib] - f.x[ia]) / dz, ty = (f.y[ib] - f.y[ia]) / dz;
+        // The third hit in the next plane on either side, from the pair's nearer hit.
+        for (const int step : {+1, -1}) {
+          const int other = plane + step;
+          if (other < 0 || other >= kNumPlanes) continue;
+          const std::int32_t from = step > 0 ? down : up;
+          const std::int32_t ob = f.planeStart[other];
+          const int j = kernels.closestHit(f.x.data() + ob, f.y.data() + ob, f.z.data() + ob, f.available.data() + ob,
+                                        f.planeStart[other + 1] - ob, hits.x[from], hits.y[from], hits.z[from], tx, ty,
+                                        params.maxScatterOverlapSeed);
+          if (j < 0) continue;
+          const std::int32_t c = f.hit[ob + j];
+          const float ex = hits.x[from] + tx * (hits.z[c] - hits.z[from]) - hits.x[c];
+          const float ey = hits.y[from] + ty * (hits.z[c] - hits.z[from]) - hits.y[c];
+          const float scatter = ex * ex + ey * ey;
+          ws.triplets.push_back(step > 0 ? ScoredTriplet{scatter, {c, down, up}} : ScoredTriplet{scatter, {down, up, c}});
+        }
+      }
+    }
+  }
+  sortBestFirst(ws.triplets);
+  int added = 0;
+  for (const auto& t : ws.triplets) {
+    if (!available[t.hits[0]] || !available[t.hits[1]] || !available[t.hits[2]]) continue;
+    for (std::int32_t h : t.hits) {
+      available[h] = 0;
+      tracks.hits.push_back(h);
+    }
+    tracks.offset.push_back(static_cast<std::uint32_t>(tracks.hits.size()));
+    tracks.scatter.push_back(t.scatter);
+    ++added;
+  }
+  return added;
+}
+
+}  // namespace velobench

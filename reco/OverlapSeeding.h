@@ -1,0 +1,36 @@
+#pragma once
+// Seeds from a module overlap, a step after the paper's tracking (on by default, off with
+// --overlap-seeds false). Each plane is two modules, 12.5 mm apart in z, one each side of the
+// beam; near the beam they overlap, and a particle crossing there leaves a hit in both. The
+// paper's seeding needs hits in three planes, so a particle with three hits in two planes (two
+// in the overlap of one, one in the next plane) is never seeded: most such particles leave the
+// VELO acceptance or enter it there. This step pairs the free hits of the two modules of a plane
+// that lie within `overlapSeedWindow` of each other in (x, y), extrapolates the pair's line into
+// the adjacent plane on each side, and takes the closest free hit there (on the backend, with
+// KernelSet::closestHit); a triplet is kept as a 3-hit track when the third hit's squared
+// distance to that line is under maxScatterOverlapSeed. That cut is its own (0.03 mm^2 against
+// 0.018 for the other 3-hit tracks) because the pair's lever arm is 12.5 mm against 25 mm or more
+// for a seed in three planes, so the same hit resolution moves the extrapolation further; the
+// value is tuned on the shared Bs->phi phi events (0.02/0.03/0.05 mm^2: Velo efficiency
+// 98.198/98.204/98.211%, fake rate 1.136/1.141/1.150%; 98.17% and 1.13% without this step).
+// Triplets are taken in increasing scatter while their hits are free. Returns the number of
+// tracks added.
+#include <cstdint>
+#include <vector>
+
+#include "kernels/KernelSet.h"
+#include "reco/EventHits.h"
+#include "reco/SelectedHits.h"
+#include "reco/Tracking.h"
+
+namespace velobench {
+
+struct OverlapSeedWorkspace {
+  std::vector<ScoredTriplet> triplets;
+};
+
+// `free` holds the hits on no track (FreeHits::collect); the hits taken are cleared from it.
+int seedOverlapPairs(const KernelSet& kernels, const EventHits& hits, const TrackingParameters& params, FreeHits& free,
+                     OverlapSeedWorkspace& ws, TrackList& tracks);
+
+}  // namespace velobench

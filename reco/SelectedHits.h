@@ -1,0 +1,71 @@
+#pragma once
+// A subset of an event's hits, compacted by plane in hit order, for the closest-hit searches after
+// the tracking (end extension, overlap and shared-hit seeds): they scan the hits they may take,
+// not whole planes.
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "reco/EventHits.h"
+#include "reco/Tracking.h"
+
+namespace velobench {
+
+struct SelectedHits {
+  std::vector<float> x, y, z;
+  std::vector<std::int32_t> hit;        // index into EventHits
+  std::vector<std::int32_t> available;  // 1 until taken (KernelSet::closestHit's flags)
+  std::array<std::int32_t, kNumPlanes + 1> planeStart{};
+
+  // Keeps the hits h with keep(h), every one available.
+  template <typename Keep>
+  void select(const EventHits& hits, Keep keep) {
+    for (auto* v : {&x, &y, &z}) v->resize(hits.size());
+    hit.resize(hits.size());
+    std::int32_t n = 0;
+    for (int plane = 0; plane < kNumPlanes; ++plane) {
+      planeStart[plane] = n;
+      for (auto h = hits.planePrefix[plane]; h < hits.planePrefix[plane + 1]; ++h) {
+        x[n] = hits.x[h];
+        y[n] = hits.y[h];
+        z[n] = hits.z[h];
+        hit[n] = static_cast<std::int32_t>(h);
+        n += keep(static_cast<std::int32_t>(h)) ? 1 : 0;
+      }
+    }
+    planeStart[kNumPlanes] = n;
+    available.assign(static_cast<std::size_t>(n), 1);
+  }
+};
+
+// The hits on no track, collected once for the seeding steps that follow the tracking (overlap
+// seeds, then shared-hit seeds): each clears `available` for the hits it takes, so a later step
+// sees them taken, while `byPlane` keeps the hits as collected.
+struct FreeHits {
+  std::vector<std::int32_t> available;  // per EventHits index: 1 while on no track
+  SelectedHits byPlane;
+
+  void collect(const EventHits& hits, const TrackList& tracks) {
+    available.assign(hits.size(), 1);
+    for (std::int32_t h : tracks.hits) available[h] = 0;
+    byPlane.select(hits, [&](std::int32_t h) { return available[h] != 0; });
+  }
+};
+
+// A 3-hit track proposed by those seeding steps: hits in traversal order (decreasing z).
+struct ScoredTriplet {
+  float scatter;
+  std::int32_t hits[3];
+};
+
+// Best first; ties by hit indices, so every backend makes the same choice (std::sort, unlike
+// std::stable_sort, needs no buffer).
+inline void sortBestFirst(std::vector<ScoredTriplet>& triplets) {
+  std::sort(triplets.begin(), triplets.end(), [](const ScoredTriplet& l, const ScoredTriplet& r) {
+    if (l.scatter != r.scatter) return l.scatter < r.scatter;
+    return std::lexicographical_compare(l.hits, l.hits + 3, r.hits, r.hits + 3);
+  });
+}
+
+}  // namespace velobench

@@ -1,0 +1,206 @@
+#include "reco/TrackMerging.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace velobench {
+
+namespace {
+// Straight line fitted (least squares) to the n hits h[0..n) of a track.
+MergeWorkspace::End fitEnd(const EventHits& hits, const std::int32_t* h, int n) {
+  double s = 0, sz = 0, szz = 0, sx = 0, sxz = 0, sy = 0, syz = 0;
+  for (int i = 0; i < n; ++i) {
+    const double z = hits.z[h[i]], x = hits.x[h[i]], y = hits.y[h[i]];
+    s += 1, sz += z, szz += z * z, sx += x, sxz += x * z, sy += y, syz += y * z;
+  }
+  const double zMean = sz / s, det = szz - sz * zMean;
+  MergeWorkspace::End e{};
+  e.z = static_cast<float>(zMean);
+  e.x = static_cast<float>(sx / s);
+  e.y = static_cast<float>(sy / s);
+  if (det > 1e-6) {
+    e.tx = static_cast<float>((sxz - sz * sx / s) / det);
+    e.ty = static_cast<float>((syz - sz * sy / s) / det);
+  }
+  return e;
+}
+}  // namespace
+
+int mergeSplitTracks(const EventHits& hits, const TrackingParameters& params, MergeWorkspace& ws, TrackList& tracks) {
+  const int nTracks = static_cast<int>(tracks.size());
+  if (!params.mergeSegments || nTracks < 2) return 0;
+  constexpr int kEndHits = 3;
+  ws.head.resize(nTracks);
+  ws.tail.resize(nTracks);
+  ws.firstPlane.resize(nTracks);
+  ws.lastPlane.resize(nTracks);
+  ws.next.assign(nTracks, -1);
+  ws.prev.assign(nTracks, -1);
+  ws.planeStart.assign(kNumPlanes + 1, 0);
+  for (int t = 0; t < nTracks; ++t) {
+    const std::int32_t* h = tracks.hits.data() + tracks.offset[t];
+    const int n = static_cast<int>(tracks.offset[t + 1] - tracks.offset[t]);
+    const int k = std::min(n, kEndHits);
+    ws.head[t] = fitEnd(hits, h, k);
+    ws.tail[t] = fitEnd(hits, h + n - k, k);
+    ws.firstPlane[t] = planeOfModule(hits.module[h[0]]);
+    ws.lastPlane[t] = planeOfModule(hits.module[h[n - 1]]);
+    ++ws.planeStart[ws.firstPlane[t] + 1];
+  }
+  // Tracks bucketed by the plane they start at (counting sort).
+  for (int p = 0; p < kNumPlanes; ++p) ws.planeStart[p + 1] += ws.planeStart[p];
+  ws.byFirstPlane.resize(nTracks);
+  ws.fill.assign(ws.planeStart.begin(), ws.planeStart.end());
+  for (int t = 0; t < nTracks; ++t) ws.byFirstPlane[ws.fill[ws.firstPlane[t]]++] = t;
+  ws.pairs.clear();
+  const float maxSlope2 = params.mergeMaxSlopeDifference * params.mergeMaxSlopeDifference;
+  const float maxDist2 = params.mergeMaxDistance * params.mergeMaxDistance;
+  for (int a = 0; a < nTracks; ++a) {
+    const auto& ea = ws.tail[a];
+    const int last = ws.lastPlane[a];
+    for (int p = last - 1; p >= std::max(0, last - 1 - params.mergeMaxPlaneGap); --p) {
+      for (auto i = ws.planeStart[p]; i < ws.planeStart[p + 1]; ++i) {
+        const int b = ws.byFirstPlane[i];
+        const auto& eb = ws.head[b];
+        const float dtx = ea.tx - eb.tx, dty = ea.ty - eb.ty;
+        if (dtx * dtx + dty * dty > maxSlope2) continue;
+        const float zm = 0.5f * (ea.z + eb.z);
+        const float dx = (ea.x + ea.tx * (zm - ea.z)) - (eb.x + eb.tx * (zm - eb.z));
+        const float dy = (ea.y + ea.ty * (zm - ea.z)) - (eb.y + eb.ty * (zm - eb.z));
+        const float d2 = dx * dx + dy * dy;
+        if (d2 < maxDist2) ws.pairs.push_back({d2, a, b});
+      }
+    }
+  }
+  if (ws.pairs.empty()) return 0;
+  std::sort(ws.pairs.begin(), ws.pairs.end(), [](const auto& l, const auto& r) {
+    return l.distance != r.distance ? l.distance < r.distance : l.upstream < r.upstream;
+  });
+  int joins = 0;
+  for (const auto& pr : ws.pairs) {
+    if (ws.next[pr.upstream] >= 0 || ws.prev[pr.downstream] >= 0) continue;
+    ws.next[pr.upstream] = pr.downstream;
+    ws.prev[pr.downstream] = pr.upstream;
+    ++joins;
+  }
+  // Chains in traversal order; the planes strictly decrease along a chain, so none is a cycle.
+  auto& out = ws.merged;
+  out.clear();
+  for (int t = 0; t < nTracks; ++t) {
+    if (ws.prev[t] >= 0) continue;
+    float scatter = 0;
+    for (int u = t; u >= 0; u = ws.next[u]) {
+      out.hits.insert(out.hits.end(), tracks.hits.begin() + tracks.offset[u], tracks.hits.begin() + tracks.offset[u + 1]);
+      scatter += tracks.scatter[u];
+    }
+    out.offset.push_back(static_cast<std::uint32_t>(out.hits.size()));
+    out.scatter.push_back(scatter);
+  }
+  std::swap(out, tracks);
+  return joins;
+}
+
+namespace {
+// Grows one end of track t plane by plane (step +1: the head, towards larger z; -1: the tail)
+// along the line through its two outermost hits of distinct z. Returns the hits added, which
+// are appended to `added` as (track, hit) pairs in the order found.
+int growEnd(const KernelSet& kernels, const EventHits& hits, const TrackingParameters& params, const TrackList& tracks, MergeWorkspace& ws,
+            int t, int step, std::vector<std::int32_t>& added) {
+  const std::int32_t* h = tracks.hits.data() + tracks.offset[t];
+  const int n = ws.length[t];
+  std::int32_t a = step > 0 ? h[0] : h[n - 1], b = -1;
+  for (int k = 1; k < n && b < 0; ++k) {
+    const std::int32_t c = step > 0 ? h[k] : h[n - 1 - k];
+    if (std::abs(hits.z[c] - hits.z[a]) > 1.f) b = c;
+  }
+  if (b < 0) return 0;
+  int count = 0;
+  for (int plane = planeOfModule(hits.module[a]) + step, skipped = 0; plane >= 0 && plane < kNumPlanes && skipped <= params.maxSkippedPlanes;
+       plane += step) {
+    const float tx = (hits.x[a] - hits.x[b]) / (hits.z[a] - hits.z[b]), ty = (hits.y[a] - hits.y[b]) / (hits.z[a] - hits.z[b]);
+    // The search runs over the plane's hits that may be taken (compacted once per event).
+    auto& c = ws.takeable;
+    const std::int32_t begin = c.planeStart[plane];
+    const int j = kernels.closestHit(c.x.data() + begin, c.y.data() + begin, c.z.data() + begin, c.available.data() + begin,
+                                  c.planeStart[plane + 1] - begin, hits.x[a], hits.y[a], hits.z[a], tx, ty, params.maxScatterExtending);
+    if (j < 0) {
+      ++skipped;
+      continue;
+    }
+    c.available[begin + j] = 0;
+    const std::int32_t taken = c.hit[begin + j];
+    if (const std::int32_t o = ws.owner[taken]; o >= 0) {  // dissolve the 3-hit track that held it
+      ws.dropped[o] = 1;
+      for (auto k = tracks.offset[o]; k < tracks.offset[o + 1]; ++k) ws.owner[tracks.hits[k]] = -1;
+    }
+    ws.owner[taken] = t;
+    added.push_back(t);
+    added.push_back(taken);
+    ++count;
+    b = a;
+    a = taken;
+    skipped = 0;
+  }
+  return count;
+}
+
+// Groups (track, hit) pairs by track: hits of track t end up in out[start[t], start[t+1]).
+void groupByTrack(const std::vector<std::int32_t>& pairs, int nTracks, std::vector<std::int32_t>& start, std::vector<std::int32_t>& fill,
+                  std::vector<std::int32_t>& out) {
+  start.assign(nTracks + 1, 0);
+  for (std::size_t k = 0; k < pairs.size(); k += 2) ++start[pairs[k] + 1];
+  for (int t = 0; t < nTracks; ++t) start[t + 1] += start[t];
+  out.resize(pairs.size() / 2);
+  fill.assign(start.begin(), start.end() - 1);
+  for (std::size_t k = 0; k < pairs.size(); k += 2) out[fill[pairs[k]]++] = pairs[k + 1];
+}
+}  // namespace
+
+int extendTrackEnds(const KernelSet& kernels, const EventHits& hits, const TrackingParameters& params, MergeWorkspace& ws, TrackList& tracks) {
+  const int nTracks = static_cast<int>(tracks.size());
+  if (!params.extendEnds || nTracks == 0) return 0;
+  ws.owner.assign(hits.size(), -1);
+  ws.length.resize(nTracks);
+  ws.dropped.assign(nTracks, 0);
+  ws.order.resize(nTracks);
+  for (int t = 0; t < nTracks; ++t) {
+    ws.length[t] = static_cast<std::int32_t>(tracks.offset[t + 1] - tracks.offset[t]);
+    for (auto k = tracks.offset[t]; k < tracks.offset[t + 1]; ++k) ws.owner[tracks.hits[k]] = t;
+  }
+  // Free hits, and those of 3-hit tracks, may be taken.
+  ws.takeable.select(hits, [&](std::int32_t h) { return ws.owner[h] < 0 || ws.length[ws.owner[h]] == 3; });
+  // Longest first, ties in track order: a counting sort on the length (capped; order among
+  // the longest does not matter), which allocates nothing once warm.
+  constexpr int kLengthBuckets = 64;
+  ws.fill.assign(kLengthBuckets + 1, 0);
+  auto bucket = [&](int t) { return kLengthBuckets - 1 - std::min(ws.length[t], kLengthBuckets - 1); };
+  for (int t = 0; t < nTracks; ++t) ++ws.fill[bucket(t) + 1];
+  for (int k = 0; k < kLengthBuckets; ++k) ws.fill[k + 1] += ws.fill[k];
+  for (int t = 0; t < nTracks; ++t) ws.order[ws.fill[bucket(t)]++] = t;
+  ws.addedHead.clear();
+  ws.addedTail.clear();
+  int added = 0;
+  for (int t : ws.order) {
+    if (ws.dropped[t] || ws.length[t] < 4) continue;  // 3-hit tracks lend hits, they do not grow
+    added += growEnd(kernels, hits, params, tracks, ws, t, +1, ws.addedHead);
+    added += growEnd(kernels, hits, params, tracks, ws, t, -1, ws.addedTail);
+  }
+  if (added == 0) return 0;
+  // Rebuild in traversal order: new head hits (largest z first), the old hits, new tail hits.
+  groupByTrack(ws.addedHead, nTracks, ws.headStart, ws.fill, ws.headHits);
+  groupByTrack(ws.addedTail, nTracks, ws.tailStart, ws.fill, ws.tailHits);
+  auto& out = ws.merged;
+  out.clear();
+  for (int t = 0; t < nTracks; ++t) {
+    if (ws.dropped[t]) continue;
+    for (auto k = ws.headStart[t + 1]; k-- > ws.headStart[t];) out.hits.push_back(ws.headHits[k]);
+    out.hits.insert(out.hits.end(), tracks.hits.begin() + tracks.offset[t], tracks.hits.begin() + tracks.offset[t + 1]);
+    out.hits.insert(out.hits.end(), ws.tailHits.begin() + ws.tailStart[t], ws.tailHits.begin() + ws.tailStart[t + 1]);
+    out.offset.push_back(static_cast<std::uint32_t>(out.hits.size()));
+    out.scatter.push_back(tracks.scatter[t]);
+  }
+  std::swap(out, tracks);
+  return added;
+}
+
+}  // namespace velobench

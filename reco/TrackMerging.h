@@ -1,0 +1,57 @@
+#pragma once
+// Merging of split tracks, a step after the paper's tracking (on by default, off with
+// --merge-segments false to run the paper's algorithm alone). A particle whose track bends
+// more than max_scatter_extending allows between two planes (a hard scatter, or the long
+// extrapolations of the downstream planes, 50 to 100 mm apart) loses its candidate there; the
+// rest of its hits are seeded again a plane or two later, giving two tracks for one particle:
+// a clone, and a lost last hit. This step joins a track that ends at plane k with one that
+// starts at plane k-1 ... k-1-maxPlaneGap when their straight lines meet: at the middle z of
+// the gap the two ends' positions differ by less than maxDistance and their slopes by less
+// than maxSlopeDifference. Pairs are taken best first, each track joined at most once at each
+// end; chains of three or more segments form as well.
+#include <cstdint>
+#include <vector>
+
+#include "kernels/KernelSet.h"
+#include "reco/EventHits.h"
+#include "reco/SelectedHits.h"
+#include "reco/Tracking.h"
+
+namespace velobench {
+
+struct MergeWorkspace {
+  struct End {
+    float x, y, z, tx, ty;  // a point on the track's straight line near this end, and its slopes
+  };
+  struct Pair {
+    float distance;
+    std::int32_t upstream, downstream;  // traversal order: `upstream` ends where `downstream` starts
+  };
+  std::vector<End> head, tail;  // head: the first hits in traversal order (largest z), tail: the last
+  std::vector<std::int32_t> firstPlane, lastPlane, next, prev, byFirstPlane;
+  std::vector<std::int32_t> planeStart;
+  std::vector<Pair> pairs;
+  TrackList merged;
+  // End extension: the track of every hit (-1: free), tracks longest first, the added hits as
+  // (track, hit) pairs, then grouped per track.
+  std::vector<std::int32_t> owner, order, length, addedHead, addedTail, headStart, tailStart, fill, headHits, tailHits;
+  SelectedHits takeable;  // the hits an end may take: free, or on a 3-hit track
+  std::vector<std::uint8_t> dropped;
+};
+
+// Joins split tracks of `tracks` in place. Returns the number of joins made.
+int mergeSplitTracks(const EventHits& hits, const TrackingParameters& params, MergeWorkspace& ws, TrackList& tracks);
+
+// Extension of the tracks' ends, a step after the paper's tracking (on by default, off with
+// --extend-ends false). The traversal meets a particle's hits from the largest z first, and
+// seeding needs three consecutive planes with the right pair among the N nearest in phi: where
+// that fails at the particle's first planes, its track is seeded a plane or two further on and
+// those hits are left over: lost hits (the last hit of a forward particle), and 3-hit fakes made
+// of them; the same happens at the other end where the extension gave up. Longest tracks first,
+// each end is extrapolated along its two outermost hits into the planes beyond it, allowing
+// maxSkippedPlanes planes without a hit, and takes the closest hit under maxScatterExtending
+// that is free or on a 3-hit track (which is then dissolved, its other hits freed).
+// The closest-hit search runs on the backend `impl`. Returns the number of hits added.
+int extendTrackEnds(const KernelSet& kernels, const EventHits& hits, const TrackingParameters& params, MergeWorkspace& ws, TrackList& tracks);
+
+}  // namespace velobench

@@ -1,0 +1,343 @@
+// Tracking per backend (see Tracking.h for the algorithm), compiled in the generated
+// reco/backends/<name>.cpp for the backend VELOBENCH_TARGET names. Lanes are P1 hits in the
+// seeding and track candidates in the extension; hits of a plane are broadcast one at a time.
+// Hot loops allocate nothing: every container is reused.
+#include <x86intrin.h>
+
+#include <cstdint>
+#include <utility>
+
+#include "kernels/CandidateCounts.h"
+#include "kernels/CompressStore-inl.h"
+#include "kernels/FastAtan2-inl.h"
+#include "kernels/NearestPhi-inl.h"
+#include "kernels/simd/TargetRegion.h"
+#include "kernels/simd/Wrappers.h"
+
+#ifndef VELOBENCH_TARGET_NS
+#error "select the backend first: include kernels/simd/ForTarget.h"
+#endif
+#include "reco/EventHits.h"
+#include "reco/ExtensionHitSharing.h"
+#include "reco/SeedAcceptance.h"
+#include "reco/Tracking.h"
+
+#if defined(VELOBENCH_TRACKING_INL_H_) != defined(VELOBENCH_TARGET_TOGGLE)
+#ifdef VELOBENCH_TRACKING_INL_H_
+#undef VELOBENCH_TRACKING_INL_H_
+#else
+#define VELOBENCH_TRACKING_INL_H_
+#endif
+
+VELOBENCH_BEGIN_TARGET(VELOBENCH_TARGET)
+namespace velobench::VELOBENCH_TARGET_NS {
+namespace s = ::velobench::simd::VELOBENCH_TARGET;
+
+inline void computePhi(EventHits& hits) {
+  reservePhi(hits);
+  atan2Array(hits.y.data(), hits.x.data(), hits.phi.data(), static_cast<int>(hits.size()));
+  trimPhi(hits);
+}
+
+// Removes the hits flagged in p.used (and clears the flags): the compress-store kernel
+// (kernels/CompressStore-inl.h), in place.
+inline void removeUsedHits(PlaneHits& p) {
+  const int k = compressHitsWith<CompressMethod::Default>(std::as_const(p).columns(), p.used.get(), p.n, p.columns());
+  for (int i = 0; i < p.n; ++i) p.used[i] = 0;
+  p.n = k;
+}
+
+inline void appendHit(TrackPool& pool, int row, int nHits, std::int32_t hit) {
+  if (nHits < kMaxTrackHits) pool.row(row)[nHits] = hit;
+}
+
+// Seeding core, one round: every hit of p1 with its N nearest p0 hits in phi as pair
+// candidates, the triplet of least scatter over all p2 hits, kept under maxScatterSeeding.
+template <int N>
+void bestTriplets(const PlaneHits& p0, const PlaneHits& p1, const PlaneHits& p2, const TrackingParameters& params, SeedChoices& sc) {
+  const s::Vf maxScatter = s::setF(params.maxScatterSeeding);
+  for (int i = 0; i < p1.n; i += s::kLanes) {
+    const s::Mask tail = s::firstN(p1.n - i);
+    const s::Vf x1 = s::loadF(p1.x.get() + i, tail, s::setF(0.f));
+    const s::Vf y1 = s::loadF(p1.y.get() + i, tail, s::setF(0.f));
+    const s::Vf z1 = s::loadF(p1.z.get() + i, tail, s::setF(0.f));
+    const auto cand = nearestInPhi<N>(s::loadF(p1.phi.get() + i, tail, s::setF(0.f)), p0.phi.get(), p0.n);
+    s::Vf tx[N], ty[N];
+    s::Mask valid[N];
+    for (int k = 0; k < N; ++k) {
+      valid[k] = tail & (cand.index[k] > s::setI(-1));
+      const s::Vi idx = s::select(valid[k], cand.index[k], s::setI(0));
+      const s::Vf x0 = s::gatherF(p0.x.get(), idx), y0 = s::gatherF(p0.y.get(), idx), z0 = s::gatherF(p0.z.get(), idx);
+      const s::Vf dz = z1 - z0;
+      const s::Vf inv = s::setF(1.f) / s::select(valid[k], dz, s::setF(1.f));
+      tx[k] = (x1 - x0) * inv;
+      ty[k] = (y1 - y0) * inv;
+    }
+    s::Vf best = s::setF(1e30f);
+    s::Vi bestJ = s::setI(0), bestI0 = s::setI(0);
+    for (int j = 0; j < p2.n; ++j) {
+      const s::Vf x2 = s::setF(p2.x[j]), y2 = s::setF(p2.y[j]), dz2 = s::setF(p2.z[j]) - z1;
+      const s::Vf ex = x1 - x2, ey = y1 - y2;
+      for (int k = 0; k < N; ++k) {
+        const s::Vf dx = s::fmadd(tx[k], dz2, ex), dy = s::fmadd(ty[k], dz2, ey);
+        const s::Vf scatter = s::fmadd(dx, dx, dy * dy);
+        const s::Mask better = valid[k] & (scatter < best);
+        best = s::select(better, scatter, best);
+        bestJ = s::select(better, s::setI(j), bestJ);
+        bestI0 = s::select(better, cand.index[k], bestI0);
+      }
+    }
+    const s::Mask accept = tail & (best < maxScatter);
+    s::storeF(sc.scatter.get() + i, s::select(accept, best, s::setF(kNoSeedScatter)));
+    s::storeI(sc.p0.get() + i, bestI0);
+    s::storeI(sc.p2.get() + i, bestJ);
+  }
+}
+
+// The accepted seeds of a round become candidates, appended to `out` with the compress-store;
+// they take (p1 hit, p2 hit) as their last two hits.
+inline void emitSeeds(const PlaneHits& p0, const PlaneHits& p1, const PlaneHits& p2, const SeedChoices& sc, TrackingWorkspace& ws,
+                      Candidates& out) {
+  for (int i = 0; i < p1.n; i += s::kLanes) {
+    const s::Mask tail = s::firstN(p1.n - i);
+    const s::Mask accept = tail & (s::loadI(sc.accepted.get() + i, tail, s::setI(0)) == s::setI(1));
+    if (s::none(accept)) continue;
+    const s::Vi j = s::loadI(sc.p2.get() + i, accept, s::setI(0)), i0 = s::loadI(sc.p0.get() + i, accept, s::setI(0));
+    const int at = out.n;
+    s::compressStore(out.x0.get() + at, accept, s::loadF(p1.x.get() + i, tail, s::setF(0.f)));
+    s::compressStore(out.y0.get() + at, accept, s::loadF(p1.y.get() + i, tail, s::setF(0.f)));
+    s::compressStore(out.z0.get() + at, accept, s::loadF(p1.z.get() + i, tail, s::setF(0.f)));
+    s::compressStore(out.x1.get() + at, accept, s::gatherF(p2.x.get(), j));
+    s::compressStore(out.y1.get() + at, accept, s::gatherF(p2.y.get(), j));
+    s::compressStore(out.z1.get() + at, accept, s::gatherF(p2.z.get(), j));
+    s::compressStore(out.scatter.get() + at, accept, s::loadF(sc.scatter.get() + i, tail, s::setF(0.f)));
+    s::compressStore(out.nHits.get() + at, accept, s::setI(3));
+    out.n += s::compressStore(out.skipped.get() + at, accept, s::setI(0));
+    std::uint32_t bits = s::bits(accept);
+    int slot = at;
+    while (bits) {
+      const int l = __builtin_ctz(bits);
+      bits &= bits - 1;
+      const int row = ws.pool.add();
+      std::int32_t* hits = ws.pool.row(row);
+      hits[0] = p0.hit[s::lane(i0, l)];
+      hits[1] = p1.hit[i + l];
+      hits[2] = p2.hit[s::lane(j, l)];
+      out.track[slot++] = row;
+    }
+  }
+}
+
+// Seeding (paper section 2.4) with the seeds taken best first: each round finds the best
+// triplet of every free P1 hit, takes them in increasing scatter while their hits are free,
+// and compresses the used hits away. While a round takes seeds, another follows (up to
+// seedingRounds) among the hits left: a P1 hit whose triplet lost a hit to a better seed tries
+// again, and one whose N nearest P0 hits gave no triplet now has other nearest hits (the paper:
+// excluding used clusters lets more distant ones be tested, which finds displaced tracks).
+template <int N>
+void seedTriplets(PlaneHits& p0, PlaneHits& p1, PlaneHits& p2, const TrackingParameters& params, TrackingWorkspace& ws,
+                  Candidates& out) {
+  for (int round = 0; round < params.seedingRounds; ++round) {
+    if (p0.n == 0 || p1.n == 0 || p2.n == 0) return;
+    out.reserve(static_cast<std::size_t>(out.n + p1.n));
+    ws.seeds.reserve(static_cast<std::size_t>(p1.n));
+    bestTriplets<N>(p0, p1, p2, params, ws.seeds);
+    acceptSeedsBestFirst(p0, p1, p2, ws.seeds);
+    const int before = out.n;
+    emitSeeds(p0, p1, p2, ws.seeds, ws, out);
+    removeUsedHits(p0);
+    removeUsedHits(p1);
+    removeUsedHits(p2);
+    if (out.n == before) return;
+  }
+}
+
+// Index of the first hit of the plane's second module (hits stay ordered by module).
+inline int firstOfSecondModule(const PlaneHits& p) {
+  if (p.n == 0) return 0;
+  const int first = p.module[0];
+  int lo = 0, hi = p.n;
+  while (lo < hi) {
+    const int mid = (lo + hi) / 2;
+    if (p.module[mid] == first) lo = mid + 1;
+    else hi = mid;
+  }
+  return lo;
+}
+
+struct BestHit {
+  s::Vf scatter;
+  s::Vi index;
+};
+
+// The hit of [begin, end) closest to each lane's straight-line extrapolation.
+inline BestHit bestHitIn(const PlaneHits& plane, int begin, int end, s::Vf x1, s::Vf y1, s::Vf z1, s::Vf tx, s::Vf ty) {
+  BestHit b{s::setF(1e30f), s::setI(0)};
+  for (int j = begin; j < end; ++j) {
+    const s::Vf dz = s::setF(plane.z[j]) - z1;
+    const s::Vf dx = s::fmadd(tx, dz, x1 - s::setF(plane.x[j]));
+    const s::Vf dy = s::fmadd(ty, dz, y1 - s::setF(plane.y[j]));
+    const s::Vf scatter = s::fmadd(dx, dx, dy * dy);
+    const s::Mask better = scatter < b.scatter;
+    b.scatter = s::select(better, scatter, b.scatter);
+    b.index = s::select(better, s::setI(j), b.index);
+  }
+  return b;
+}
+
+// Extension core: each candidate is extrapolated to every hit of the plane; the least
+// scatter under maxScatterExtending extends it, each hit going to one candidate only
+// (shareExtensionHits). Candidates that found no hit are kept while they have skipped at most
+// maxSkippedPlanes planes; beyond that they are finished (more than three hits, or three under
+// maxScatter3Hits) or dropped.
+inline void extendCandidates(Candidates& in, PlaneHits& plane, const TrackingParameters& params, TrackingWorkspace& ws,
+                             Candidates& next) {
+  next.n = 0;
+  next.reserve(static_cast<std::size_t>(in.n));
+  ws.finished.reserve(static_cast<std::size_t>(ws.finished.n + in.n));
+  auto& choice = ws.extension;
+  choice.reserve(static_cast<std::size_t>(in.n));
+  const s::Vf maxScatter = s::setF(params.maxScatterExtending);
+  const s::Vf max3 = s::setF(params.maxScatter3Hits);
+  const s::Vi maxSkipped = s::setI(params.maxSkippedPlanes);
+  // Pass 1: every candidate's closest hit of each module of the plane: the better one extends
+  // it, the other is attached too when close (a particle crossing where the halves overlap).
+  const int split = firstOfSecondModule(plane);
+  for (int i = 0; i < in.n; i += s::kLanes) {
+    const s::Mask tail = s::firstN(in.n - i);
+    const s::Vf x0 = s::loadF(in.x0.get() + i, tail, s::setF(0.f)), y0 = s::loadF(in.y0.get() + i, tail, s::setF(0.f));
+    const s::Vf z0 = s::loadF(in.z0.get() + i, tail, s::setF(0.f));
+    const s::Vf x1 = s::loadF(in.x1.get() + i, tail, s::setF(0.f)), y1 = s::loadF(in.y1.get() + i, tail, s::setF(0.f));
+    const s::Vf z1 = s::loadF(in.z1.get() + i, tail, s::setF(1.f));
+    const s::Vf inv = s::setF(1.f) / (z1 - z0);
+    const s::Vf tx = (x1 - x0) * inv, ty = (y1 - y0) * inv;
+    const BestHit a = bestHitIn(plane, 0, split, x1, y1, z1, tx, ty);
+    const BestHit b = bestHitIn(plane, split, plane.n, x1, y1, z1, tx, ty);
+    const s::Mask aFirst = a.scatter <= b.scatter;
+    const s::Mask found = tail & (s::select(aFirst, a.scatter, b.scatter) < maxScatter);
+    s::storeF(choice.best.get() + i, s::select(found, s::select(aFirst, a.scatter, b.scatter), s::setF(kNoHitScatter)));
+    s::storeI(choice.bestJ.get() + i, s::select(aFirst, a.index, b.index));
+    s::storeF(choice.other.get() + i, s::select(aFirst, b.scatter, a.scatter));
+    s::storeI(choice.otherJ.get() + i, s::select(aFirst, b.index, a.index));
+  }
+  shareExtensionHits(in, plane, params.maxScatterExtending, params.overlapHits ? params.maxScatterOverlap : 0.f, choice);
+  // Pass 2: candidates grow by the hits they were given, then are kept, finished or dropped.
+  for (int i = 0; i < in.n; i += s::kLanes) {
+    const s::Mask tail = s::firstN(in.n - i);
+    s::Vf x0 = s::loadF(in.x0.get() + i, tail, s::setF(0.f)), y0 = s::loadF(in.y0.get() + i, tail, s::setF(0.f));
+    s::Vf z0 = s::loadF(in.z0.get() + i, tail, s::setF(0.f));
+    s::Vf x1 = s::loadF(in.x1.get() + i, tail, s::setF(0.f)), y1 = s::loadF(in.y1.get() + i, tail, s::setF(0.f));
+    s::Vf z1 = s::loadF(in.z1.get() + i, tail, s::setF(1.f));
+    s::Vf scatterSum = s::loadF(in.scatter.get() + i, tail, s::setF(0.f));
+    s::Vi nHits = s::loadI(in.nHits.get() + i, tail, s::setI(0));
+    s::Vi skipped = s::loadI(in.skipped.get() + i, tail, s::setI(0));
+    const s::Vi track = s::loadI(in.track.get() + i, tail, s::setI(0));
+    const s::Vf best = s::loadF(choice.best.get() + i, tail, s::setF(kNoHitScatter));
+    const s::Vi bestJ = s::loadI(choice.bestJ.get() + i, tail, s::setI(0));
+    const s::Mask found = tail & (best < maxScatter);
+    const s::Mask overlap = params.overlapHits ? found & (s::loadF(choice.other.get() + i, tail, s::setF(kNoHitScatter)) <
+                                                         s::setF(params.maxScatterOverlap))
+                                               : s::firstN(0);
+    if (s::any(found)) {
+      std::uint32_t bits = s::bits(found);
+      const std::uint32_t overlapBits = s::bits(overlap);
+      while (bits) {
+        const int l = __builtin_ctz(bits);
+        bits &= bits - 1;
+        const int row = s::lane(track, l), n = s::lane(nHits, l);
+        appendHit(ws.pool, row, n, plane.hit[s::lane(bestJ, l)]);
+        if (overlapBits >> l & 1) appendHit(ws.pool, row, n + 1, plane.hit[choice.otherJ[i + l]]);
+      }
+      x0 = s::select(found, x1, x0);
+      y0 = s::select(found, y1, y0);
+      z0 = s::select(found, z1, z0);
+      const s::Vi at = s::select(found, bestJ, s::setI(0));
+      x1 = s::select(found, s::gatherF(plane.x.get(), at), x1);
+      y1 = s::select(found, s::gatherF(plane.y.get(), at), y1);
+      z1 = s::select(found, s::gatherF(plane.z.get(), at), z1);
+      scatterSum = s::select(found, scatterSum + best, scatterSum);
+      nHits = s::select(found, nHits + s::setI(1), nHits);
+      nHits = s::select(overlap, nHits + s::setI(1), nHits);
+    }
+    skipped = s::select(found, s::setI(0), skipped + s::setI(1));
+    const s::Mask keep = tail & !(skipped > maxSkipped);
+    const s::Mask done = andNot(keep, tail) & ((nHits > s::setI(3)) | (scatterSum < max3));
+    const int at = next.n;
+    s::compressStore(next.x0.get() + at, keep, x0);
+    s::compressStore(next.y0.get() + at, keep, y0);
+    s::compressStore(next.z0.get() + at, keep, z0);
+    s::compressStore(next.x1.get() + at, keep, x1);
+    s::compressStore(next.y1.get() + at, keep, y1);
+    s::compressStore(next.z1.get() + at, keep, z1);
+    s::compressStore(next.scatter.get() + at, keep, scatterSum);
+    s::compressStore(next.nHits.get() + at, keep, nHits);
+    s::compressStore(next.skipped.get() + at, keep, skipped);
+    next.n += s::compressStore(next.track.get() + at, keep, track);
+    auto& fin = ws.finished;
+    s::compressStore(fin.track.get() + fin.n, done, track);
+    s::compressStore(fin.scatter.get() + fin.n, done, scatterSum);
+    fin.n += s::compressStore(fin.nHits.get() + fin.n, done, nHits);
+  }
+  removeUsedHits(plane);
+}
+
+// Candidates left when the traversal ends are finished by the same rule.
+inline void finishCandidates(Candidates& in, const TrackingParameters& params, TrackingWorkspace& ws) {
+  auto& fin = ws.finished;
+  fin.reserve(static_cast<std::size_t>(fin.n + in.n));
+  for (int i = 0; i < in.n; i += s::kLanes) {
+    const s::Mask tail = s::firstN(in.n - i);
+    const s::Vi nHits = s::loadI(in.nHits.get() + i, tail, s::setI(0));
+    const s::Vf scatterSum = s::loadF(in.scatter.get() + i, tail, s::setF(1e30f));
+    const s::Mask done = tail & ((nHits > s::setI(3)) | (scatterSum < s::setF(params.maxScatter3Hits)));
+    s::compressStore(fin.track.get() + fin.n, done, s::loadI(in.track.get() + i, tail, s::setI(0)));
+    s::compressStore(fin.scatter.get() + fin.n, done, scatterSum);
+    fin.n += s::compressStore(fin.nHits.get() + fin.n, done, nHits);
+  }
+  in.n = 0;
+}
+
+template <int N>
+void findTracksWith(const EventHits& hits, const TrackingParameters& params, TrackingWorkspace& ws, TrackList& out) {
+  ws.pool.rows = 0;
+  ws.finished.n = 0;
+  loadPlane(hits, kNumPlanes - 1, ws.planes[0]);
+  PlaneHits* p0 = &ws.planes[0];
+  PlaneHits* p1 = &ws.planes[1];
+  PlaneHits* p2 = &ws.planes[2];
+  Candidates* cur = &ws.candidates[0];
+  Candidates* nxt = &ws.candidates[1];
+  cur->n = 0;
+  // Traversal order: the last plane (largest z) first.
+  loadPlane(hits, kNumPlanes - 2, *p1);
+  for (int plane = kNumPlanes - 3; plane >= 0; --plane) {
+    loadPlane(hits, plane, *p2);
+    extendCandidates(*cur, *p2, params, ws, *nxt);
+    std::swap(cur, nxt);
+    const std::uint64_t t1 = __rdtsc();
+    seedTriplets<N>(*p0, *p1, *p2, params, ws, *cur);
+    ws.seedingTicks += __rdtsc() - t1;
+    // Pointer rotation: the plane that leaves the window is refilled next.
+    PlaneHits* freed = p0;
+    p0 = p1;
+    p1 = p2;
+    p2 = freed;
+  }
+  finishCandidates(*cur, params, ws);
+  collectFinishedTracks(ws, out);
+}
+
+inline void findTracks(int candidates, const EventHits& hits, const TrackingParameters& params, TrackingWorkspace& ws,
+                       TrackList& out) {
+  withCandidateCount(candidates, [&](auto N) { findTracksWith<decltype(N)::value>(hits, params, ws, out); });
+}
+
+inline void seedCore(int candidates, PlaneHits& p0, PlaneHits& p1, PlaneHits& p2, const TrackingParameters& params,
+                     TrackingWorkspace& ws, Candidates& out) {
+  withCandidateCount(candidates, [&](auto N) { seedTriplets<decltype(N)::value>(p0, p1, p2, params, ws, out); });
+}
+
+}  // namespace velobench::VELOBENCH_TARGET_NS
+VELOBENCH_END_TARGET()
+
+#endif  // per-target guard

@@ -1,0 +1,77 @@
+#pragma once
+// SoA containers of the tracking: the hits of one plane, the track candidates, the hit lists of
+// the tracks, and the choices of a seeding round and of an extension step before they are given
+// out. Every array keeps kSlack elements past its capacity (kernels/PaddedArray.h).
+#include <cstdint>
+#include <vector>
+
+#include "kernels/KernelSet.h"
+#include "kernels/PaddedArray.h"
+
+namespace velobench {
+
+inline constexpr int kMaxTrackHits = 32;    // 26 planes, a few overlap hits; longer tracks stop growing
+
+// The hits of one plane still free to use; used hits are compressed away, not flagged.
+struct PlaneHits {
+  PaddedArray<float> x, y, z, phi;
+  PaddedArray<std::int32_t> hit;  // index into EventHits
+  PaddedArray<std::int32_t> module;  // hits are ordered by module: the plane's first module, then its second
+  PaddedArray<std::int32_t> used; // scratch flags of the step in progress, 0 outside it
+  int n = 0;
+  void reserve(std::size_t cap);
+  HitColumns columns() { return {x.get(), y.get(), z.get(), phi.get(), hit.get(), module.get()}; }
+  ConstHitColumns columns() const { return {x.get(), y.get(), z.get(), phi.get(), hit.get(), module.get()}; }
+};
+
+// Track candidates: the last two hits (prev, last) drive the straight-line extrapolation.
+struct Candidates {
+  PaddedArray<float> x0, y0, z0, x1, y1, z1, scatter;
+  PaddedArray<std::int32_t> nHits, skipped, track;  // track: row in the TrackPool
+  int n = 0;
+  void reserve(std::size_t cap);
+};
+
+// Hit lists of every candidate ever made in the event, kMaxTrackHits per row.
+struct TrackPool {
+  std::vector<std::int32_t> hits;
+  int rows = 0;
+  int add() {
+    if (hits.size() < std::size_t(rows + 1) * kMaxTrackHits) grow();
+    return rows++;
+  }
+  void grow();
+  std::int32_t* row(int r) { return hits.data() + std::size_t(r) * kMaxTrackHits; }
+};
+
+// The best triplet of each hit of the middle plane P1 in one seeding round, before the seeds
+// are taken best first (acceptSeedsBestFirst, reco/SeedAcceptance.h).
+inline constexpr float kNoSeedScatter = 1e30f;  // a P1 hit without a triplet under max_scatter_seeding
+
+struct SeedChoices {
+  PaddedArray<float> scatter;              // kNoSeedScatter where no triplet passes
+  PaddedArray<std::int32_t> p0, p2, accepted;  // indices into P0 and P2; accepted: 0 or 1
+  std::vector<std::int32_t> order;
+  void reserve(std::size_t cap);
+};
+
+// Each candidate's choice in one plane of the extension, before the hits are shared out: the
+// closest hit of the plane and the closest of the other module (the overlap hit).
+inline constexpr float kNoHitScatter = 1e30f;  // no hit under the cut
+
+struct ExtensionChoices {
+  PaddedArray<float> best, other;            // squared distances; kNoHitScatter for none
+  PaddedArray<std::int32_t> bestJ, otherJ;   // indices into the plane
+  std::vector<std::int32_t> order;
+  void reserve(std::size_t cap);
+};
+
+// Finished tracks as rows of the pool.
+struct FinishedTracks {
+  PaddedArray<std::int32_t> track, nHits;
+  PaddedArray<float> scatter;
+  int n = 0;
+  void reserve(std::size_t cap);
+};
+
+}  // namespace velobench

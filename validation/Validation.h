@@ -1,0 +1,80 @@
+#pragma once
+// Physics validation with the paper's definitions (sections 1.2 and 3.3):
+//  - reconstructible: at least 3 VELO clusters;
+//  - categories: velo (all reconstructible), long, from_b / from_d / strange (long particles
+//    from beauty, charm, strange decays); each with 2 < eta < 5 and non-electrons
+//    (`categories`) and without those cuts (`categories_all`);
+//  - efficiency = reconstructed / reconstructible; clone rate = clones / (clones + reconstructed);
+//    fake rate = fakes / all tracks (a fake matches no particle at all);
+//  - hit efficiency of a reconstructed particle: its clusters on its best track / its clusters,
+//    for all its clusters, its first three and its last (in the order it flies);
+//  - efficiency of velo particles in bins of eta and of docaz (closest approach of the straight
+//    line fitted to the particle's clusters to the z axis, mm).
+#include <array>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "events/Event.h"
+#include "validation/TruthMatching.h"
+
+namespace velobench {
+
+enum class Category { Velo = 0, Long, FromB, FromD, Strange };
+inline constexpr int kNumCategories = 5;
+inline constexpr std::array<const char*, kNumCategories> kCategoryKeys = {"velo", "long", "from_b", "from_d", "strange"};
+inline constexpr std::array<const char*, kNumCategories> kCategoryTitles = {"Velo", "Long", "From B", "From D", "Strange"};
+
+struct CategoryTally {
+  std::uint64_t reconstructible = 0, reconstructed = 0, clones = 0;
+  double hitEffSum = 0, first3Sum = 0, lastSum = 0;  // summed over reconstructed particles
+  double efficiency() const { return reconstructible ? double(reconstructed) / double(reconstructible) : 0.0; }
+  double cloneRate() const { return clones + reconstructed ? double(clones) / double(clones + reconstructed) : 0.0; }
+  double hitEfficiency() const { return reconstructed ? hitEffSum / double(reconstructed) : 0.0; }
+  double first3HitEfficiency() const { return reconstructed ? first3Sum / double(reconstructed) : 0.0; }
+  double lastHitEfficiency() const { return reconstructed ? lastSum / double(reconstructed) : 0.0; }
+};
+
+struct BinnedEfficiency {
+  std::vector<double> edges;
+  std::vector<std::uint64_t> reconstructible, reconstructed;
+  explicit BinnedEfficiency(std::vector<double> e)
+      : edges(std::move(e)), reconstructible(edges.size() - 1, 0), reconstructed(edges.size() - 1, 0) {}
+  void fill(double v, bool found);
+};
+
+struct ValidationResult {
+  std::uint64_t events = 0, tracks = 0, fakes = 0;
+  std::array<CategoryTally, kNumCategories> cut{}, all{};
+  BinnedEfficiency etaBins{{-5.0, -4.0, -3.0, -2.5, -2.0, -1.5, -1.0, 0.0, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 4.5, 5.0, 6.0, 7.0}};
+  BinnedEfficiency docazBins{{0.0, 0.05, 0.1, 0.2, 0.5, 1.0, 2.0, 5.0, 10.0, 20.0, 50.0}};
+  double fakeRate() const { return tracks ? double(fakes) / double(tracks) : 0.0; }
+};
+
+// Straight-line fit to the particle's clusters: distance of closest approach to the z axis, mm.
+double docaz(const McParticle& p, const ClusterList& clusters);
+
+bool isReconstructible(const McParticle& p);
+// Whether the particle is in the category, with or without the 2 < eta < 5, non-electron cut.
+bool inCategory(const McParticle& p, Category c, bool withCuts);
+
+class Validator {
+public:
+  // Tracks of one event, each as the MC cluster index of every hit (kNoMcCluster for none).
+  void addEvent(const Truth& truth, std::span<const std::vector<std::int32_t>> tracks);
+  const ValidationResult& result() const { return m_result; }
+
+private:
+  ValidationResult m_result;
+  std::vector<std::uint32_t> m_scratch;
+  std::vector<ParticleMatch> m_matches;
+};
+
+nlohmann::json toJson(const ValidationResult& r);
+// Laid out like the paper's tables 2 (efficiency, fakes), 3 (clones) and 4 (hit efficiencies).
+std::string toText(const ValidationResult& r);
+
+}  // namespace velobench
