@@ -17,6 +17,7 @@ add_executable(velobench
   cli/ValidateCommand.cpp
   cli/RunCommand.cpp
   cli/TopologyCommand.cpp
+  cli/ParametersCommand.cpp
 )
 target_link_libraries(velobench PRIVATE velobench::harness CLI11::CLI11 TBB::tbb Threads::Threads)
 

@@ -8,6 +8,7 @@ add_library(velobench_reco
   Gec.cpp
   OverlapSeeding.cpp
   Pipeline.cpp
+  TrackingParameters.cpp
   SeedAcceptance.cpp
   SharedHitSeeding.cpp
   TrackingBackend.cpp

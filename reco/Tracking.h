@@ -11,32 +11,9 @@
 #include <vector>
 
 #include "reco/TrackingContainers.h"
+#include "reco/TrackingParameters.h"
 
 namespace velobench {
-
-struct TrackingParameters {
-  // Defaults of the paper's implementation in LHCb (VeloClusterTrackingSIMD): 0.1, 0.1 and 0.02
-  // mm^2; these are tuned on the shared events with the additions below (README).
-  float maxScatterSeeding = 0.08f;    // mm^2, squared distance of the third hit to the extrapolation
-  float maxScatterExtending = 0.08f;  // mm^2
-  float maxScatter3Hits = 0.018f;     // mm^2: three-hit tracks are kept only below this
-  int maxSkippedPlanes = 1;          // planes without a hit a candidate survives
-  int seedingRounds = 2;             // best-first seeding rounds per plane triple, while one takes seeds (1: no retry)
-  bool overlapHits = true;           // also attach the hit of the other module of a plane (overlap)
-  float maxScatterOverlap = 0.05f;   // mm^2, for that second hit
-  // Joining of split tracks after the tracking (TrackMerging.h).
-  bool mergeSegments = true;
-  int mergeMaxPlaneGap = 0;               // planes without hits between the two segments
-  float mergeMaxDistance = 1.0f;          // mm, between the two lines at the middle of the gap
-  float mergeMaxSlopeDifference = 0.004f;  // between the two lines' slopes (dx/dz, dy/dz)
-  bool extendEnds = true;                 // extension of both ends of the tracks (TrackMerging.h)
-  bool overlapSeeds = true;               // 3-hit tracks from a module overlap (OverlapSeeding.h)
-  float overlapSeedWindow = 5.0f;         // mm, |dx| and |dy| between the two hits of the pair
-  float maxScatterOverlapSeed = 0.03f;    // mm^2, the third hit of an overlap seed (OverlapSeeding.h)
-  bool sharedHitSeeds = true;             // 3-hit tracks sharing a track's first hit (SharedHitSeeding.h)
-  float sharedHitSeedMaxSlope = 0.2f;     // |dx/dz| and |dy/dz| of the free pair
-  float maxScatterSharedHitSeed = 0.005f;  // mm^2, the shared hit's distance to the pair's line
-};
 
 // Found tracks: hits are indices into EventHits, in traversal order (decreasing z).
 struct TrackList {

@@ -18,6 +18,7 @@ void addInfoCommand(CLI::App& app, Common& common);
 void addValidateCommand(CLI::App& app, Common& common);
 void addRunCommand(CLI::App& app, Common& common);
 void addTopologyCommand(CLI::App& app, Common& common);
+void addParametersCommand(CLI::App& app, Common& common);
 
 
 }  // namespace velobench::cli

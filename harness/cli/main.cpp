@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   cli::addValidateCommand(app, common);
   cli::addRunCommand(app, common);
   cli::addTopologyCommand(app, common);
+  cli::addParametersCommand(app, common);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

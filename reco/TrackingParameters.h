@@ -1,0 +1,61 @@
+#pragma once
+// Every tracking parameter, declared once: type, member, key (JSON `parameters`, and the option
+// --key with '_' as '-'), default, unit and meaning. The struct, the command-line options, the
+// JSON and the README table (`velobench parameters --markdown`, checked by tests/harness) all
+// come from this list. Defaults are VeloBench's, tuned on the shared events with the additions
+// to the paper's algorithm (docs/tuning.md); the paper's LHCb implementation
+// (VeloClusterTrackingSIMD) defaults to 0.1, 0.1 and 0.02 mm^2 for the three scatter cuts, which
+// the `paper` preset restores.
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace velobench {
+
+// clang-format off
+#define VELOBENCH_TRACKING_PARAMETERS(X) \
+  X(float, maxScatterSeeding,       max_scatter_seeding,         0.08f,  "mm^2", "seeding: squared distance of the third hit to the line of the first two") \
+  X(float, maxScatterExtending,     max_scatter_extending,       0.08f,  "mm^2", "extension: squared distance of the next hit to the candidate's line") \
+  X(float, maxScatter3Hits,         max_scatter_3hits,           0.018f, "mm^2", "three-hit tracks are kept only with a scatter below this") \
+  X(int,   maxSkippedPlanes,        max_skipped_planes,          1,      "planes", "planes without a hit a candidate survives") \
+  X(int,   seedingRounds,           seeding_rounds,              2,      "", "best-first seeding rounds per plane triple, another while one takes seeds (1: no retry)") \
+  X(bool,  overlapHits,             overlap_hits,                true,   "", "also attach the hit of the other module of a plane (module overlap)") \
+  X(float, maxScatterOverlap,       max_scatter_overlap,         0.05f,  "mm^2", "that second hit's squared distance to the line") \
+  X(bool,  mergeSegments,           merge_segments,              true,   "", "join split tracks after the tracking (TrackMerging.h)") \
+  X(int,   mergeMaxPlaneGap,        merge_max_plane_gap,         0,      "planes", "planes without hits between two joined segments") \
+  X(float, mergeMaxDistance,        merge_max_distance,          1.0f,   "mm", "distance of the two segments' lines at the middle of the gap") \
+  X(float, mergeMaxSlopeDifference, merge_max_slope_difference,  0.004f, "", "difference of the two segments' slopes dx/dz and dy/dz") \
+  X(bool,  extendEnds,              extend_ends,                 true,   "", "extend both ends of the tracks after the tracking (TrackMerging.h)") \
+  X(bool,  overlapSeeds,            overlap_seeds,               true,   "", "3-hit tracks from a hit pair in a module overlap (OverlapSeeding.h)") \
+  X(float, overlapSeedWindow,       overlap_seed_window,         5.0f,   "mm", "largest dx and dy (absolute) between the two hits of an overlap pair") \
+  X(float, maxScatterOverlapSeed,   max_scatter_overlap_seed,    0.03f,  "mm^2", "the third hit of an overlap seed") \
+  X(bool,  sharedHitSeeds,          shared_hit_seeds,            true,   "", "3-hit tracks from a free pair and a track's first hit (SharedHitSeeding.h)") \
+  X(float, sharedHitSeedMaxSlope,   shared_hit_seed_max_slope,   0.2f,   "", "largest slopes dx/dz and dy/dz (absolute) of the free pair of a shared-hit seed") \
+  X(float, maxScatterSharedHitSeed, max_scatter_shared_hit_seed, 0.005f, "mm^2", "the shared first hit's squared distance to the pair's line")
+// clang-format on
+
+struct TrackingParameters {
+#define VELOBENCH_MEMBER_(type, member, key, value, unit, meaning) type member = value;
+  VELOBENCH_TRACKING_PARAMETERS(VELOBENCH_MEMBER_)
+#undef VELOBENCH_MEMBER_
+};
+
+// One row of the list, with a pointer to its member.
+struct TrackingParameterInfo {
+  const char* key;
+  const char* unit;
+  const char* meaning;
+  std::variant<float TrackingParameters::*, int TrackingParameters::*, bool TrackingParameters::*> member;
+  std::string option() const;                            // "--max-scatter-seeding"
+  std::string valueText(const TrackingParameters& p) const;  // "0.08", "true"
+};
+const std::vector<TrackingParameterInfo>& trackingParameterList();
+
+// Named sets of values: "default" (VeloBench's) and "paper" (the paper's algorithm alone, with
+// the scatter cuts of its LHCb implementation; seeds and extension hits are still given out best
+// first, which every backend needs to take the same tracks).
+const std::vector<std::string>& trackingPresetNames();
+// std::invalid_argument for an unknown name.
+TrackingParameters trackingPreset(const std::string& name);
+
+}  // namespace velobench
