@@ -2,7 +2,12 @@
 // Paths of the bundled data (data/) and of the large shared samples (../shared), which tests
 // that need them look for and skip without.
 #include <filesystem>
+#include <fstream>
+#include <functional>
 #include <string>
+#include <vector>
+
+#include "events/Error.h"
 
 namespace velobench::test {
 
@@ -11,6 +16,19 @@ inline std::string sharedPath(const std::string& file) { return std::string(VELO
 inline bool haveShared(const std::string& file) { return std::filesystem::exists(sharedPath(file)); }
 inline std::string tempPath(const std::string& name) {
   return (std::filesystem::temp_directory_path() / ("velobench-test-" + name)).string();
+}
+
+inline void writeBytes(const std::string& path, const std::vector<std::uint8_t>& b) {
+  std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(b.data()), std::streamsize(b.size()));
+}
+// The message of the InputError f throws, or "" when it throws none.
+inline std::string errorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
 }
 
 }  // namespace velobench::test

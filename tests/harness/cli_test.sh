@@ -24,7 +24,18 @@ check "truth tracker: 100% efficiency, no fakes" "$py -c 'import json; j=json.lo
 "$vb" validate --input "$src/data/bsphiphi.vpev" --max-events 10 --json "$tmp/simd.json" --dump-tracks "$tmp/tracks.json" >/dev/null
 check "validate simd exits 0" "[ $? -eq 0 ]"
 check "validate JSON keys" "$py -c 'import json; j=json.load(open(\"$tmp/simd.json\")); c=j[\"categories\"][\"velo\"]; assert all(k in c for k in (\"reconstructible\",\"reconstructed\",\"efficiency\",\"clones\",\"clone_rate\",\"hit_efficiency\",\"first3_hit_efficiency\",\"last_hit_efficiency\")); assert \"categories_all\" in j and 0<=j[\"fake_rate\"]<=1'"
-check "validate JSON parameters as results/README.md lists them" "$py -c 'import json; p=json.load(open(\"$tmp/simd.json\"))[\"parameters\"]; assert set(p)=={\"max_scatter_seeding\",\"max_scatter_extending\",\"max_scatter_3hits\",\"max_scatter_overlap\",\"max_scatter_overlap_seed\",\"max_skipped_planes\",\"seeding_rounds\",\"overlap_hits\",\"merge_segments\",\"merge_max_plane_gap\",\"merge_max_distance\",\"merge_max_slope_difference\",\"extend_ends\",\"overlap_seeds\",\"overlap_seed_window\",\"shared_hit_seeds\",\"shared_hit_seed_max_slope\",\"max_scatter_shared_hit_seed\",\"hits\"}, sorted(p)'"
+"$vb" parameters --json >"$tmp/parameters.json"
+check "validate JSON parameters: every row of velobench parameters, the hits and the preset" "$py -c 'import json; p=json.load(open(\"$tmp/simd.json\"))[\"parameters\"]; rows=json.load(open(\"$tmp/parameters.json\")); assert len(rows)>=18; assert set(p)=={r[\"key\"] for r in rows}|{\"hits\",\"preset\"}, sorted(p); assert p[\"preset\"]==\"default\"'"
+"$vb" validate --input "$src/data/bsphiphi.vpev" --max-events 3 --preset paper --max-scatter-3hits 0.015 --json "$tmp/paper.json" >/dev/null
+check "--preset paper, an option over it" "$py -c 'import json; p=json.load(open(\"$tmp/paper.json\"))[\"parameters\"]; assert p[\"preset\"]==\"paper\" and p[\"seeding_rounds\"]==1 and not p[\"merge_segments\"] and abs(p[\"max_scatter_seeding\"]-0.1)<1e-6 and abs(p[\"max_scatter_3hits\"]-0.015)<1e-6'"
+sed -n '/<!-- parameters:begin -->/,/<!-- parameters:end -->/p' "$src/README.md" | sed '1d;$d' >"$tmp/readme-table.md"
+"$vb" parameters --markdown >"$tmp/table.md"
+check "README's parameter table is velobench parameters --markdown" "diff -u $tmp/table.md $tmp/readme-table.md"
+VELOBENCH_BACKEND=avx9000 "$vb" run --events 10 2>"$tmp/err" >/dev/null
+rc=$?
+check "unknown VELOBENCH_BACKEND refused with exit 2, naming the valid values" "[ $rc -eq 2 ] && [ \$(wc -l <$tmp/err) -eq 1 ] && grep -q 'avx9000' $tmp/err && grep -q 'scalar, sse, avx2, avx512, avx256, avx128' $tmp/err"
+"$vb" validate --input "$src/data/bsphiphi.vpev" --max-events 2 --scan-candidates 3,5 2>"$tmp/err" >/dev/null
+check "an N that is not compiled in is refused" "[ $? -eq 2 ] && grep -q 'N = 5 is not compiled in' $tmp/err"
 "$vb" validate --input "$src/data/bsphiphi.vpev" --max-events 10 --explain --json "$tmp/explain.json" >/dev/null
 check "validate --explain writes the losses" "$py -c 'import json; j=json.load(open(\"$tmp/explain.json\")); l=j[\"losses\"]; assert set(l)=={\"clones\",\"missed\",\"last_hit_lost\",\"fakes_by_hits\"} and l[\"missed\"][\"total\"]>=l[\"missed\"][\"no_seed\"]'"
 check "dump-tracks has every event" "$py -c 'import json; j=json.load(open(\"$tmp/tracks.json\")); assert len(j[\"events\"])==10 and len(j[\"events\"][0][\"tracks\"])>0'"

@@ -1,0 +1,41 @@
+// The super-pixel lookup tables (kernels/SpTables.h) against a brute-force pixel clustering.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <random>
+
+#include "events/Geometry.h"
+#include "events/RawBanks.h"
+#include "events/SuperPixel.h"
+#include "events/ReferenceClustering.h"
+#include "kernels/SpTables.h"
+#include "tests/TestData.h"
+
+using namespace velobench;
+using namespace velobench::test;
+
+TEST(SpTables, AgreeWithBruteForcePixelClusteringForEveryPattern) {
+  const auto& t = spTables();
+  const VeloGeometry g = VeloGeometry::load(dataPath("velo_geometry.bin"));
+  for (int m = 1; m < 256; ++m) {
+    RawBanks banks = makeRawBanks([&] {
+      std::array<std::vector<std::uint32_t>, kNumSensors> w;
+      w[5].push_back(encodeSuperPixel({std::uint8_t(m), 10, 20, true}));
+      return w;
+    }());
+    const auto ref = referenceClusters(banks, g, {.keepPixels = true});
+    ASSERT_EQ(int(ref.size()), t.pattern[m].components) << "mask " << m;
+    ASSERT_EQ(t.moments[m].pixels, __builtin_popcount(m));
+  }
+  // Adjacency: two SPs in each direction, every pair of single-pixel patterns.
+  for (int d = 0; d < 8; ++d)
+    for (int a = 0; a < 8; ++a)
+      for (int b = 0; b < 8; ++b) {
+        const int dc = kSpNeighbours[d][0], dr = kSpNeighbours[d][1];
+        const int ca = a >> 2, ra = a & 3, cb = 2 * dc + (b >> 2), rb = 4 * dr + (b & 3);
+        const bool touch = std::abs(ca - cb) <= 1 && std::abs(ra - rb) <= 1;
+        ASSERT_EQ(spAdjacent(t, d, std::uint8_t(1 << a), std::uint8_t(1 << b)), touch);
+      }
+}

@@ -1,0 +1,53 @@
+// Overlap seeds (reco/OverlapSeeding.h) on hand-made inputs.
+#include <gtest/gtest.h>
+
+#include "tests/EveryBackend.h"
+#include "tests/reco/TrackingFixtures.h"
+#include "reco/OverlapSeeding.h"
+
+using namespace velobench;
+using namespace velobench::test;
+
+TEST_P(EveryBackend, OverlapSeedsMakeThreeHitTracksFromAPairInOnePlane) {
+  // Plane p: module 2p at z = 25p, module 2p+1 at z = 25p + 12.5 mm. Line A crosses both modules
+  // of plane 10 and module 22 of plane 11; line B the same at plane 5, but its third hit is 0.3
+  // mm off (0.09 mm^2); line C at plane 15, with one hit of its pair already on a track.
+  struct Hit {
+    int module;
+    float x, y;
+  };
+  auto onLine = [](float x0, float tx, float y0, float ty, int module, float offset = 0.f) {
+    const float z = 25.f * float(module / 2) + 12.5f * float(module % 2);
+    return Hit{module, x0 + tx * z + offset, y0 + ty * z};
+  };
+  std::vector<Hit> list = {onLine(1.f, 0.01f, 2.f, -0.005f, 20), onLine(1.f, 0.01f, 2.f, -0.005f, 21), onLine(1.f, 0.01f, 2.f, -0.005f, 22),
+                           {22, 30.f, 30.f},  // noise beside it
+                           onLine(-3.f, 0.02f, 1.f, 0.01f, 10), onLine(-3.f, 0.02f, 1.f, 0.01f, 11), onLine(-3.f, 0.02f, 1.f, 0.01f, 12, 0.3f),
+                           onLine(5.f, 0.f, 5.f, 0.f, 30), onLine(5.f, 0.f, 5.f, 0.f, 31), onLine(5.f, 0.f, 5.f, 0.f, 32)};
+  std::sort(list.begin(), list.end(), [](const Hit& a, const Hit& b) { return a.module < b.module; });
+  EventHits hits;
+  for (int p = 0, k = 0; p < kNumPlanes; ++p) {
+    hits.planePrefix[p] = static_cast<std::uint32_t>(hits.size());
+    for (; k < int(list.size()) && list[k].module / 2 == p; ++k)
+      hits.push(list[k].x, list[k].y, 25.f * float(p) + 12.5f * float(list[k].module % 2), static_cast<std::int32_t>(hits.size()), list[k].module);
+  }
+  hits.planePrefix[kNumPlanes] = static_cast<std::uint32_t>(hits.size());
+  auto hitAt = [&](int module, float x) {
+    for (std::size_t h = 0; h < hits.size(); ++h)
+      if (hits.module[h] == module && std::abs(hits.x[h] - x) < 1e-3f) return static_cast<std::int32_t>(h);
+    return std::int32_t(-1);
+  };
+  TrackList tracks;
+  addTrack(tracks, {hitAt(32, 5.f), hitAt(30, 5.f)});  // holds a hit of pair C and C's third hit
+  TrackingParameters params;
+  OverlapSeedWorkspace ws;
+  FreeHits free;
+  free.collect(hits, tracks);
+  params.overlapSeeds = false;
+  EXPECT_EQ(seedOverlapPairs(kernels(), hits, params, free, ws, tracks), 0);
+  params.overlapSeeds = true;
+  EXPECT_EQ(seedOverlapPairs(kernels(), hits, params, free, ws, tracks), 1);
+  ASSERT_EQ(tracks.size(), 2u);
+  const std::vector<std::int32_t> expected = {hitAt(22, 1.f + 0.01f * 275.f), hitAt(21, 1.f + 0.01f * 262.5f), hitAt(20, 1.f + 0.01f * 250.f)};
+  EXPECT_EQ(std::vector<std::int32_t>(tracks.hits.begin() + tracks.offset[1], tracks.hits.end()), expected);
+}

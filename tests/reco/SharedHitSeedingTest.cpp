@@ -1,0 +1,37 @@
+// Shared-hit seeds (reco/SharedHitSeeding.h) on hand-made inputs.
+#include <gtest/gtest.h>
+
+#include "tests/EveryBackend.h"
+#include "tests/reco/TrackingFixtures.h"
+#include "reco/SharedHitSeeding.h"
+
+using namespace velobench;
+using namespace velobench::test;
+
+TEST_P(EveryBackend, SharedHitSeedsPairFreeHitsWithTheFirstHitOfATrack) {
+  // Lines 1 and 2 leave the first (lowest z) hit of track A, line 0 from plane 25 to 10, and
+  // only their hits in planes 12 and 11 are free: each becomes a 3-hit track ending on A's hit.
+  // Line 3 leaves a middle hit of A (plane 15), free in planes 17 and 16: not a vertex, no seed.
+  const LineEvent ev({{{1.f, 0.05f, 0.f, 0.02f}}, {{11.f, 0.01f, 7.5f, -0.01f}}, {{18.5f, -0.02f, -2.5f, 0.03f}}, {{31.f, -0.03f, 7.5f, 0.f}}});
+  TrackList tracks;
+  addTrack(tracks, ev.segment(0, 25, 10));
+  for (int line : {1, 2}) {
+    addTrack(tracks, ev.segment(line, 25, 13));
+    addTrack(tracks, ev.segment(line, 10, 0));
+  }
+  addTrack(tracks, ev.segment(3, 25, 18));
+  addTrack(tracks, ev.segment(3, 15, 0));
+  const TrackList before = tracks;
+  TrackingParameters params;
+  SharedHitSeedWorkspace ws;
+  FreeHits free;
+  free.collect(ev.hits, tracks);
+  params.sharedHitSeeds = false;
+  EXPECT_EQ(seedFromTrackFirstHits(ev.hits, params, free, ws, tracks), 0);
+  params.sharedHitSeeds = true;
+  EXPECT_EQ(seedFromTrackFirstHits(ev.hits, params, free, ws, tracks), 2);
+  std::vector<std::vector<std::int32_t>> expected = tracksOf(before);
+  for (int line : {1, 2}) expected.push_back({ev.at.at({line, 12}), ev.at.at({line, 11}), ev.at.at({0, 10})});
+  std::sort(expected.begin(), expected.end());
+  EXPECT_EQ(tracksOf(tracks), expected);
+}
