@@ -91,6 +91,8 @@ std::vector<std::uint8_t> encodeEventPayload(const Event& ev) {
   return out;
 }
 
+namespace {
+// The inverse of encodeEventPayload; `base` is the payload's offset in the file, for errors.
 Event decodeEventPayload(std::span<const std::uint8_t> payload, const std::string& name, bool hasTruth, std::size_t base) {
   ByteReader in(payload, name, base);
   Event ev;
@@ -140,13 +142,10 @@ Event decodeEventPayload(std::span<const std::uint8_t> payload, const std::strin
   if (!in.atEnd()) in.fail("trailing bytes after the event payload");
   return ev;
 }
-
-Event decodeEventPayload(std::span<const std::uint8_t> payload, const std::string& name) {
-  return decodeEventPayload(payload, name, true, 0);
-}
+}  // namespace
 
 void EventFileWriter::add(const Event& ev) {
-  if (m_bytes.empty()) m_bytes.resize(kFileHeaderSize, 0);
+  if (m_bytes.empty()) m_bytes.assign(kFileHeaderSize, 0);
   const auto payload = encodeEventPayload(ev);
   EventIndexEntry e{m_bytes.size(), payload.size(), crc32(payload), ev.hasTruth ? 1u : 0u};
   ByteWriter w(m_bytes);
@@ -160,7 +159,7 @@ void EventFileWriter::add(const Event& ev) {
 }
 
 void EventFileWriter::finish() {
-  if (m_bytes.empty()) m_bytes.resize(kFileHeaderSize, 0);
+  if (m_bytes.empty()) m_bytes.assign(kFileHeaderSize, 0);
   if (m_sensorOffsets) {
     const auto terms = sensorOffsetTermBytes(*m_sensorOffsets);
     ByteWriter w(m_bytes);

@@ -21,9 +21,8 @@ struct EventIndexEntry {
   std::uint32_t flags;   // bit 0: truth present
 };
 
-// Serialises one event's payload (banks, then truth when present).
+// Serialises one event's payload (banks, then truth when present); EventFileReader::read decodes it.
 std::vector<std::uint8_t> encodeEventPayload(const Event& ev);
-Event decodeEventPayload(std::span<const std::uint8_t> payload, const std::string& nameForErrors);
 
 // Collects events and writes the file atomically (temporary name, then rename) on finish().
 class EventFileWriter {
@@ -47,7 +46,6 @@ class EventFileReader {
 public:
   explicit EventFileReader(std::string path);
   std::size_t eventCount() const { return m_index.size(); }
-  bool eventHasTruth(std::size_t i) const { return m_index.at(i).flags & 1u; }
   Event read(std::size_t i);  // verifies the checksum; InputError when it does not match
   std::vector<Event> readAll();
   const std::string& path() const { return m_path; }

@@ -3,10 +3,13 @@
 add_library(velobench_harness
   Clock.cpp
   DataPath.cpp
+  EventSource.cpp
+  Statistics.cpp
+  ThroughputRun.cpp
 )
 add_library(velobench::harness ALIAS velobench_harness)
 target_compile_definitions(velobench_harness PRIVATE VELOBENCH_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
-target_link_libraries(velobench_harness PUBLIC nlohmann_json::nlohmann_json)
+target_link_libraries(velobench_harness PUBLIC nlohmann_json::nlohmann_json PRIVATE TBB::tbb Threads::Threads)
 velobench_layer(velobench_harness harness DEPENDS reco validation topology kernels events)
 
 add_executable(velobench
@@ -19,7 +22,7 @@ add_executable(velobench
   cli/TopologyCommand.cpp
   cli/ParametersCommand.cpp
 )
-target_link_libraries(velobench PRIVATE velobench::harness CLI11::CLI11 TBB::tbb Threads::Threads)
+target_link_libraries(velobench PRIVATE velobench::harness CLI11::CLI11)
 
 # Kernels alone, with their peers (Google Benchmark); the Highway peer uses Highway's own
 # dynamic dispatch.

@@ -8,7 +8,7 @@
 #include "events/EventFile.h"
 #include "events/ReferenceClustering.h"
 #include "harness/cli/Commands.h"
-#include "harness/JsonOutput.h"
+#include "harness/ResultsWriter.h"
 #include "reco/Clustering.h"
 
 namespace velobench::cli {

@@ -9,7 +9,7 @@
 #include "validation/Validation.h"
 #include "harness/cli/Commands.h"
 #include "kernels/CandidateCounts.h"
-#include "harness/JsonOutput.h"
+#include "harness/ResultsWriter.h"
 #include "harness/cli/PipelineOptions.h"
 
 namespace velobench::cli {

@@ -1,0 +1,25 @@
+#include "harness/EventSource.h"
+
+#include "events/Error.h"
+#include "events/EventFile.h"
+
+namespace velobench {
+
+EventSource::EventSource(const std::string& input, const std::string& geometryPath, const GecConfig& gec) {
+  SensorOffsetMap offsets;  // the frame the events were made in (EventFile.h)
+  m_all = loadEvents(input, geometryPath, 0, &offsets);
+  m_geometry = VeloGeometry::load(geometryPath).withSensorOffsets(offsets);
+  if (m_all.empty()) throwInputError(input, "no events");
+  std::vector<std::uint64_t> sps;
+  for (const auto& ev : m_all) sps.push_back(ev.banks.superPixelCount());
+  for (auto i : applyGec(sps, gec).kept) m_kept.push_back(&m_all[i]);
+  if (m_kept.empty()) throwInputError(input, "the global event cut leaves no events");
+}
+
+bool EventSource::allHaveTruth() const {
+  for (const auto* ev : m_kept)
+    if (!ev->hasTruth) return false;
+  return true;
+}
+
+}  // namespace velobench

@@ -1,0 +1,30 @@
+#pragma once
+// The events a throughput run reconstructs: the input loaded once (the frame its positions were
+// made in folded into the geometry), the global event cut applied, and the events served by
+// index, cycling over those kept.
+#include <string>
+#include <vector>
+
+#include "events/Event.h"
+#include "events/Geometry.h"
+#include "reco/Gec.h"
+
+namespace velobench {
+
+class EventSource {
+public:
+  // InputError when the file holds no events, or the cut keeps none.
+  EventSource(const std::string& input, const std::string& geometryPath, const GecConfig& gec);
+  const VeloGeometry& geometry() const { return m_geometry; }
+  std::size_t inputEvents() const { return m_all.size(); }
+  std::size_t size() const { return m_kept.size(); }  // after the cut
+  const Event& operator[](std::size_t i) const { return *m_kept[i % m_kept.size()]; }
+  bool allHaveTruth() const;
+
+private:
+  std::vector<Event> m_all;
+  VeloGeometry m_geometry;
+  std::vector<const Event*> m_kept;
+};
+
+}  // namespace velobench

@@ -1,0 +1,20 @@
+#pragma once
+// The throughput statistic of the paper (section 3.1): events per second over the middle 80% of
+// the events processed, from each event's completion time, so that the start (threads ramping
+// up) and the end (threads running out of work) do not count.
+#include <cstdint>
+#include <vector>
+
+namespace velobench {
+
+struct MiddleRate {
+  double eventsPerSecond = 0;
+  std::size_t events = 0;  // in the middle window
+  double seconds = 0;      // its length
+};
+
+// `doneTicks`: each event's completion time stamp (any order; sorted here), `ticksPerSecond` the
+// clock's rate. The window runs from the completion of the event at 10% to the one at 90%.
+MiddleRate middle80Rate(std::vector<std::uint64_t> doneTicks, double ticksPerSecond);
+
+}  // namespace velobench
