@@ -11,8 +11,7 @@
 // distance to that line is under maxScatterOverlapSeed. That cut is its own (0.03 mm^2 against
 // 0.018 for the other 3-hit tracks) because the pair's lever arm is 12.5 mm against 25 mm or more
 // for a seed in three planes, so the same hit resolution moves the extrapolation further; the
-// value is tuned on the shared Bs->phi phi events (0.02/0.03/0.05 mm^2: Velo efficiency
-// 98.198/98.204/98.211%, fake rate 1.136/1.141/1.150%; 98.17% and 1.13% without this step).
+// value is tuned on the shared Bs->phi phi events (docs/tuning.md).
 // Triplets are taken in increasing scatter while their hits are free. Returns the number of
 // tracks added.
 #include <cstdint>

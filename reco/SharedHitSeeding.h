@@ -8,16 +8,11 @@
 // sharedHitSeedMaxSlope) and the first (lowest z) hit c of a found track in the next plane down;
 // the triplet is kept as a 3-hit track when c's squared distance to the line ab is under
 // maxScatterSharedHitSeed. Only a track's first hit, and only forward (c below the pair in z):
-// that is where two particles from one vertex part. Measured on the shared Bs->phi phi events
-// at 0.005 mm^2 (a prototype over the dumped tracks, slope 0.4): with any hit of a track the
-// triplets were 447 fakes for 12 From B particles found, with first hits only 72 for 9; the
-// backward direction (a track's last hit above the pair) gave 122 fakes and no From B particle.
-// The slope cut of 0.2 keeps every From B particle of those and a third fewer fakes (fake rate
-// 1.011 -> 0.989%). The scatter cut is far under the other 3-hit tracks' (0.005 against 0.018
-// mm^2) because a free pair meets some track's first hit by chance more often than a seed's
-// three free hits line up (see the README for the scan). Triplets are taken in increasing
-// scatter while a and b are free; one first hit may be shared by several. Returns the number
-// of tracks added.
+// that is where two particles from one vertex part. The scatter cut is far under the other 3-hit
+// tracks' (0.005 against 0.018 mm^2) because a free pair meets some track's first hit by chance
+// more often than a seed's three free hits line up; the measurements behind each choice are in
+// docs/tuning.md. Triplets are taken in increasing scatter while a and b are free; one first hit
+// may be shared by several. Returns the number of tracks added.
 #include <array>
 #include <cstdint>
 #include <vector>
