@@ -29,6 +29,11 @@ inline std::string candidateCountList() {
   return out;
 }
 
+// std::invalid_argument naming the compiled counts when n is not one of them.
+inline void requireCompiledCandidateCount(int n) {
+  if (!isCompiledCandidateCount(n)) throw std::invalid_argument("N = " + std::to_string(n) + " is not compiled in (" + candidateCountList() + ")");
+}
+
 // Calls f(std::integral_constant<int, N>{}) for the compiled N equal to n; an N that is not
 // compiled in is an error, wherever it comes from.
 template <typename F, int... N>
@@ -36,11 +41,11 @@ decltype(auto) withCandidateCountIn(int n, F&& f, std::integer_sequence<int, N..
   using R = decltype(f(std::integral_constant<int, 1>{}));
   if constexpr (std::is_void_v<R>) {
     const bool found = ((n == N ? (f(std::integral_constant<int, N>{}), true) : false) || ...);
-    if (!found) throw std::invalid_argument("N = " + std::to_string(n) + " is not compiled in (" + candidateCountList() + ")");
+    if (!found) requireCompiledCandidateCount(n);
   } else {
     R result{};
     const bool found = ((n == N ? (result = f(std::integral_constant<int, N>{}), true) : false) || ...);
-    if (!found) throw std::invalid_argument("N = " + std::to_string(n) + " is not compiled in (" + candidateCountList() + ")");
+    if (!found) requireCompiledCandidateCount(n);
     return result;
   }
 }

@@ -21,8 +21,7 @@ void hitsFromTruth(const Truth& truth, EventHits& hits) {
 
 Reconstruction::Reconstruction(const VeloGeometry& geometry, PipelineConfig config)
     : m_geometry(geometry), m_config(config), m_kernels(kernelSet(config.backend)), m_tracker(trackingBackend(config.backend)) {
-  if (!isCompiledCandidateCount(config.candidates))
-    throw std::invalid_argument("N = " + std::to_string(config.candidates) + " is not compiled in (" + candidateCountList() + ")");
+  requireCompiledCandidateCount(config.candidates);
 }
 
 void Reconstruction::run(const Event& ev, StageTicks* ticks) {
