@@ -28,5 +28,6 @@ velobench_require_config(nlohmann_json nlohmann-json3-dev)
 velobench_require_config(CLI11 libcli11-dev)
 velobench_require_pkgconfig(HWLOC hwloc libhwloc-dev)
 velobench_require_pkgconfig(HWY libhwy libhwy-dev)
+velobench_require_pkgconfig(PAPI papi libpapi-dev)
 
 find_package(Threads REQUIRED)

@@ -1,43 +1,168 @@
 #include "harness/ThroughputRun.h"
 
-#include <tbb/enumerable_thread_specific.h>
 #include <tbb/global_control.h>
-#include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
+#include <tbb/task_group.h>
 #include <x86intrin.h>
 
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <set>
+#include <stdexcept>
+#include <thread>
+
 #include "harness/Clock.h"
+#include "topology/Binding.h"
 
 namespace velobench {
 
-ThroughputResult runThroughput(const EventSource& source, const PipelineConfig& config, int threads, std::size_t events) {
+namespace {
+
+// Spins (yielding) until `count` reaches `target`. oneTBB gives every arena enough workers for
+// its tasks here (the global limit is the plan's thread count), but a plan it could not serve
+// would wait forever: that is an error, after a generous timeout.
+void awaitCount(const std::atomic<int>& count, int target, const char* what) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (count.load(std::memory_order_acquire) < target) {
+    if (std::chrono::steady_clock::now() > deadline) throw std::runtime_error(std::string("oneTBB did not start every worker: ") + what);
+    std::this_thread::yield();
+  }
+}
+
+struct Slot {
+  const WorkerPlacement* placement = nullptr;
+  std::optional<Reconstruction> reco;
+  std::unique_ptr<ThreadCounters> counters;
+  EventFeed::Cursor cursor;
+  StageTicks ticks;
+  WorkerReport report;
+  std::thread::id thread;
+  std::string error;
+};
+
+}  // namespace
+
+ThroughputResult runThroughput(const EventSource& source, const PipelineConfig& config, const ThroughputSpec& spec) {
+  const int threads = spec.placement.threads();
+  if (threads < 1) throw std::invalid_argument("runThroughput: a placement without workers");
   tbb::global_control control(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
-  tbb::task_arena arena(threads);
-  tbb::enumerable_thread_specific<Reconstruction> recos([&] { return Reconstruction(source.geometry(), config); });
-  tbb::enumerable_thread_specific<StageTicks> ticks;
-  std::vector<std::uint64_t> done(events);
-  arena.execute([&] {
-    tbb::parallel_for(std::size_t(0), source.size() * std::size_t(threads), [&](std::size_t i) { recos.local().run(source[i]); });
-  });
-  const std::uint64_t start = __rdtsc();
-  arena.execute([&] {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, events, 1), [&](const tbb::blocked_range<std::size_t>& r) {
-      auto& reco = recos.local();
-      auto& t = ticks.local();
-      for (std::size_t i = r.begin(); i != r.end(); ++i) {
-        reco.run(source[i], &t);
-        done[i] = __rdtsc();
+
+  std::vector<Slot> slots(static_cast<std::size_t>(threads));
+  std::vector<std::pair<std::size_t, std::size_t>> arenaSlots;  // [first, end) per arena
+  {
+    std::size_t k = 0;
+    for (const auto& a : spec.placement.arenas) {
+      arenaSlots.emplace_back(k, k + a.workers.size());
+      for (const auto& w : a.workers) slots[k++].placement = &w;
+    }
+  }
+  std::vector<std::uint64_t> done(spec.events, 0), eventTicks(spec.instrumented ? spec.events : 0, 0);
+  const int maxCpu = static_cast<int>(std::thread::hardware_concurrency()) + 64;
+  EventFeed feed(source, spec.feed, spec.events);
+  std::atomic<int> warm{0}, finished{0};
+  std::atomic<bool> go{false};
+  std::uint64_t startTick = 0;
+
+  const auto work = [&](Slot& s) {
+    try {
+      s.thread = std::this_thread::get_id();
+      bindThisThread(s.placement->cpus);
+      s.report.boundTo = thisThreadBinding();
+      s.reco.emplace(source.geometry(), config);
+      if (spec.instrumented && spec.counters) s.counters = std::make_unique<ThreadCounters>(*spec.counters);
+      for (std::size_t i = 0; i < source.size(); ++i) s.reco->run(source[i]);
+    } catch (const std::exception& e) {
+      s.error = e.what();
+    }
+    warm.fetch_add(1, std::memory_order_acq_rel);
+    while (!go.load(std::memory_order_acquire)) std::this_thread::yield();
+    if (!s.error.empty()) {
+      finished.fetch_add(1);
+      return;
+    }
+    std::vector<char> seen(static_cast<std::size_t>(maxCpu), 0);
+    if (s.counters) s.counters->start();
+    std::size_t sequence = 0;
+    std::size_t n = 0;
+    while (const Event* ev = feed.next(s.cursor, sequence)) {
+      if (spec.instrumented) {
+        const std::uint64_t t0 = __rdtsc();
+        s.reco->run(*ev, &s.ticks);
+        const std::uint64_t t1 = __rdtsc();
+        done[sequence] = t1;
+        eventTicks[sequence] = t1 - t0;
+        if ((n & 15) == 0) {
+          const int cpu = currentCpu();
+          if (cpu >= 0 && cpu < maxCpu) seen[static_cast<std::size_t>(cpu)] = 1;
+        }
+      } else {
+        s.reco->run(*ev);
+        done[sequence] = __rdtsc();
       }
+      ++n;
+    }
+    if (s.counters) s.counters->stop();
+    s.report.events = n;
+    s.report.stalls = s.cursor.stalls;
+    for (int c = 0; c < maxCpu; ++c)
+      if (seen[static_cast<std::size_t>(c)]) s.report.cpusSeen.push_back(c);
+    finished.fetch_add(1, std::memory_order_acq_rel);
+  };
+
+  // One external thread per arena enters it; the arena's other slots go to oneTBB workers.
+  std::vector<std::unique_ptr<tbb::task_arena>> arenas;
+  for (const auto& [first, end] : arenaSlots) arenas.push_back(std::make_unique<tbb::task_arena>(static_cast<int>(end - first), 1));
+  std::vector<std::thread> entrants;
+  for (std::size_t a = 0; a < arenas.size(); ++a)
+    entrants.emplace_back([&, a] {
+      arenas[a]->execute([&] {
+        tbb::task_group group;
+        for (std::size_t k = arenaSlots[a].first; k < arenaSlots[a].second; ++k) group.run([&, k] { work(slots[k]); });
+        group.wait();
+      });
     });
-  });
+  std::string failure;
+  try {
+    awaitCount(warm, threads, "warm-up");
+    if (spec.beforeStart) spec.beforeStart();
+  } catch (const std::exception& e) {
+    failure = e.what();
+  }
+  startTick = __rdtsc();
+  go.store(true, std::memory_order_release);
+  for (auto& t : entrants) t.join();
+  if (!failure.empty()) throw std::runtime_error(failure);
+  for (const auto& s : slots)
+    if (!s.error.empty()) throw std::runtime_error(s.error);
+
   ThroughputResult result;
-  result.events = events;
-  std::uint64_t last = start;
-  for (auto d : done) last = d > last ? d : last;
-  result.wallSeconds = double(last - start) / tscHz();
+  result.events = spec.events;
+  result.startTick = startTick;
+  std::sort(done.begin(), done.end());
+  result.doneTicks = done;
+  result.wallSeconds = done.empty() ? 0 : double(done.back() - startTick) / tscHz();
   result.rate = middle80Rate(std::move(done), tscHz());
-  for (const auto& t : ticks) result.stages += t;
-  for (const auto& r : recos) result.bankErrors += r.bankErrors();
+  if (spec.instrumented) {
+    std::vector<double> us;
+    us.reserve(eventTicks.size());
+    for (auto t : eventTicks) us.push_back(double(t) * 1e6 / tscHz());
+    result.eventMicroseconds = describe(std::move(us));
+  }
+  std::set<std::thread::id> used;
+  if (spec.counters) result.counterSums.assign(spec.counters->counters().size(), 0);
+  for (auto& s : slots) {
+    result.stages += s.ticks;
+    result.bankErrors += s.reco->bankErrors();
+    result.workers.push_back(std::move(s.report));
+    if (result.workers.back().events) used.insert(s.thread);
+    if (s.counters)
+      for (std::size_t i = 0; i < result.counterSums.size(); ++i) result.counterSums[i] += s.counters->values()[i];
+  }
+  result.workerThreadsUsed = static_cast<int>(used.size());
   return result;
 }
 

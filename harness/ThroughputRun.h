@@ -1,24 +1,56 @@
 #pragma once
-// One throughput measurement: the events of a source reconstructed `events` times in all on T
-// worker threads (oneTBB), each with its own Reconstruction, after a warm-up in which every
-// thread's buffers grow to their size; each event's completion time stamp is kept for the
-// middle-80% rate (harness/Statistics.h) and the stage times are summed over the threads.
+// One throughput measurement in this process: the events of a source reconstructed on the
+// workers of a placement (one oneTBB arena per placement domain, every worker bound through
+// hwloc and its binding read back), each worker with its own Reconstruction built on its own
+// thread (its buffers first touched where it runs), after a warm-up in which they grow to size.
+// The timed phase starts on every worker at once; each event's completion time stamp (TSC) is
+// kept for the middle-80% rate, and when instrumented each event's own time, the stage times and
+// the counters of every worker.
 #include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <vector>
 
+#include "harness/Counters.h"
+#include "harness/EventFeed.h"
 #include "harness/EventSource.h"
 #include "harness/Statistics.h"
 #include "reco/Pipeline.h"
+#include "topology/Placement.h"
 
 namespace velobench {
+
+struct ThroughputSpec {
+  ProcessPlacement placement;  // arenas and workers (a worker with no PUs runs unbound)
+  std::size_t events = 0;
+  FeedMode feed = FeedMode::Buffered;
+  bool instrumented = true;               // event and stage times, counters, CPU sampling
+  const CounterPlan* counters = nullptr;  // with instrumented
+  // Called once every worker is warm, just before the clock starts (the multi-process barrier).
+  std::function<void()> beforeStart;
+};
+
+struct WorkerReport {
+  std::vector<int> boundTo;   // read back after binding
+  std::vector<int> cpusSeen;  // sched_getcpu() sampled every 16 events (instrumented)
+  std::size_t events = 0;
+  std::uint64_t stalls = 0;   // times the buffered feed made it wait
+};
 
 struct ThroughputResult {
   MiddleRate rate;
   std::size_t events = 0;
-  double wallSeconds = 0;  // from the first timed event's start to the last one's end
-  StageTicks stages;       // TSC ticks, summed over threads
+  std::uint64_t startTick = 0;             // TSC at the start of the timed phase
+  std::vector<std::uint64_t> doneTicks;    // every event's completion, sorted
+  double wallSeconds = 0;                  // start to the last completion
+  Distribution eventMicroseconds;          // one event's time on its worker (instrumented)
+  StageTicks stages;                       // TSC ticks summed over workers (instrumented)
+  std::vector<std::uint64_t> counterSums;  // indexed like spec.counters->counters()
+  std::vector<WorkerReport> workers;
   BankErrors bankErrors;
+  int workerThreadsUsed = 0;  // distinct threads that ran a worker (oneTBB could run two on one)
 };
 
-ThroughputResult runThroughput(const EventSource& source, const PipelineConfig& config, int threads, std::size_t events);
+ThroughputResult runThroughput(const EventSource& source, const PipelineConfig& config, const ThroughputSpec& spec);
 
 }  // namespace velobench

@@ -4,6 +4,9 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <cstring>
+#include <map>
+#include <sstream>
 #include <cmath>
 #include <cstdio>
 #include <numeric>
@@ -11,7 +14,10 @@
 #include "events/EventFile.h"
 #include "events/MdfReader.h"
 #include "events/ReferenceClustering.h"
+#include "harness/Counters.h"
 #include "harness/DataPath.h"
+#include "harness/FrequencyProbe.h"
+#include "topology/Binding.h"
 #include "harness/benchmarks/HwyCompress.h"
 #include "kernels/CandidateCounts.h"
 #include "kernels/KernelSet.h"
@@ -333,8 +339,98 @@ void clusteringReference(benchmark::State& state) {
 
 }  // namespace
 
+// Under the harness (`velobench kernels`): --velobench_cpus=LIST pins the benchmark thread by
+// the harness's plan; --velobench_harness adds to every benchmark the harness's counters (per
+// iteration, counted over the benchmark's whole run, setup included) and the core clock probed
+// after it (scalar and the backend's width), as user counters of Google Benchmark's output.
+class HarnessCounters {
+public:
+  HarnessCounters() : m_plan(defaultCounterNames()), m_counters(m_plan) { m_counters.start(); }
+  // Measures once per benchmark, whichever reporter asks first.
+  const std::map<std::string, double>& measure(const std::string& name, double iterations) {
+    if (name == m_last) return m_values;
+    m_last = name;
+    m_values.clear();
+    m_counters.stop();
+    const auto& list = m_plan.counters();
+    for (std::size_t i = 0; i < list.size(); ++i)
+      if (list[i].source != CounterSource::Unavailable)
+        m_values[list[i].name + "_per_iter"] = iterations > 0 ? double(m_counters.values()[i] - m_previous[i]) / iterations : 0;
+    m_previous = m_counters.values();
+    m_values["freq_scalar_ghz"] = measureFrequency(FrequencyClass::Scalar, 0.002) / 1e9;
+    std::vector<std::string> parts;  // "compress/avx2/default" -> compress, avx2, default
+    std::stringstream path(name);
+    for (std::string p; std::getline(path, p, '/');) parts.push_back(p);
+    for (Backend b : kAllBackends) {
+      const int bits = backendInfo(b).lanes * 32;
+      if (bits == 32 || std::find(parts.begin(), parts.end(), backendName(b)) == parts.end()) continue;
+      for (FrequencyClass c : classesOfWidth(bits))
+        if (std::string(frequencyClassName(c)).find("light") != std::string::npos)
+          m_values["freq_" + std::to_string(bits) + "_ghz"] = measureFrequency(c, 0.002) / 1e9;
+    }
+    m_counters.start();
+    return m_values;
+  }
+
+private:
+  CounterPlan m_plan;
+  ThreadCounters m_counters;
+  std::vector<std::uint64_t> m_previous = std::vector<std::uint64_t>(m_plan.counters().size(), 0);
+  std::string m_last;
+  std::map<std::string, double> m_values;
+};
+
+class HarnessReporter : public benchmark::BenchmarkReporter {
+public:
+  HarnessReporter(benchmark::BenchmarkReporter* inner, HarnessCounters* counters) : m_inner(inner), m_counters(counters) {}
+  // Google Benchmark sets the streams of the reporter it is given (not virtually): hand them on.
+  bool ReportContext(const Context& context) override {
+    m_inner->SetOutputStream(&GetOutputStream());
+    m_inner->SetErrorStream(&GetErrorStream());
+    return m_inner->ReportContext(context);
+  }
+  void ReportRuns(const std::vector<Run>& runs) override {
+    std::vector<Run> copy = runs;
+    double iterations = 0;
+    for (const auto& r : runs)
+      if (r.run_type == Run::RT_Iteration) iterations += double(r.iterations);
+    if (!runs.empty()) {
+      const auto& values = m_counters->measure(runs.front().run_name.str(), iterations);
+      for (auto& r : copy)
+        if (r.run_type == Run::RT_Iteration)
+          for (const auto& [k, v] : values) r.counters[k] = benchmark::Counter(v);
+    }
+    m_inner->ReportRuns(copy);
+  }
+  void Finalize() override { m_inner->Finalize(); }
+
+private:
+  benchmark::BenchmarkReporter* m_inner;
+  HarnessCounters* m_counters;
+};
+
 int main(int argc, char** argv) {
+  bool harness = false;
+  std::string cpus;
+  int kept = 1;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--velobench_harness")
+      harness = true;
+    else if (a.rfind("--velobench_cpus=", 0) == 0)
+      cpus = a.substr(17);
+    else
+      argv[kept++] = argv[i];
+  }
+  argc = kept;
   benchmark::Initialize(&argc, argv);
+  if (!cpus.empty()) {
+    std::vector<int> list;
+    std::stringstream s(cpus);
+    for (std::string c; std::getline(s, c, ',');) list.push_back(std::stoi(c));
+    bindThisThread(list);
+    benchmark::AddCustomContext("velobench_bound_cpus", cpus);
+  }
 
   for (Backend b : kAllBackends) {
     if (!cpuSupports(b)) {
@@ -366,7 +462,15 @@ int main(int argc, char** argv) {
   benchmark::AddCustomContext("scalar_autovectorised", scalarAutoVectorised() ? "yes" : "no");
   for (Backend b : kAllBackends) benchmark::AddCustomContext(std::string("flags_") + backendName(b), backendCompileFlags(b));
   benchmark::AddCustomContext("highway_target", peers::hwyTargetName());
-  benchmark::RunSpecifiedBenchmarks();
+  if (harness) {
+    HarnessCounters counters;
+    benchmark::ConsoleReporter console;
+    benchmark::JSONReporter json;
+    HarnessReporter display(&console, &counters), file(&json, &counters);
+    benchmark::RunSpecifiedBenchmarks(&display, &file);
+  } else {
+    benchmark::RunSpecifiedBenchmarks();
+  }
   benchmark::Shutdown();
   return 0;
 }

@@ -3,6 +3,7 @@
 // the callback's exit code through `exitCode`.
 #include <CLI/CLI.hpp>
 #include <string>
+#include <vector>
 
 #include "harness/DataPath.h"
 
@@ -10,6 +11,7 @@ namespace velobench::cli {
 
 struct Common {
   std::string geometryPath;
+  std::vector<std::string> arguments;  // argv after the program name (for the results and child processes)
   int exitCode = 0;
 };
 
@@ -19,6 +21,8 @@ void addValidateCommand(CLI::App& app, Common& common);
 void addRunCommand(CLI::App& app, Common& common);
 void addTopologyCommand(CLI::App& app, Common& common);
 void addParametersCommand(CLI::App& app, Common& common);
-
+void addProbeCommand(CLI::App& app, Common& common);
+void addMatrixCommand(CLI::App& app, Common& common);
+void addKernelsCommand(CLI::App& app, Common& common);
 
 }  // namespace velobench::cli

@@ -1,6 +1,7 @@
-// `velobench run`: the throughput benchmark of one configuration, a first single-process version
-// (harness/EventSource.h, harness/ThroughputRun.h, harness/Statistics.h do the work).
-
+// `velobench run`: the throughput benchmark of one configuration (a cell): the placement plan,
+// repetitions, each with the frequency probes before and after it (and on an idle core during
+// it), the counters, the per-event and per-stage times, the physics figures when the input has
+// truth; one process or several started together. Writes a results file of one cell.
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -8,87 +9,261 @@
 #include <thread>
 
 #include "events/Error.h"
-#include "events/EventFile.h"
+#include "harness/CellResult.h"
 #include "harness/Clock.h"
 #include "harness/EventSource.h"
+#include "harness/FrequencyProbe.h"
+#include "harness/GbenchJson.h"
+#include "harness/ProcessGroup.h"
+#include "harness/ResultsFile.h"
+#include "harness/ResultsWriter.h"
+#include "harness/RunContext.h"
 #include "harness/ThroughputRun.h"
 #include "harness/cli/Commands.h"
-#include "harness/ResultsWriter.h"
 #include "harness/cli/PipelineOptions.h"
+#include "harness/cli/RunOptions.h"
+#include "topology/Binding.h"
+#include "topology/TopologyReport.h"
+#include "validation/Validation.h"
 
 namespace velobench::cli {
 
-void addRunCommand(CLI::App& app, Common& common) {
-  struct Options {
-    std::string input, json;
-    int threads = 1;
-    std::size_t events = 0;
-    PipelineOptions pipeline;
-  };
-  auto opt = std::make_shared<Options>();
-  opt->input = defaultDataPath("minbias.vpev");
-  auto* cmd = app.add_subcommand("run", "Throughput benchmark of the full reconstruction");
-  cmd->add_option("--input", opt->input, "Events (.vpev, .mdf, velopix .json or folder)")->capture_default_str()->check(CLI::ExistingPath);
-  cmd->add_option("--threads,-t", opt->threads, "Worker threads")->capture_default_str()->check(CLI::Range(1, 4096));
-  cmd->add_option("--events,-e", opt->events, "Events to process in all, cycling over the input (default: 20 x input, at least 2000)");
-  cmd->add_option("--json", opt->json, "Write the result as JSON to this file");
-  opt->pipeline.add(cmd, "0.07");
-  cmd->callback([opt, &common] {
-    const GecConfig gecConfig = opt->pipeline.gecConfig();
-    const EventSource source(opt->input, common.geometryPath, gecConfig);
-    if (opt->pipeline.hits == "mc" && !source.allHaveTruth()) throwInputError(opt->input, "--hits mc needs events with MC clusters");
-    const BackendChoice choice = opt->pipeline.chooseBackend();
-    if (choice.fellBack() || !choice.note.empty()) std::fprintf(stderr, "velobench: %s\n", choice.note.c_str());
-    const PipelineConfig config = opt->pipeline.pipelineConfig(choice.selected, opt->pipeline.candidates);
-    const std::size_t total = opt->events ? opt->events : std::max<std::size_t>(2000, 20 * source.size());
+namespace {
 
-    // Tracks in one pass over the events (the physics does not depend on repetition).
-    std::uint64_t tracks = 0;
+// Samples the scalar clock on one idle PU every 50 ms while a repetition runs (about 2% of that
+// core's time, on a core no worker uses).
+class IdleCoreProbe {
+public:
+  explicit IdleCoreProbe(int cpu) : m_cpu(cpu) {
+    if (cpu < 0) return;
+    m_thread = std::thread([this] {
+      bindThisThread({m_cpu});
+      while (!m_stop.load()) {
+        m_ghz.push_back(measureFrequency(FrequencyClass::Scalar, 0.001) / 1e9);
+        for (int i = 0; i < 50 && !m_stop.load(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      }
+    });
+  }
+  nlohmann::json finish() {
+    if (m_cpu < 0) return nullptr;
+    m_stop = true;
+    m_thread.join();
+    const Distribution d = describe(m_ghz);
+    return {{"cpu", m_cpu}, {"class", "scalar"}, {"samples", d.count}, {"median_ghz", d.median}, {"min_ghz", d.min}, {"max_ghz", d.max}};
+  }
+
+private:
+  int m_cpu;
+  std::atomic<bool> m_stop{false};
+  std::vector<double> m_ghz;
+  std::thread m_thread;
+};
+
+// A PU on a core where the plan binds nothing, if there is one.
+int idleCpu(const MachineTopology& machine, const Placement& plan) {
+  if (plan.request.bind == BindMode::None) return -1;
+  const auto bound = plan.boundCpus();
+  std::vector<int> busyCores;
+  for (const auto& pu : machine.pus)
+    if (std::binary_search(bound.begin(), bound.end(), pu.os)) busyCores.push_back(pu.core);
+  for (const auto& pu : machine.pus)
+    if (std::find(busyCores.begin(), busyCores.end(), pu.core) == busyCores.end()) return pu.os;
+  return -1;
+}
+
+nlohmann::json probeClasses(const std::vector<int>& cpus, const std::vector<FrequencyClass>& classes) {
+  nlohmann::json out = {{"cpus", cpus}};
+  std::vector<double> dummy;
+  for (FrequencyClass c : classes) {
+    std::vector<double> ghz;
+    for (int cpu : cpus) {
+      double hz = 0;
+      std::thread t([&] {
+        bindThisThread({cpu});
+        hz = measureFrequency(c, 0.002);
+      });
+      t.join();
+      ghz.push_back(hz / 1e9);
+      out["ghz"][frequencyClassName(c)][std::to_string(cpu)] = hz / 1e9;
+    }
+    out["median_ghz"][frequencyClassName(c)] = describe(ghz).median;
+  }
+  return out;
+}
+
+// The original arguments with the options a child must not inherit removed.
+std::vector<std::string> childArguments(const std::vector<std::string>& args) {
+  static const std::vector<std::string> drop = {"--json", "--gbench-json", "--repetitions", "-r"};
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    bool dropped = false;
+    for (const auto& d : drop) {
+      if (a == d) {
+        ++i;  // and its value
+        dropped = true;
+      } else if (a.rfind(d + "=", 0) == 0) {
+        dropped = true;
+      }
+    }
+    if (!dropped) out.push_back(a);
+  }
+  out.insert(out.end(), {"--repetitions", "1", "--no-probe", "--no-physics"});
+  return out;
+}
+
+std::vector<std::uint64_t> ticksOf(const nlohmann::json& j) { return j.at("done_ticks").get<std::vector<std::uint64_t>>(); }
+
+}  // namespace
+
+void addRunCommand(CLI::App& app, Common& common) {
+  auto opt = std::make_shared<RunOptions>();
+  opt->input = defaultDataPath("minbias.vpev");
+  auto* cmd = app.add_subcommand("run", "Throughput benchmark of the full reconstruction (one cell of a matrix)");
+  opt->add(cmd);
+  cmd->callback([opt, &common] {
+    const RunOptions& o = *opt;
+    const MachineTopology machine = MachineTopology::discover();
+    const Placement plan = planPlacement(machine, o.placementRequest());
+    const FeedMode feed = o.feedMode();
+    if (o.pipeline.hits == "mc" && feed == FeedMode::Buffered)
+      throwInputError("--hits mc", "the double-buffered source carries raw banks only; use --source direct with --hits mc");
+    const BackendChoice choice = o.pipeline.chooseBackend();
+    if (!choice.note.empty() && o.processIndex < 0) std::fprintf(stderr, "velobench: %s\n", choice.note.c_str());
+    const GecConfig gecConfig = o.pipeline.gecConfig();
+    const EventSource source(o.input, common.geometryPath, gecConfig);
+    if (o.pipeline.hits == "mc" && !source.allHaveTruth()) throwInputError(o.input, "--hits mc needs events with MC clusters");
+    const PipelineConfig config = o.pipeline.pipelineConfig(choice.selected, o.pipeline.candidates);
+    const std::size_t total = o.events ? o.events : std::max<std::size_t>(2000, 20 * source.size());
+    const CounterPlan counters(o.instrumentation ? o.counterNames() : std::vector<std::string>{});
+
+    ThroughputSpec spec;
+    spec.events = total;
+    spec.feed = feed;
+    spec.instrumented = o.instrumentation;
+    spec.counters = &counters;
+
+    if (o.processIndex >= 0) {  // one process of a group, started by the parent
+      if (o.processIndex >= static_cast<int>(plan.processes.size())) throwInputError("--process-index", "outside the plan");
+      const ProcessSync sync = parseProcessSync(o.processSync);
+      spec.placement = plan.processes[static_cast<std::size_t>(o.processIndex)];
+      spec.beforeStart = [&] { sync.arriveAndWait(); };
+      const ThroughputResult r = runThroughput(source, config, spec);
+      writeJsonFile(o.processResult, processJson(r, &counters, spec.placement, true));
+      return;
+    }
+
+    nlohmann::json cell;
+    cell["id"] = o.cellId(choice.selected);
+    cell["config"] = o.configJson(choice);
+    cell["plan"] = toJson(plan);
+    cell["status"] = "ok";
+
+    // The physics once (it does not depend on repetition or placement).
     {
       Reconstruction reco(source.geometry(), config);
+      std::uint64_t tracks = 0;
+      Validator validator;
+      const bool physics = o.physics && source.allHaveTruth();
       for (std::size_t i = 0; i < source.size(); ++i) {
         reco.run(source[i]);
         tracks += reco.tracks().size();
+        if (physics) validator.addEvent(source[i].truth, reco.trackMcClusters(source[i].truth));
       }
+      cell["tracks"] = tracks;
+      if (physics) cell["physics"] = toJson(validator.result());
     }
-    const ThroughputResult run = runThroughput(source, config, opt->threads, total);
-    const auto sec = [&](std::uint64_t t) { return double(t) / tscHz(); };
-    const StageTicks& sum = run.stages;
 
-    std::printf("backend %s (requested %s), %d thread(s), N = %d, hits %s, preset %s\n", backendName(choice.selected),
-                backendName(choice.requested), opt->threads, config.candidates, opt->pipeline.hits.c_str(), opt->pipeline.preset.c_str());
-    std::printf("events: %zu in the input, %zu after the GEC (%s), %zu processed in %.3f s\n", source.inputEvents(), source.size(),
-                gecConfig.describe().c_str(), total, run.wallSeconds);
-    std::printf("throughput: %.1f events/s (middle 80%% of events)\n", run.rate.eventsPerSecond);
-    std::printf("tracks: %llu in one pass over the %zu events\n", (unsigned long long)tracks, source.size());
-    std::printf("stage time, summed over threads (s): preparation %.3f, seeding %.3f, extending %.3f, merging %.3f, fit %.3f\n",
-                sec(sum.preparation), sec(sum.seeding), sec(sum.extending), sec(sum.merging), sec(sum.fit));
-    if (run.bankErrors.total()) std::printf("bank errors: %llu\n", (unsigned long long)run.bankErrors.total());
-    if (!opt->json.empty()) {
-      nlohmann::json j;
-      j["events_per_s"] = run.rate.eventsPerSecond;
-      j["backend"] = backendName(choice.selected);
-      j["backend_requested"] = backendName(choice.requested);
-      j["backend_note"] = choice.note;
-      j["backend_flags"] = backendCompileFlags(choice.selected);
-      j["scalar_autovectorised"] = scalarAutoVectorised();
-      j["threads"] = opt->threads;
-      j["candidates"] = config.candidates;
-      j["events"] = total;
-      j["input_events"] = source.inputEvents();
-      j["events_after_gec"] = source.size();
-      j["gec"] = gecConfig.describe();
-      j["tracks"] = tracks;
-      j["wall_seconds"] = run.wallSeconds;
-      j["stage_seconds"] = {{"preparation", sec(sum.preparation)},
-                            {"seeding", sec(sum.seeding)},
-                            {"extending", sec(sum.extending)},
-                            {"merging", sec(sum.merging)},
-                            {"fit", sec(sum.fit)}};
-      j["bank_errors"] = run.bankErrors.total();
-      j["parameters"] = opt->pipeline.parametersJson();
-      j["input"] = opt->input;
-      writeJsonFile(opt->json, j);
+    const int bits = backendInfo(choice.selected).lanes * 32;
+    std::vector<FrequencyClass> classes = {FrequencyClass::Scalar};
+    if (bits > 32)
+      for (auto c : classesOfWidth(bits)) classes.push_back(c);
+    std::vector<int> probeCpus = plan.boundCpus();
+    if (probeCpus.empty())
+      for (const auto& pu : machine.pus) probeCpus.push_back(pu.os);
+    const int idle = idleCpu(machine, plan);
+
+    cell["repetitions"] = nlohmann::json::array();
+    for (int rep = 0; rep < o.repetitions; ++rep) {
+      nlohmann::json r;
+      r["round"] = o.round >= 0 ? o.round : rep;
+      if (o.probe) r["frequency"]["before"] = probeClasses(probeCpus, classes);
+      IdleCoreProbe during(o.probe ? idle : -1);
+      if (plan.processes.size() == 1) {
+        spec.placement = plan.processes[0];
+        const ThroughputResult t = runThroughput(source, config, spec);
+        nlohmann::json p = processJson(t, &counters, spec.placement, false);
+        r.update(p);
+        r["worker_threads_planned"] = spec.placement.threads();
+        r["processes"] = nlohmann::json::array({p});
+      } else {
+        const auto children = runProcessGroup(static_cast<int>(plan.processes.size()), childArguments(common.arguments));
+        std::vector<std::vector<std::uint64_t>> ticks;
+        double wall = 0;
+        bool verified = true;
+        int used = 0, planned = 0;
+        r["processes"] = nlohmann::json::array();
+        for (std::size_t k = 0; k < children.size(); ++k) {
+          nlohmann::json c = children[k];
+          ticks.push_back(ticksOf(c));
+          c.erase("done_ticks");
+          c.erase("start_tick");
+          wall = std::max(wall, c.value("wall_seconds", 0.0));
+          verified = verified && c.value("binding_verified", false);
+          used += c.value("worker_threads_used", 0);
+          planned += plan.processes[k].threads();
+          r["processes"].push_back(c);
+        }
+        const CombinedRate combined = combineOverCommonWindow(ticks, tscHz());
+        r["events_per_s"] = combined.eventsPerSecond;
+        r["events"] = total * children.size();
+        r["middle_events"] = combined.events;
+        r["middle_seconds"] = combined.seconds;
+        r["wall_seconds"] = wall;
+        r["binding_verified"] = verified;
+        r["worker_threads_used"] = used;
+        r["worker_threads_planned"] = planned;
+      }
+      if (o.probe) {
+        r["frequency"]["during_idle_core"] = during.finish();
+        r["frequency"]["after"] = probeClasses(probeCpus, classes);
+      }
+      cell["repetitions"].push_back(r);
+    }
+    summariseCell(cell, o.thresholds);
+
+    const auto& last = cell["repetitions"].back();
+    std::printf("backend %s (requested %s), %d process(es) x %d thread(s), --bind %s, N = %d, source %s%s, preset %s\n",
+                backendName(choice.selected), backendName(choice.requested), o.processes, o.threads, bindModeName(plan.request.bind),
+                config.candidates, feedModeName(feed), o.instrumentation ? "" : ", uninstrumented", o.pipeline.preset.c_str());
+    std::printf("events: %zu in the input, %zu after the GEC (%s), %zu per process per repetition\n", source.inputEvents(), source.size(),
+                gecConfig.describe().c_str(), total);
+    const auto& s = cell["summary"];
+    std::printf("throughput: %.1f events/s (median of %d, min %.1f, max %.1f, cv %.2f%%; middle 80%% of events)\n", s["median"].get<double>(),
+                o.repetitions, s["min"].get<double>(), s["max"].get<double>(), 100 * s["cv"].get<double>());
+    std::printf("tracks: %llu in one pass over the %zu events\n", (unsigned long long)cell["tracks"].get<std::uint64_t>(), source.size());
+    if (last.contains("stage_seconds")) {
+      const auto& st = last["stage_seconds"];
+      std::printf("stage time, summed over threads (s): preparation %.3f, seeding %.3f, extending %.3f, merging %.3f, fit %.3f\n",
+                  st["preparation"].get<double>(), st["seeding"].get<double>(), st["extending"].get<double>(), st["merging"].get<double>(),
+                  st["fit"].get<double>());
+    }
+    if (last.contains("frequency"))
+      std::printf("frequency (scalar probe, median over the plan's PUs): %.2f GHz before, %.2f GHz after\n",
+                  last["frequency"]["before"]["median_ghz"]["scalar"].get<double>(), last["frequency"]["after"]["median_ghz"]["scalar"].get<double>());
+    std::printf("binding: %s\n", last.value("binding_verified", false) ? "every worker on its planned PUs (read back and sampled)" : "NOT as planned");
+    for (const auto& f : cell["flags"]) std::printf("flag: %s\n", f.get<std::string>().c_str());
+    if (last.value("bank_errors", 0)) std::printf("bank errors: %d\n", last.value("bank_errors", 0));
+
+    if (!o.json.empty() || !o.gbenchJson.empty()) {
+      nlohmann::json results = newResults("run", common.arguments);
+      results["machine"] = machineJson(machine, counters, probeFrequencies(probeCpus, 0.002));
+      results["build"] = buildJson();
+      results["input"] = inputJson(o.input, source, gecConfig);
+      results["parameters"] = o.pipeline.parametersJson();
+      results["cells"] = nlohmann::json::array({cell});
+      if (!o.json.empty()) writeJsonFile(o.json, results);
+      if (!o.gbenchJson.empty()) writeJsonFile(o.gbenchJson, gbenchJson(results));
     }
   });
 }

@@ -8,6 +8,7 @@
 #include "validation/LossBreakdown.h"
 #include "validation/Validation.h"
 #include "harness/cli/Commands.h"
+#include "harness/cli/ListOption.h"
 #include "kernels/CandidateCounts.h"
 #include "harness/ResultsWriter.h"
 #include "harness/cli/PipelineOptions.h"
@@ -31,18 +32,10 @@ std::vector<std::vector<std::int32_t>> truthTracks(const Truth& truth) {
 }
 
 std::vector<int> parseList(const std::string& s) {
-  std::vector<int> out;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    try {
-      out.push_back(std::stoi(item));
-    } catch (const std::exception&) {
-      throw InputError("--scan-candidates: '" + item + "' is not a number");
-    }
-    if (!isCompiledCandidateCount(out.back()))
-      throw InputError("--scan-candidates: N = " + item + " is not compiled in (" + candidateCountList() + ")");
-  }
+  std::vector<int> out = parseIntList("--scan-candidates", s);
+  for (int n : out)
+    if (!isCompiledCandidateCount(n))
+      throw InputError("--scan-candidates: N = " + std::to_string(n) + " is not compiled in (" + candidateCountList() + ")");
   return out;
 }
 }  // namespace

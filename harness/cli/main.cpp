@@ -10,6 +10,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   cli::Common common;
   common.geometryPath = defaultDataPath("velo_geometry.bin");
+  common.arguments.assign(argv + 1, argv + argc);
   app.add_option("--geometry", common.geometryPath, "VELO geometry file (Allen format)")->capture_default_str();
   cli::addImportCommand(app, common);
   cli::addInfoCommand(app, common);
@@ -17,6 +18,9 @@ int main(int argc, char** argv) {
   cli::addRunCommand(app, common);
   cli::addTopologyCommand(app, common);
   cli::addParametersCommand(app, common);
+  cli::addProbeCommand(app, common);
+  cli::addMatrixCommand(app, common);
+  cli::addKernelsCommand(app, common);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,20 @@
+# Run at build time (cmake -P): writes the source tree's commit and whether it had uncommitted
+# changes into a header, rewritten only when that changes (so a rebuild after a commit records
+# the new commit without recompiling everything else).
+execute_process(COMMAND git -C ${SOURCE_DIR} rev-parse HEAD OUTPUT_VARIABLE commit OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  set(commit "unknown")
+endif()
+execute_process(COMMAND git -C ${SOURCE_DIR} status --porcelain --untracked-files=no OUTPUT_VARIABLE status ERROR_QUIET)
+if(status STREQUAL "")
+  set(dirty false)
+else()
+  set(dirty true)
+endif()
+set(text "#pragma once\n#define VELOBENCH_COMMIT \"${commit}\"\n#define VELOBENCH_DIRTY ${dirty}\n")
+if(EXISTS ${OUT})
+  file(READ ${OUT} old)
+endif()
+if(NOT old STREQUAL text)
+  file(WRITE ${OUT} "${text}")
+endif()

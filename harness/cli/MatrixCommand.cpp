@@ -1,0 +1,380 @@
+// `velobench matrix`: every combination of backends, threads, N, processes, sources and
+// instrumentation a cell, each measured by a `velobench run` of its own; repetitions
+// interleaved (round r of every cell, in a shuffled order recorded with its seed, before round
+// r+1); every finished repetition written to the results file at once (temporary name and
+// rename), so an interrupted matrix keeps them and --resume runs only what is missing.
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <random>
+
+#include "events/Error.h"
+#include "harness/CellResult.h"
+#include "harness/Checksum.h"
+#include "harness/FrequencyProbe.h"
+#include "harness/GbenchJson.h"
+#include "harness/ResultsFile.h"
+#include "harness/ResultsWriter.h"
+#include "harness/RunContext.h"
+#include "harness/cli/Commands.h"
+#include "harness/cli/KernelsRun.h"
+#include "harness/cli/ListOption.h"
+#include "kernels/CandidateCounts.h"
+#include "kernels/simd/Backend.h"
+#include "topology/Placement.h"
+#include "topology/TopologyReport.h"
+
+namespace velobench::cli {
+
+namespace {
+
+volatile sig_atomic_t g_signal = 0;
+void onSignal(int s) { g_signal = s; }
+
+struct CellSpec {
+  std::string backend;
+  int threads, candidates, processes;
+  std::string source;
+  bool instrumentation;
+  std::string id() const {
+    std::string s = backend + "/t" + std::to_string(threads) + "/N" + std::to_string(candidates) + "/p" + std::to_string(processes) + "/" + source;
+    return instrumentation ? s : s + "/uninstrumented";
+  }
+};
+
+struct MatrixOptions {
+  std::string input, out, gbenchJson, backends = "all", threads = "1,2", candidates = "3", processes = "1", bind = "core", sources = "buffered",
+                                        instrumentation = "on", tracker = "simd", preset = "default", gec = "0.07", kernels;
+  int repetitions = 3;
+  std::size_t events = 0;
+  std::uint64_t seed = 0;
+  bool resume = false, dryRun = false, smt = false;
+  double cvThreshold = 0.05, frequencyThreshold = 0.03;
+
+  // What must be equal for --resume (the output path and the resume/dry-run switches aside).
+  nlohmann::json canonical() const {
+    return {{"input", input},   {"backends", backends}, {"threads", threads},   {"candidates", candidates},     {"processes", processes},
+            {"bind", bind},     {"smt", smt},           {"sources", sources},   {"instrumentation", instrumentation}, {"tracker", tracker},
+            {"preset", preset}, {"gec", gec},           {"events", events},     {"repetitions", repetitions},   {"kernels", kernels},
+            {"cv_threshold", cvThreshold}, {"frequency_threshold", frequencyThreshold}};
+  }
+};
+
+std::string duration(double s) {
+  char buf[32];
+  if (s >= 3600)
+    std::snprintf(buf, sizeof buf, "%dh%02dm", int(s / 3600), int(s / 60) % 60);
+  else if (s >= 60)
+    std::snprintf(buf, sizeof buf, "%dm%02ds", int(s / 60), int(s) % 60);
+  else
+    std::snprintf(buf, sizeof buf, "%.0fs", s);
+  return buf;
+}
+
+// Runs a command (argv[0] an executable path) with stdout to /dev/null; returns its wait status,
+// or -1 if a signal to this process interrupted it (the child is then stopped too).
+int runChild(const std::vector<std::string>& args, const std::string& log) {
+  const pid_t pid = fork();
+  if (pid < 0) throw std::runtime_error("fork failed");
+  if (pid == 0) {
+    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd >= 0) dup2(fd, 1), dup2(fd, 2);
+    std::vector<char*> argv;
+    for (auto& a : const_cast<std::vector<std::string>&>(args)) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) throw std::runtime_error("waitpid failed");
+    if (g_signal) kill(pid, SIGTERM);
+  }
+  return g_signal ? -1 : status;
+}
+
+std::string lastLine(const std::string& path) {
+  std::FILE* f = std::fopen(path.c_str(), "r");
+  if (!f) return "";
+  char line[1024];
+  std::string last;
+  while (std::fgets(line, sizeof line, f))
+    if (line[0] != '\n') last = line;
+  std::fclose(f);
+  while (!last.empty() && last.back() == '\n') last.pop_back();
+  return last;
+}
+
+}  // namespace
+
+void addMatrixCommand(CLI::App& app, Common& common) {
+  auto opt = std::make_shared<MatrixOptions>();
+  opt->input = defaultDataPath("minbias.vpev");
+  auto* cmd = app.add_subcommand("matrix", "Benchmark matrix: every combination of the lists a cell, repetitions interleaved, resumable");
+  cmd->add_option("--input", opt->input, "Events")->capture_default_str()->check(CLI::ExistingPath);
+  cmd->add_option("--backends", opt->backends, "Backends (comma-separated) or all")->capture_default_str();
+  cmd->add_option("--threads,-t", opt->threads, "Thread counts per process")->capture_default_str();
+  cmd->add_option("--candidates,-N", opt->candidates, "N values")->capture_default_str();
+  cmd->add_option("--processes,-p", opt->processes, "Process counts")->capture_default_str();
+  cmd->add_option("--bind", opt->bind, std::string("Placement: ") + bindModeNames())->capture_default_str();
+  cmd->add_flag("--smt", opt->smt, "A core's second hardware thread before the next core");
+  cmd->add_option("--sources", opt->sources, "Event sources: buffered, direct")->capture_default_str();
+  cmd->add_option("--instrumentation", opt->instrumentation, "on, off or on,off (event and stage times, counters)")->capture_default_str();
+  cmd->add_option("--repetitions,-r", opt->repetitions, "Repetitions of every cell, interleaved")->capture_default_str()->check(CLI::Range(1, 1000));
+  cmd->add_option("--events,-e", opt->events, "Events per process and repetition (default as velobench run)");
+  cmd->add_option("--tracker", opt->tracker, "Tracker: simd (the reconstruction)")->capture_default_str()->check(CLI::IsMember({"simd"}));
+  cmd->add_option("--preset", opt->preset, "Tracking parameters: default or paper")->capture_default_str()->check(CLI::IsMember({"default", "paper"}));
+  cmd->add_option("--gec", opt->gec, "Global event cut (as velobench run)")->capture_default_str();
+  cmd->add_option("--kernels", opt->kernels, "Also run the kernel benchmarks matching this regex (velobench-kernels) into the file");
+  cmd->add_option("--seed", opt->seed, "Seed of the cell order of each round (default: from the clock; recorded)");
+  cmd->add_option("--cv-threshold", opt->cvThreshold, "Flag cells whose repetitions spread more (coefficient of variation)")->capture_default_str();
+  cmd->add_option("--frequency-threshold", opt->frequencyThreshold, "Flag cells whose probed frequency moved more (fraction)")->capture_default_str();
+  cmd->add_option("--out,-o", opt->out, "Results file (results/README.md)");
+  cmd->add_option("--gbench-json", opt->gbenchJson, "Also write the cells in Google Benchmark's JSON format");
+  cmd->add_flag("--resume", opt->resume, "Run only the repetitions the results file lacks (same binary, input and options)");
+  cmd->add_flag("--dry-run", opt->dryRun, "Print the cells and the estimated time, run nothing");
+  cmd->callback([opt, &common] {
+    MatrixOptions& o = *opt;
+    if (o.out.empty() && !o.dryRun) throwInputError("--out", "a results file is required (or --dry-run)");
+    const MachineTopology machine = MachineTopology::discover();
+    const BindMode bind = parseBindMode(o.bind);
+
+    std::vector<std::string> backends = o.backends == "all" ? splitList(backendNameList()) : splitList(o.backends);
+    for (auto& b : backends) {
+      b.erase(std::remove(b.begin(), b.end(), ' '), b.end());
+      if (!parseBackend(b)) throwInputError("--backends", "unknown backend '" + b + "' (" + backendNameList() + ")");
+    }
+    const auto threads = parseIntList("--threads", o.threads), ns = parseIntList("--candidates", o.candidates),
+               procs = parseIntList("--processes", o.processes);
+    for (int n : ns)
+      if (!isCompiledCandidateCount(n)) throwInputError("--candidates", "N = " + std::to_string(n) + " is not compiled in (" + candidateCountList() + ")");
+    const auto sources = splitList(o.sources), instr = splitList(o.instrumentation);
+    for (const auto& s : sources)
+      if (s != "buffered" && s != "direct") throwInputError("--sources", "'" + s + "' is not buffered or direct");
+    for (const auto& s : instr)
+      if (s != "on" && s != "off") throwInputError("--instrumentation", "'" + s + "' is not on or off");
+
+    // The cells, in a fixed order; the skipped ones say why.
+    nlohmann::json cells = nlohmann::json::array();
+    std::vector<CellSpec> specs;
+    for (const auto& b : backends)
+      for (int t : threads)
+        for (int n : ns)
+          for (int p : procs)
+            for (const auto& s : sources)
+              for (const auto& i : instr) {
+                CellSpec c{b, t, n, p, s, i == "on"};
+                nlohmann::json cell = {{"id", c.id()},
+                                       {"config",
+                                        {{"backend", b},
+                                         {"threads", t},
+                                         {"candidates", n},
+                                         {"processes", p},
+                                         {"bind", o.bind},
+                                         {"smt_first", o.smt},
+                                         {"source", s},
+                                         {"instrumentation", c.instrumentation},
+                                         {"preset", o.preset},
+                                         {"tracker", o.tracker}}},
+                                       {"status", "pending"},
+                                       {"repetitions", nlohmann::json::array()}};
+                if (!cpuSupports(*parseBackend(b))) {
+                  cell["status"] = "skipped";
+                  cell["reason"] = "this CPU lacks " + std::string(backendInfo(*parseBackend(b)).isa);
+                } else {
+                  try {
+                    cell["plan"] = toJson(planPlacement(machine, {bind, p, t, o.smt}));
+                  } catch (const InputError& e) {
+                    cell["status"] = "skipped";
+                    cell["reason"] = std::string("plan refused: ") + e.what();
+                  }
+                }
+                cells.push_back(cell);
+                specs.push_back(c);
+              }
+
+    const std::string binaryChecksum = checksumPath(selfExecutable());
+    const std::string inputChecksum = checksumPath(o.input);
+    nlohmann::json results;
+    if (o.resume) {
+      if (!std::filesystem::exists(o.out)) throwInputError(o.out, "--resume: no such results file");
+      results = readResults(o.out);
+      const auto& m = results.at("matrix");
+      std::vector<std::string> differs;
+      if (m.value("binary_checksum", "") != binaryChecksum) differs.push_back("the velobench binary (checksum " + m.value("binary_checksum", "") + " there, " + binaryChecksum + " now)");
+      if (m.value("input_checksum", "") != inputChecksum) differs.push_back("the input file's contents");
+      for (const auto& [k, v] : o.canonical().items())
+        if (m["options"].value(k, nlohmann::json()) != v) differs.push_back("--" + k + " (" + m["options"].value(k, nlohmann::json()).dump() + " there, " + v.dump() + " now)");
+      if (!differs.empty()) {
+        throwInputError(o.out, "--resume refused: this matrix was run with a different " + joinList(differs, "; "));
+      }
+      o.seed = m.value("seed", std::uint64_t(0));
+      // Keep what was done; take the cells' statuses from this run's plan (same options, same machine).
+      for (std::size_t i = 0; i < cells.size(); ++i)
+        if (i < results["cells"].size() && results["cells"][i].value("id", "") == cells[i]["id"]) cells[i] = results["cells"][i];
+    } else {
+      if (o.seed == 0) o.seed = static_cast<std::uint64_t>(std::chrono::system_clock::now().time_since_epoch().count()) & 0xffffffffu;
+      results = newResults("matrix", common.arguments);
+      if (!o.dryRun) {
+        const CounterPlan counters(defaultCounterNames());
+        std::vector<int> all;
+        for (const auto& pu : machine.pus) all.push_back(pu.os);
+        results["machine"] = machineJson(machine, counters, probeFrequencies(all, 0.002));
+        results["build"] = buildJson();
+      }
+      results["input"] = {{"file", o.input}, {"checksum", inputChecksum}};
+      results["matrix"] = {{"options", o.canonical()}, {"seed", o.seed}, {"binary_checksum", binaryChecksum}, {"input_checksum", inputChecksum}};
+    }
+
+    // The work: (round, cell) pairs still missing, round by round, cells shuffled per round.
+    struct Task {
+      int round;
+      std::size_t cell;
+      int order;
+    };
+    std::vector<Task> tasks;
+    std::size_t runnable = 0;
+    for (const auto& c : cells) runnable += c["status"] != "skipped";
+    for (int r = 0; r < o.repetitions; ++r) {
+      std::vector<std::size_t> order;
+      for (std::size_t i = 0; i < cells.size(); ++i)
+        if (cells[i]["status"] != "skipped") order.push_back(i);
+      std::mt19937_64 rng(o.seed * 1000003ull + static_cast<std::uint64_t>(r));
+      std::shuffle(order.begin(), order.end(), rng);
+      for (std::size_t k = 0; k < order.size(); ++k) {
+        bool have = false;
+        for (const auto& rep : cells[order[k]]["repetitions"]) have = have || rep.value("round", -1) == r;
+        if (!have) tasks.push_back({r, order[k], static_cast<int>(k)});
+      }
+    }
+
+    // Estimated time: measured seconds per repetition of the same backend where the file has
+    // them, else an assumed rate (stated).
+    const auto estimate = [&](const Task& t) {
+      const auto& c = cells[t.cell];
+      std::vector<double> secs;
+      for (const auto& other : cells)
+        if (other["config"]["backend"] == c["config"]["backend"])
+          for (const auto& rep : other["repetitions"]) secs.push_back(rep.value("run_seconds", 0.0));
+      if (!secs.empty()) return *std::max_element(secs.begin(), secs.end());
+      const std::size_t events = o.events ? o.events : 2000;
+      const double perThread = c["config"]["backend"] == "scalar" ? 450.0 : 3000.0;
+      return 1.5 + double(events) / perThread / std::max(1, c["config"]["threads"].get<int>());
+    };
+    double estimated = 0;
+    for (const auto& t : tasks) estimated += estimate(t);
+
+    if (o.dryRun) {
+      std::printf("matrix: %zu cells (%zu to run, %zu skipped), %d repetition(s) each, interleaved; seed %llu\n", cells.size(), runnable,
+                  cells.size() - runnable, o.repetitions, (unsigned long long)o.seed);
+      for (const auto& c : cells)
+        std::printf("  %-40s %s\n", c["id"].get<std::string>().c_str(),
+                    c["status"] == "skipped" ? ("skipped: " + c["reason"].get<std::string>()).c_str() : "");
+      std::printf("%zu repetition runs to do, estimated %s (measured times of this file where it has them, else %s)\n", tasks.size(),
+                  duration(estimated).c_str(), "an assumed 450 events/s per thread for scalar and 3000 for the SIMD backends, plus 1.5 s per run");
+      return;
+    }
+
+    results["cells"] = cells;
+    writeJsonFile(o.out, results);
+    struct sigaction sa {};
+    sa.sa_handler = onSignal;
+    sigaction(SIGINT, &sa, nullptr);
+    sigaction(SIGTERM, &sa, nullptr);
+
+    const std::string exe = selfExecutable();
+    char dirPattern[] = "/tmp/velobench-matrix-XXXXXX";
+    if (!mkdtemp(dirPattern)) throw std::runtime_error("cannot create a temporary folder");
+    const std::filesystem::path tmp = dirPattern;
+    const bool tty = isatty(2);
+    const auto t0 = std::chrono::steady_clock::now();
+    double left = estimated;
+    std::size_t done = 0;
+    for (const Task& t : tasks) {
+      const CellSpec& c = specs[t.cell];
+      nlohmann::json& cell = results["cells"][t.cell];
+      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const double eta = done ? elapsed / double(done) * double(tasks.size() - done) : left;
+      const int width = 24;
+      const int filled = static_cast<int>(double(width) * double(done) / double(tasks.size()));
+      std::fprintf(stderr, "%s[%s%s] %zu/%zu  round %d/%d  %-34s  %s left%s", tty ? "\r\033[K" : "", std::string(filled, '#').c_str(),
+                   std::string(width - filled, '.').c_str(), done, tasks.size(), t.round + 1, o.repetitions, c.id().c_str(), duration(eta).c_str(),
+                   tty ? "" : "\n");
+      const std::string json = (tmp / "cell.json").string(), log = (tmp / "cell.log").string();
+      std::vector<std::string> args = {exe,           "--geometry", common.geometryPath, "run",         "--input",  o.input,
+                                       "--backend",   c.backend,    "--threads",         std::to_string(c.threads), "--candidates", std::to_string(c.candidates),
+                                       "--processes", std::to_string(c.processes), "--bind", o.bind, "--source", c.source,
+                                       "--preset",    o.preset,     "--gec",             o.gec,         "--repetitions", "1",
+                                       "--round",     std::to_string(t.round), "--cv-threshold", std::to_string(o.cvThreshold),
+                                       "--frequency-threshold", std::to_string(o.frequencyThreshold), "--json", json};
+      if (o.smt) args.push_back("--smt");
+      if (!c.instrumentation) args.push_back("--no-instrumentation");
+      if (o.events) args.insert(args.end(), {"--events", std::to_string(o.events)});
+      if (!cell["repetitions"].empty() || cell.contains("physics")) args.push_back("--no-physics");
+      const auto r0 = std::chrono::steady_clock::now();
+      const int status = runChild(args, log);
+      const double runSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - r0).count();
+      if (status < 0 || g_signal) break;
+      if (!(WIFEXITED(status) && WEXITSTATUS(status) == 0)) {
+        cell["status"] = "failed";
+        cell["reason"] = "velobench run " + std::string(WIFEXITED(status) ? "exited " + std::to_string(WEXITSTATUS(status)) : "was killed") + ": " + lastLine(log);
+      } else {
+        const nlohmann::json one = readResults(json);
+        const nlohmann::json& measured = one["cells"][0];
+        nlohmann::json rep = measured["repetitions"][0];
+        rep["order"] = t.order;
+        rep["run_seconds"] = runSeconds;
+        cell["repetitions"].push_back(rep);
+        std::sort(cell["repetitions"].begin(), cell["repetitions"].end(),
+                  [](const nlohmann::json& a, const nlohmann::json& b) { return a["round"] < b["round"]; });
+        for (const char* key : {"physics", "tracks"})
+          if (measured.contains(key) && !cell.contains(key)) cell[key] = measured[key];
+        cell["config"]["backend_flags"] = backendCompileFlags(*parseBackend(c.backend));
+        cell["status"] = cell["repetitions"].size() == static_cast<std::size_t>(o.repetitions) ? "ok" : "partial";
+        if (!results.contains("parameters") && one.contains("parameters")) results["parameters"] = one["parameters"];
+        if (!results["input"].contains("events") && one.contains("input")) results["input"] = one["input"];
+        summariseCell(cell, {o.cvThreshold, o.frequencyThreshold});
+      }
+      writeJsonFile(o.out, results);
+      ++done;
+    }
+    std::filesystem::remove_all(tmp);
+    if (g_signal) {
+      std::fprintf(stderr, "%sinterrupted: %zu of %zu repetition runs are in %s; resume with the same command and --resume\n", tty ? "\n" : "",
+                   done, tasks.size(), o.out.c_str());
+      common.exitCode = 128 + g_signal;
+      return;
+    }
+    std::fprintf(stderr, "%s[%s] %zu/%zu done in %s\n", tty ? "\r\033[K" : "", std::string(24, '#').c_str(), done, tasks.size(),
+                 duration(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()).c_str());
+
+    if (!o.kernels.empty()) {
+      results["kernels"] = runKernelBenchmarks(machine, o.kernels, std::min(o.repetitions, 3));
+      writeJsonFile(o.out, results);
+    }
+    if (!o.gbenchJson.empty()) writeJsonFile(o.gbenchJson, gbenchJson(results));
+
+    // The summary: one line per cell.
+    std::printf("%-40s %10s %8s %7s  %s\n", "cell", "events/s", "min", "cv", "flags");
+    for (const auto& cell : results["cells"]) {
+      if (cell["status"] == "skipped" || cell["status"] == "failed") {
+        std::printf("%-40s %s: %s\n", cell["id"].get<std::string>().c_str(), cell["status"].get<std::string>().c_str(), cell.value("reason", "").c_str());
+        continue;
+      }
+      const auto& s = cell["summary"];
+      const std::string flags = joinList(cell["flags"].get<std::vector<std::string>>(), "; ");
+      std::printf("%-40s %10.1f %8.1f %6.2f%%  %s\n", cell["id"].get<std::string>().c_str(), s["median"].get<double>(), s["min"].get<double>(),
+                  100 * s["cv"].get<double>(), flags.c_str());
+    }
+    std::printf("results: %s\n", o.out.c_str());
+  });
+}
+
+}  // namespace velobench::cli

@@ -1,0 +1,80 @@
+#include "harness/cli/RunOptions.h"
+
+#include <sstream>
+
+#include "harness/Counters.h"
+
+namespace velobench::cli {
+
+void RunOptions::add(CLI::App* cmd) {
+  cmd->add_option("--input", input, "Events (.vpev, .mdf, velopix .json or folder)")->capture_default_str()->check(CLI::ExistingPath);
+  cmd->add_option("--threads,-t", threads, "Worker threads per process")->capture_default_str()->check(CLI::Range(1, 4096));
+  cmd->add_option("--processes,-p", processes, "Processes, started together (one per placement domain with --bind l3|die|numa|package)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1024));
+  cmd->add_option("--bind", bind, std::string("Placement: ") + bindModeNames())->capture_default_str();
+  cmd->add_flag("--smt", smtFirst, "Use a core's second hardware thread before the next core (default: cores first)");
+  cmd->add_option("--events,-e", events, "Events per process and repetition, cycling over the input (default: 20 x input, at least 2000)");
+  cmd->add_option("--repetitions,-r", repetitions, "Repetitions (median, min, max, coefficient of variation)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000));
+  cmd->add_option("--source", source, "Event source: buffered (the paper's double buffering) or direct (workers read the loaded events)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"buffered", "direct"}));
+  cmd->add_flag("!--no-instrumentation", instrumentation, "Time only event completions: no event or stage times, counters or CPU sampling");
+  cmd->add_option("--counters", counters, "Counters per thread: default, none, or a comma-separated list (names of velobench probe, or PAPI events)")
+      ->capture_default_str();
+  cmd->add_flag("!--no-probe", probe, "Skip the frequency probes around each repetition");
+  cmd->add_flag("!--no-physics", physics, "Skip the validation against truth");
+  cmd->add_option("--cv-threshold", thresholds.cv, "Flag a cell whose repetitions' coefficient of variation exceeds this")->capture_default_str();
+  cmd->add_option("--frequency-threshold", thresholds.frequency, "Flag a cell whose probed frequency moved by more than this fraction")
+      ->capture_default_str();
+  cmd->add_option("--json", json, "Write the results file (results/README.md) to this path");
+  cmd->add_option("--gbench-json", gbenchJson, "Also write the repetitions in Google Benchmark's JSON format");
+  const char* internal = "";  // not in --help: set by velobench itself
+  cmd->add_option("--round", round, "matrix round")->group(internal);
+  cmd->add_option("--process-index", processIndex, "process of a group")->group(internal);
+  cmd->add_option("--process-sync", processSync, "barrier pipes")->group(internal);
+  cmd->add_option("--process-result", processResult, "child result file")->group(internal);
+  pipeline.add(cmd, "0.07");
+}
+
+PlacementRequest RunOptions::placementRequest() const { return {parseBindMode(bind), processes, threads, smtFirst}; }
+
+FeedMode RunOptions::feedMode() const { return source == "direct" ? FeedMode::Direct : FeedMode::Buffered; }
+
+std::vector<std::string> RunOptions::counterNames() const {
+  if (counters == "default") return defaultCounterNames();
+  std::vector<std::string> out;
+  if (counters == "none") return out;
+  std::stringstream s(counters);
+  for (std::string name; std::getline(s, name, ',');)
+    if (!name.empty()) out.push_back(name);
+  return out;
+}
+
+std::string RunOptions::cellId(Backend selected) const {
+  std::string id = std::string(backendName(selected)) + "/t" + std::to_string(threads) + "/N" + std::to_string(pipeline.candidates) + "/p" +
+                   std::to_string(processes) + "/" + bind + (smtFirst ? "+smt" : "") + "/" + source;
+  if (!instrumentation) id += "/uninstrumented";
+  return id;
+}
+
+nlohmann::json RunOptions::configJson(const BackendChoice& choice) const {
+  return {{"backend", backendName(choice.selected)},
+          {"backend_requested", backendName(choice.requested)},
+          {"backend_note", choice.note},
+          {"threads", threads},
+          {"processes", processes},
+          {"bind", bind},
+          {"smt_first", smtFirst},
+          {"candidates", pipeline.candidates},
+          {"source", source},
+          {"instrumentation", instrumentation},
+          {"events_per_process", events},
+          {"preset", pipeline.preset},
+          {"hits", pipeline.hits},
+          {"tracker", "simd"}};
+}
+
+}  // namespace velobench::cli
