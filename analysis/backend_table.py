@@ -1,81 +1,103 @@
 #!/usr/bin/python3
-"""Throughput of the backends of one machine, side by side: reads the `velobench run --json`
-files of a folder (results/latest/ by default) and prints, per backend that ran, events/s, the
-ratio to the scalar backend, and the time per event of each stage, so that speed-ups are read
-as ratios within one run. With --csv OUT also writes the table as CSV (atomically).
+"""Throughput of the backends of one machine, side by side, from one results file (a
+`velobench matrix` or `run` file, results/README.md): per group of cells that differ only in the
+backend (threads, N, processes, source, instrumentation), each backend's median events/s, its
+speed-up over scalar as the median of the ratios within each round (both measured minutes apart
+at most; the ratio of medians where the file has no rounds to pair), the tracking stages' speed-up,
+and the time per event of each stage. With --csv OUT also writes the table as CSV (atomically).
 
-Usage: analysis/backend_table.py [FOLDER] [--csv OUT]
+Usage: analysis/backend_table.py RESULTS.json [--csv OUT]
 """
 import argparse
 import csv
-import json
 import os
+import pathlib
+import statistics
 import sys
 import tempfile
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+import results  # noqa: E402
 
 STAGES = ("preparation", "seeding", "extending", "merging", "fit")
 ORDER = ("scalar", "sse", "avx2", "avx512", "avx256", "avx128")
 
 
-def load_runs(folder):
-    runs = []
-    for name in sorted(os.listdir(folder)):
-        if not (name.startswith("run") and name.endswith(".json")):
-            continue
-        path = os.path.join(folder, name)
-        try:
-            with open(path) as f:
-                j = json.load(f)
-            runs.append({
-                "file": name,
-                "backend": j["backend"],
-                "requested": j.get("backend_requested", j["backend"]),
-                "events_per_s": float(j["events_per_s"]),
-                "events": int(j["events"]),
-                "threads": int(j["threads"]),
-                "stage_us": {s: 1e6 * float(j["stage_seconds"].get(s, 0.0)) / max(int(j["events"]), 1) for s in STAGES},
-            })
-        except (OSError, ValueError, KeyError, TypeError) as e:
-            raise SystemExit(f"{path}: not a velobench run result ({e.__class__.__name__}: {e})")
-    return runs
+def stage_us(cell):
+    """Median over repetitions of each stage's time per event (summed over workers: CPU time)."""
+    out = {}
+    for s in STAGES:
+        values = []
+        for r in cell["repetitions"]:
+            for p in r.get("processes", []):
+                if "stage_seconds" in p and p.get("events"):
+                    values.append(1e6 * p["stage_seconds"][s] / p["events"])
+        out[s] = statistics.median(values) if values else None
+    return out
 
 
-def table(runs):
-    """Rows in backend order; a run whose backend fell back is kept under the one that ran."""
-    scalar = next((r for r in runs if r["backend"] == "scalar"), None)
+def group_key(cell):
+    c = cell["config"]
+    return (c["threads"], c["candidates"], c["processes"], c.get("bind", ""), c["source"], c["instrumentation"])
+
+
+def table(data):
     rows = []
-    for r in sorted(runs, key=lambda r: (ORDER.index(r["backend"]) if r["backend"] in ORDER else len(ORDER), r["file"])):
-        ratio = r["events_per_s"] / scalar["events_per_s"] if scalar and scalar["events_per_s"] > 0 else None
-        tracking = r["stage_us"]["seeding"] + r["stage_us"]["extending"]
-        scalar_tracking = scalar["stage_us"]["seeding"] + scalar["stage_us"]["extending"] if scalar else None
-        rows.append(dict(r, ratio=ratio, tracking_ratio=(scalar_tracking / tracking) if scalar and tracking > 0 else None))
+    cells = results.ok_cells(data)
+    for key in sorted({group_key(c) for c in cells}):
+        group = [c for c in cells if group_key(c) == key]
+        scalar = next((c for c in group if c["config"]["backend"] == "scalar"), None)
+        for c in sorted(group, key=lambda c: ORDER.index(c["config"]["backend"]) if c["config"]["backend"] in ORDER else len(ORDER)):
+            st = stage_us(c)
+            ratio = c["summary"].get("speedup_vs_scalar", {}).get("median")
+            if ratio is None and scalar is not None and c is not scalar:
+                ratio = c["summary"]["median"] / scalar["summary"]["median"]
+            if c is scalar:
+                ratio = 1.0
+            tracking = None
+            if scalar is not None and st["seeding"] is not None:
+                s0 = stage_us(scalar)
+                if s0["seeding"] is not None and st["seeding"] + st["extending"] > 0:
+                    tracking = (s0["seeding"] + s0["extending"]) / (st["seeding"] + st["extending"])
+            rows.append({"group": key, "id": c["id"], "backend": c["config"]["backend"], "events_per_s": c["summary"]["median"],
+                         "cv": c["summary"]["cv"], "ratio": ratio, "tracking_ratio": tracking, "stage_us": st, "flags": c.get("flags", [])})
     return rows
+
+
+def fmt(x, spec):
+    return format(x, spec) if x is not None else "-"
 
 
 def main(argv):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("folder", nargs="?", default="results/latest")
+    ap.add_argument("results")
     ap.add_argument("--csv")
     a = ap.parse_args(argv)
-    if not os.path.isdir(a.folder):
-        raise SystemExit(f"{a.folder}: no such folder")
-    rows = table(load_runs(a.folder))
+    try:
+        rows = table(results.load(a.results))
+    except results.ResultsError as e:
+        raise SystemExit(str(e))
+    except (KeyError, TypeError, ValueError) as e:
+        raise SystemExit(f"{a.results}: not a complete results file ({e.__class__.__name__}: {e})")
     if not rows:
-        raise SystemExit(f"{a.folder}: no run*.json files")
-    head = f"{'backend':8s} {'events/s':>10s} {'x scalar':>9s} {'tracking x':>10s} " + " ".join(f"{s[:8]:>8s}" for s in STAGES) + "  (us/event)"
-    print(head)
+        raise SystemExit(f"{a.results}: no measured cells")
+    last = None
     for r in rows:
-        ratio = f"{r['ratio']:.2f}" if r["ratio"] is not None else "-"
-        tr = f"{r['tracking_ratio']:.2f}" if r["tracking_ratio"] is not None else "-"
-        note = "" if r["requested"] == r["backend"] else f"  (asked {r['requested']})"
-        print(f"{r['backend']:8s} {r['events_per_s']:10.1f} {ratio:>9s} {tr:>10s} " + " ".join(f"{r['stage_us'][s]:8.1f}" for s in STAGES) + note)
+        if r["group"] != last:
+            t, n, p, bind, source, instr = r["group"]
+            print(f"\n{p} process(es) x {t} thread(s), N = {n}, --bind {bind}, source {source}{'' if instr else ', uninstrumented'}")
+            print(f"  {'backend':8s} {'events/s':>10s} {'cv':>6s} {'x scalar':>9s} {'tracking x':>10s} " + " ".join(f"{s[:8]:>8s}" for s in STAGES) + "  (us/event)")
+            last = r["group"]
+        flags = f"  [{'; '.join(r['flags'])}]" if r["flags"] else ""
+        print(f"  {r['backend']:8s} {r['events_per_s']:10.1f} {100 * r['cv']:5.1f}% {fmt(r['ratio'], '.2f'):>9s} {fmt(r['tracking_ratio'], '.2f'):>10s} "
+              + " ".join(f"{fmt(r['stage_us'][s], '8.1f'):>8s}" for s in STAGES) + flags)
     if a.csv:
         fd, tmp = tempfile.mkstemp(dir=os.path.dirname(os.path.abspath(a.csv)) or ".", suffix=".tmp")
         with os.fdopen(fd, "w", newline="") as f:
             w = csv.writer(f)
-            w.writerow(["backend", "requested", "events_per_s", "ratio_to_scalar", "tracking_ratio_to_scalar"] + [f"{s}_us_per_event" for s in STAGES])
+            w.writerow(["cell", "backend", "events_per_s", "cv", "ratio_to_scalar", "tracking_ratio_to_scalar"] + [f"{s}_us_per_event" for s in STAGES])
             for r in rows:
-                w.writerow([r["backend"], r["requested"], r["events_per_s"], r["ratio"], r["tracking_ratio"]] + [r["stage_us"][s] for s in STAGES])
+                w.writerow([r["id"], r["backend"], r["events_per_s"], r["cv"], r["ratio"], r["tracking_ratio"]] + [r["stage_us"][s] for s in STAGES])
         os.replace(tmp, a.csv)
     return 0
 

@@ -7,6 +7,12 @@ add_executable(velobench_tests
   events/MdfReaderTest.cpp
   events/SuperPixelTest.cpp
   events/VelopixJsonTest.cpp
+  harness/CountersTest.cpp
+  harness/EventFeedTest.cpp
+  harness/FrequencyProbeTest.cpp
+  harness/GbenchJsonTest.cpp
+  harness/StatisticsTest.cpp
+  harness/ThroughputRunTest.cpp
   kernels/DispatchTest.cpp
   kernels/KernelsTest.cpp
   kernels/SpTablesTest.cpp
@@ -18,12 +24,14 @@ add_executable(velobench_tests
   reco/SharedHitSeedingTest.cpp
   reco/TrackingTest.cpp
   reco/TrackMergingTest.cpp
+  topology/BindingTest.cpp
+  topology/PlacementTest.cpp
   validation/DigitisationCheckTest.cpp
   validation/LossBreakdownTest.cpp
   validation/ValidationTest.cpp
 )
 target_compile_definitions(velobench_tests PRIVATE VELOBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(velobench_tests PRIVATE velobench::reco velobench::validation velobench::events GTest::gtest GTest::gtest_main)
+target_link_libraries(velobench_tests PRIVATE velobench::harness velobench::topology velobench::reco velobench::validation velobench::events GTest::gtest GTest::gtest_main)
 include(GoogleTest)
 gtest_discover_tests(velobench_tests DISCOVERY_TIMEOUT 60)
 
@@ -38,3 +46,7 @@ add_test(NAME allocation COMMAND velobench_allocation_test)
 
 # The Python analysis (analysis/), run with Debian's interpreter.
 add_test(NAME analysis COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/analysis/analysis_test.py ${PROJECT_SOURCE_DIR})
+
+# The harness from the command line: plans, probe, pinned runs, a matrix killed and resumed,
+# the results files against the JSON Schema (results/schema/).
+add_test(NAME harness COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/harness/harness_test.sh $<TARGET_FILE:velobench> ${PROJECT_SOURCE_DIR})

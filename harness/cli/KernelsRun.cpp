@@ -35,7 +35,7 @@ nlohmann::json runKernelBenchmarks(const MachineTopology& machine, const std::st
   const bool pmu = counters.counters()[0].source != CounterSource::Unavailable && counters.counters()[1].source != CounterSource::Unavailable;
   char pattern[] = "/tmp/velobench-kernels-XXXXXX";
   if (!mkdtemp(pattern)) throw std::runtime_error("cannot create a temporary folder");
-  const std::string out = std::string(pattern) + "/kernels.json";
+  const std::string out = std::string(pattern) + "/kernels.json", log = std::string(pattern) + "/kernels.log";
   std::vector<std::string> args = {exe,
                                    "--velobench_harness",
                                    "--velobench_cpus=" + cpuList,
@@ -47,7 +47,7 @@ nlohmann::json runKernelBenchmarks(const MachineTopology& machine, const std::st
   if (pmu) args.push_back("--benchmark_perf_counters=CYCLES,INSTRUCTIONS");
   const pid_t pid = fork();
   if (pid == 0) {
-    std::freopen("/dev/null", "w", stdout);
+    if (!std::freopen("/dev/null", "w", stdout) || !std::freopen(log.c_str(), "w", stderr)) _exit(126);
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
@@ -59,8 +59,14 @@ nlohmann::json runKernelBenchmarks(const MachineTopology& machine, const std::st
   std::ifstream in(out);
   std::stringstream text;
   text << in.rdbuf();
+  std::string lastLine;
+  {
+    std::ifstream err(log);
+    for (std::string line; std::getline(err, line);)
+      if (!line.empty()) lastLine = line;
+  }
   std::filesystem::remove_all(pattern);
-  if (!(WIFEXITED(status) && WEXITSTATUS(status) == 0)) throw std::runtime_error("velobench-kernels failed (status " + std::to_string(status) + ")");
+  if (!(WIFEXITED(status) && WEXITSTATUS(status) == 0)) throw std::runtime_error("velobench-kernels failed: " + lastLine);
   nlohmann::json gb = nlohmann::json::parse(text.str(), nullptr, false);
   if (gb.is_discarded() || !gb.contains("benchmarks")) throw std::runtime_error("velobench-kernels wrote no Google Benchmark JSON");
   return {{"executable", exe},

@@ -21,6 +21,7 @@
 #include "harness/FrequencyProbe.h"
 #include "harness/GbenchJson.h"
 #include "harness/ResultsFile.h"
+#include "harness/Statistics.h"
 #include "harness/ResultsWriter.h"
 #include "harness/RunContext.h"
 #include "harness/cli/Commands.h"
@@ -210,7 +211,8 @@ void addMatrixCommand(CLI::App& app, Common& common) {
       std::vector<std::string> differs;
       if (m.value("binary_checksum", "") != binaryChecksum) differs.push_back("the velobench binary (checksum " + m.value("binary_checksum", "") + " there, " + binaryChecksum + " now)");
       if (m.value("input_checksum", "") != inputChecksum) differs.push_back("the input file's contents");
-      for (const auto& [k, v] : o.canonical().items())
+      const nlohmann::json now = o.canonical();
+      for (const auto& [k, v] : now.items())
         if (m["options"].value(k, nlohmann::json()) != v) differs.push_back("--" + k + " (" + m["options"].value(k, nlohmann::json()).dump() + " there, " + v.dump() + " now)");
       if (!differs.empty()) {
         throwInputError(o.out, "--resume refused: this matrix was run with a different " + joinList(differs, "; "));
@@ -355,6 +357,29 @@ void addMatrixCommand(CLI::App& app, Common& common) {
     std::fprintf(stderr, "%s[%s] %zu/%zu done in %s\n", tty ? "\r\033[K" : "", std::string(24, '#').c_str(), done, tasks.size(),
                  duration(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()).c_str());
 
+    // Speed-ups over scalar as ratios within each round (both measured minutes apart at most).
+    for (auto& cell : results["cells"]) {
+      if (cell["config"]["backend"] == "scalar" || cell["repetitions"].empty()) continue;
+      for (const auto& base : results["cells"]) {
+        nlohmann::json a = cell["config"], b = base["config"];
+        a.erase("backend"), b.erase("backend"), a.erase("backend_flags"), b.erase("backend_flags");
+        if (base["config"]["backend"] != "scalar" || a != b) continue;
+        std::vector<double> ratios;
+        nlohmann::json perRound = nlohmann::json::array();
+        for (const auto& r : cell["repetitions"])
+          for (const auto& s : base["repetitions"])
+            if (r["round"] == s["round"] && s.value("events_per_s", 0.0) > 0) {
+              ratios.push_back(r.value("events_per_s", 0.0) / s["events_per_s"].get<double>());
+              perRound.push_back({{"round", r["round"]}, {"ratio", ratios.back()}});
+            }
+        if (!ratios.empty()) {
+          const Distribution d = describe(ratios);
+          cell["summary"]["speedup_vs_scalar"] = {{"median", d.median}, {"min", d.min}, {"max", d.max}, {"per_round", perRound}};
+        }
+      }
+    }
+    writeJsonFile(o.out, results);
+
     if (!o.kernels.empty()) {
       results["kernels"] = runKernelBenchmarks(machine, o.kernels, std::min(o.repetitions, 3));
       writeJsonFile(o.out, results);
@@ -362,7 +387,7 @@ void addMatrixCommand(CLI::App& app, Common& common) {
     if (!o.gbenchJson.empty()) writeJsonFile(o.gbenchJson, gbenchJson(results));
 
     // The summary: one line per cell.
-    std::printf("%-40s %10s %8s %7s  %s\n", "cell", "events/s", "min", "cv", "flags");
+    std::printf("%-40s %10s %8s %7s %9s  %s\n", "cell", "events/s", "min", "cv", "x scalar", "flags");
     for (const auto& cell : results["cells"]) {
       if (cell["status"] == "skipped" || cell["status"] == "failed") {
         std::printf("%-40s %s: %s\n", cell["id"].get<std::string>().c_str(), cell["status"].get<std::string>().c_str(), cell.value("reason", "").c_str());
@@ -370,8 +395,9 @@ void addMatrixCommand(CLI::App& app, Common& common) {
       }
       const auto& s = cell["summary"];
       const std::string flags = joinList(cell["flags"].get<std::vector<std::string>>(), "; ");
-      std::printf("%-40s %10.1f %8.1f %6.2f%%  %s\n", cell["id"].get<std::string>().c_str(), s["median"].get<double>(), s["min"].get<double>(),
-                  100 * s["cv"].get<double>(), flags.c_str());
+      const std::string speedup = s.contains("speedup_vs_scalar") ? std::to_string(s["speedup_vs_scalar"]["median"].get<double>()).substr(0, 5) : "";
+      std::printf("%-40s %10.1f %8.1f %6.2f%% %9s  %s\n", cell["id"].get<std::string>().c_str(), s["median"].get<double>(), s["min"].get<double>(),
+                  100 * s["cv"].get<double>(), speedup.c_str(), flags.c_str());
     }
     std::printf("results: %s\n", o.out.c_str());
   });

@@ -1,5 +1,6 @@
 #!/usr/bin/python3
-"""analysis/backend_table.py on hand-made run results: ratios, fallback note, bad input."""
+"""analysis/backend_table.py and analysis/results.py on hand-made results files: ratios within
+rounds, the ratio of medians without rounds, the schema version check, bad input."""
 import json
 import os
 import subprocess
@@ -17,34 +18,42 @@ def check(name, ok):
     failures += not ok
 
 
-def run(folder, *extra):
-    return subprocess.run([sys.executable, tool, folder, *extra], capture_output=True, text=True)
+def run(path, *extra):
+    return subprocess.run([sys.executable, tool, path, *extra], capture_output=True, text=True)
 
 
-def result(backend, rate, seeding, extending, requested=None):
-    return {"backend": backend, "backend_requested": requested or backend, "events_per_s": rate, "events": 1000, "threads": 1,
-            "stage_seconds": {"preparation": 0.1, "seeding": seeding, "extending": extending, "merging": 0.0, "fit": 0.01}}
+def cell(backend, rates, seeding, extending, speedup=None):
+    reps = [{"round": i, "events_per_s": r, "processes": [{"events": 1000, "stage_seconds": {"preparation": 0.1, "seeding": seeding, "extending": extending, "merging": 0.0, "fit": 0.01}}]}
+            for i, r in enumerate(rates)]
+    summary = {"median": sorted(rates)[len(rates) // 2], "cv": 0.01}
+    if speedup is not None:
+        summary["speedup_vs_scalar"] = {"median": speedup}
+    return {"id": backend + "/t1", "status": "ok", "repetitions": reps, "summary": summary, "flags": [],
+            "config": {"backend": backend, "threads": 1, "candidates": 3, "processes": 1, "bind": "core", "source": "buffered", "instrumentation": True}}
+
+
+def results_file(cells, version=1):
+    return {"schema": "velobench-results", "schema_version": version, "kind": "matrix", "cells": cells}
 
 
 with tempfile.TemporaryDirectory() as d:
-    for name, j in {"run-scalar.json": result("scalar", 100.0, 4.0, 2.0), "run-avx2.json": result("avx2", 400.0, 0.5, 0.25),
-                    "run-avx512.json": result("avx2", 390.0, 0.5, 0.25, requested="avx512")}.items():
-        with open(os.path.join(d, name), "w") as f:
-            json.dump(j, f)
-    r = run(d, "--csv", os.path.join(d, "table.csv"))
+    p = os.path.join(d, "m.json")
+    json.dump(results_file([cell("scalar", [100.0], 4.0, 2.0), cell("avx2", [400.0], 0.5, 0.25), cell("avx512", [300.0], 0.5, 0.25, speedup=3.5)]), open(p, "w"))
+    r = run(p, "--csv", os.path.join(d, "table.csv"))
     check("exits 0", r.returncode == 0)
-    lines = r.stdout.splitlines()
-    avx2 = [l.split() for l in lines if l.startswith("avx2") and "asked" not in l]
-    check("events/s ratio to scalar (400 / 100)", avx2 and avx2[0][2] == "4.00")
-    check("tracking ratio ((4 + 2) / (0.5 + 0.25))", avx2 and avx2[0][3] == "8.00")
-    check("a fallback is shown under the backend that ran", any("asked avx512" in l for l in lines))
-    rows = open(os.path.join(d, "table.csv")).read().splitlines()
-    check("CSV has a header and three rows", len(rows) == 4 and rows[0].startswith("backend,"))
-    with open(os.path.join(d, "run-broken.json"), "w") as f:
-        f.write("{\"backend\": ")
-    r = run(d)
-    check("bad JSON: non-zero exit and one line naming the file", r.returncode != 0 and "run-broken.json" in r.stderr and len(r.stderr.strip().splitlines()) == 1)
-    r = run(os.path.join(d, "missing"))
-    check("missing folder is refused", r.returncode != 0 and "no such folder" in r.stderr)
+    rows = {l.split()[0]: l.split() for l in r.stdout.splitlines() if l.strip().startswith(("scalar", "avx2", "avx512"))}
+    check("no rounds to pair: ratio of medians (400 / 100)", rows.get("avx2", [None] * 4)[3] == "4.00")
+    check("the within-round median where the file has it (3.5, not 300 / 100)", rows.get("avx512", [None] * 4)[3] == "3.50")
+    check("tracking ratio ((4 + 2) / (0.5 + 0.25))", rows.get("avx2", [None] * 5)[4] == "8.00")
+    lines = open(os.path.join(d, "table.csv")).read().splitlines()
+    check("CSV has a header and three rows", len(lines) == 4 and lines[0].startswith("cell,"))
+    json.dump(results_file([], version=2), open(p, "w"))
+    r = run(p)
+    check("another schema version: one line naming the file and the versions", r.returncode != 0 and "m.json" in r.stderr and "version 2" in r.stderr and len(r.stderr.strip().splitlines()) == 1)
+    open(p, "w").write("{\"schema\": ")
+    r = run(p)
+    check("bad JSON: non-zero exit and one line naming the file", r.returncode != 0 and "m.json" in r.stderr and len(r.stderr.strip().splitlines()) == 1)
+    r = run(os.path.join(d, "missing.json"))
+    check("missing file is refused", r.returncode != 0 and "missing.json" in r.stderr)
 
 sys.exit(1 if failures else 0)

@@ -42,7 +42,7 @@ check "dump-tracks has every event" "$py -c 'import json; j=json.load(open(\"$tm
 
 "$vb" run --input "$src/data/minbias.vpev" --events 300 --json "$tmp/run.json" >/dev/null
 check "run exits 0" "[ $? -eq 0 ]"
-check "run JSON keys" "$py -c 'import json; j=json.load(open(\"$tmp/run.json\")); assert j[\"events_per_s\"]>0 and j[\"threads\"]==1 and j[\"candidates\"]==3 and j[\"events\"]==300 and j[\"tracks\"]>0; assert set(j[\"stage_seconds\"])=={\"preparation\",\"seeding\",\"extending\",\"merging\",\"fit\"}'"
+check "run JSON keys" "$py -c 'import json; j=json.load(open(\"$tmp/run.json\")); c=j[\"cells\"][0]; r=c[\"repetitions\"][0]; assert j[\"kind\"]==\"run\" and r[\"events_per_s\"]>0 and c[\"config\"][\"threads\"]==1 and c[\"config\"][\"candidates\"]==3 and r[\"events\"]==300 and c[\"tracks\"]>0; assert set(r[\"stage_seconds\"])=={\"preparation\",\"seeding\",\"extending\",\"merging\",\"fit\"}'"
 
 "$vb" import --format mdf -o "$tmp/mdf.vpev" "$src/data/minbias_2018_10events.mdf" >/dev/null
 check "import mdf" "[ $? -eq 0 ] && [ -s $tmp/mdf.vpev ]"

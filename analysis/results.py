@@ -1,0 +1,35 @@
+"""Reading VeloBench results files (results/README.md): the one place that checks the schema
+name and version, so every analysis refuses a file it does not understand with one line."""
+import json
+import pathlib
+
+SCHEMA = "velobench-results"
+SCHEMA_VERSION = 1
+SCHEMA_FILE = pathlib.Path(__file__).resolve().parent.parent / "results" / "schema" / "results.schema.json"
+
+
+class ResultsError(Exception):
+    """A file that is not a results file this code reads; str() names the file."""
+
+
+def load(path):
+    path = pathlib.Path(path)
+    try:
+        data = json.loads(path.read_text())
+    except (OSError, ValueError) as e:
+        raise ResultsError(f"{path}: not readable as JSON ({e.__class__.__name__})") from None
+    if not isinstance(data, dict) or data.get("schema") != SCHEMA:
+        raise ResultsError(f"{path}: not a VeloBench results file (no \"schema\": \"{SCHEMA}\")")
+    if data.get("schema_version") != SCHEMA_VERSION:
+        raise ResultsError(f"{path}: results schema version {data.get('schema_version')}, this analysis reads version {SCHEMA_VERSION}")
+    return data
+
+
+def validate(data):
+    """Raises jsonschema.ValidationError if `data` does not follow the JSON Schema."""
+    import jsonschema
+    jsonschema.validate(data, json.loads(SCHEMA_FILE.read_text()))
+
+
+def ok_cells(data):
+    return [c for c in data.get("cells", []) if c.get("status") in ("ok", "partial") and c.get("repetitions")]

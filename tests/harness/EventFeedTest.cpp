@@ -1,0 +1,64 @@
+// The event feeds: every sequence number served exactly once, each event the one the source
+// holds at that position, with batches that do not divide the total and several workers.
+#include "harness/EventFeed.h"
+
+#include <gtest/gtest.h>
+
+#include <mutex>
+#include <thread>
+
+#include "tests/TestData.h"
+#include "reco/Gec.h"
+
+using namespace velobench;
+
+namespace {
+const EventSource& bundled() {
+  static const EventSource source(test::dataPath("minbias.vpev"), test::dataPath("velo_geometry.bin"), GecConfig{});
+  return source;
+}
+
+void checkFeed(FeedMode mode, std::size_t total, std::size_t batch, int workers) {
+  const EventSource& source = bundled();
+  EventFeed feed(source, mode, total, batch);
+  std::vector<int> served(total, 0);
+  std::mutex m;
+  std::vector<std::string> errors;
+  std::vector<std::thread> threads;
+  for (int w = 0; w < workers; ++w)
+    threads.emplace_back([&] {
+      EventFeed::Cursor cursor;
+      std::size_t seq = 0;
+      while (const Event* ev = feed.next(cursor, seq)) {
+        const Event& want = source[seq];
+        std::lock_guard lock(m);
+        if (seq >= total) {
+          errors.push_back("sequence out of range");
+          continue;
+        }
+        ++served[seq];
+        if (ev->number != want.number || ev->banks.words != want.banks.words || ev->banks.offset != want.banks.offset)
+          errors.push_back("event " + std::to_string(seq) + " differs from the source's");
+      }
+    });
+  for (auto& t : threads) t.join();
+  EXPECT_TRUE(errors.empty()) << errors.front();
+  for (std::size_t i = 0; i < total; ++i) ASSERT_EQ(served[i], 1) << "sequence " << i << " in " << feedModeName(mode);
+}
+}  // namespace
+
+TEST(EventFeed, DirectServesEveryEventOnce) { checkFeed(FeedMode::Direct, 1000, 256, 3); }
+
+TEST(EventFeed, BufferedServesEveryEventOnce) {
+  checkFeed(FeedMode::Buffered, 1000, 256, 1);
+  checkFeed(FeedMode::Buffered, 1000, 7, 4);    // many refills, a last partial batch
+  checkFeed(FeedMode::Buffered, 5, 256, 2);     // fewer events than one batch
+  checkFeed(FeedMode::Buffered, 512, 256, 3);   // an exact multiple
+}
+
+TEST(EventFeed, NothingToServe) {
+  EventFeed feed(bundled(), FeedMode::Buffered, 0, 16);
+  EventFeed::Cursor c;
+  std::size_t seq = 0;
+  EXPECT_EQ(feed.next(c, seq), nullptr);
+}

@@ -1,0 +1,96 @@
+#!/usr/bin/env bash
+# The harness from the command line, on this machine and the bundled events: topology and plans
+# (this machine, its hwloc XML, the paper's machines as synthetic topologies), probe, a pinned
+# run of one and two processes, a matrix killed with SIGKILL mid-way and resumed to the same
+# cells, every results file checked against the JSON Schema, the Google Benchmark JSON, and the
+# refusals (a plan the machine cannot hold, a resume with other options, another schema version).
+set -u
+vb=$1
+src=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+pass=0
+fail=0
+check() {  # name, condition (command)
+  if eval "$2"; then pass=$((pass + 1)); else echo "FAIL: $1"; fail=$((fail + 1)); fi
+}
+py=/usr/bin/python3
+valid() { "$src/scripts/validate-results" "$@" >/dev/null; }
+ncpu=$(nproc)
+
+# Topology and plans.
+"$vb" topology --json --plan --bind core -t 1 >"$tmp/topo.json"
+check "topology --json" "$py -c 'import json; j=json.load(open(\"$tmp/topo.json\")); t=j[\"topology\"]; assert t[\"hardware_threads\"]==$ncpu and len(t[\"pus\"])==$ncpu and j[\"placement\"][\"plan\"][0][\"arenas\"][0][\"workers\"]==[[t[\"pus\"][0][\"os\"]]]'"
+"$vb" topology --synthetic "pack:2 [numa] l3:1 core:16 pu:2(indexes=2*32:1*2)" --plan --bind numa -p 2 -t 32 >"$tmp/xeon.txt"
+check "Xeon 6130 plan: one process per NUMA node" "grep -q 'process 0: PU 0-15,32-47' $tmp/xeon.txt && grep -q 'process 1: PU 16-31,48-63' $tmp/xeon.txt"
+"$vb" topology --synthetic "pack:1 [numa] die:8 l3:2 core:4 pu:2(indexes=2*64:1*2)" --plan --bind die -p 8 -t 8 >"$tmp/epyc.txt"
+check "EPYC 7702: 8 dies, 16 L3 and a process per die" "grep -q '8 dies, 16 L3 domains, 64 cores, 128 hardware threads' $tmp/epyc.txt && grep -q 'process 7: PU 56-63,120-127' $tmp/epyc.txt"
+if command -v lstopo-no-graphics >/dev/null; then
+  lstopo-no-graphics --of xml >"$tmp/this.xml"
+  "$vb" topology --topology-xml "$tmp/this.xml" --json >"$tmp/xml.json"
+  check "an hwloc XML of this machine gives its PUs" "$py -c 'import json; assert json.load(open(\"$tmp/xml.json\"))[\"topology\"][\"hardware_threads\"]==$ncpu'"
+fi
+echo '<topology>' >"$tmp/bad.xml"
+"$vb" topology --topology-xml "$tmp/bad.xml" 2>"$tmp/err" >/dev/null
+check "a bad XML: exit 2, one line naming it" "[ $? -eq 2 ] && [ \$(wc -l <$tmp/err) -eq 1 ] && grep -q bad.xml $tmp/err"
+"$vb" topology --synthetic "pack:2 [numa] l3:1 core:16 pu:2" --plan --bind numa -p 3 2>"$tmp/err" >/dev/null
+check "a plan the machine cannot hold: exit 2, saying what it has" "[ $? -eq 2 ] && grep -q '2 NUMA nodes' $tmp/err"
+"$vb" run --threads $((ncpu + 1)) --events 50 2>"$tmp/err" >/dev/null
+check "run refuses more threads than PUs" "[ $? -eq 2 ] && grep -q 'hardware threads' $tmp/err"
+
+# Probe.
+"$vb" probe --json --seconds 0.001 >"$tmp/probe.json"
+check "probe: every class measured, every counter with a source" "$py -c 'import json; j=json.load(open(\"$tmp/probe.json\")); assert 0.5<j[\"frequencies\"][\"median_ghz\"][\"scalar\"]<7; assert all(c[\"source\"] in (\"papi\",\"perf_event\",\"unavailable\") and c[\"detail\"] for c in j[\"counters\"]); assert \"tbbbind\" in j[\"tbb\"]'"
+
+# A pinned run, repetitions, the Google Benchmark JSON.
+"$vb" run --events 300 -r 2 --json "$tmp/run.json" --gbench-json "$tmp/run-gb.json" >/dev/null
+check "run: results file valid" "valid $tmp/run.json"
+check "run: binding verified, frequencies and counters recorded" "$py -c 'import json; c=json.load(open(\"$tmp/run.json\"))[\"cells\"][0]; r=c[\"repetitions\"]; assert len(r)==2 and all(x[\"binding_verified\"] for x in r); f=r[0][\"frequency\"]; assert f[\"before\"][\"median_ghz\"][\"scalar\"]>0 and f[\"after\"][\"median_ghz\"][\"scalar\"]>0; m=json.load(open(\"$tmp/run.json\"))[\"machine\"]; avail=[x[\"name\"] for x in m[\"counters\"] if x[\"source\"]!=\"unavailable\"]; assert set(avail)<=set(r[0][\"counters\"]); assert c[\"summary\"][\"repetitions\"]==2'"
+check "run: Google Benchmark JSON" "$py -c 'import json; b=json.load(open(\"$tmp/run-gb.json\"))[\"benchmarks\"]; assert [x[\"run_type\"] for x in b]==[\"iteration\"]*2+[\"aggregate\"]*4; assert all(x[\"time_unit\"]==\"ns\" and x[\"real_time\"]>0 for x in b)'"
+if [ "$ncpu" -ge 2 ]; then
+  "$vb" run --events 300 --processes 2 --bind core --json "$tmp/p2.json" >/dev/null
+  check "two processes behind a barrier: each process's own figures and the sum" "valid $tmp/p2.json && $py -c 'import json; r=json.load(open(\"$tmp/p2.json\"))[\"cells\"][0][\"repetitions\"][0]; p=r[\"processes\"]; assert len(p)==2 and all(x[\"events\"]==300 and x[\"binding_verified\"] for x in p); assert r[\"events_per_s\"]>0 and r[\"events\"]==600'"
+  check "two processes on different PUs" "$py -c 'import json; p=json.load(open(\"$tmp/p2.json\"))[\"cells\"][0][\"repetitions\"][0][\"processes\"]; assert p[0][\"workers\"][0][\"bound\"]!=p[1][\"workers\"][0][\"bound\"]'"
+fi
+"$vb" run --events 200 --source direct --no-instrumentation --no-probe --json "$tmp/direct.json" >/dev/null
+check "direct source, uninstrumented" "valid $tmp/direct.json && $py -c 'import json; r=json.load(open(\"$tmp/direct.json\"))[\"cells\"][0][\"repetitions\"][0]; assert \"stage_seconds\" not in r and \"counters\" not in r'"
+
+# A matrix, killed with SIGKILL after some repetitions, resumed to the same cells.
+m="$tmp/matrix.json"
+args=(matrix --backends scalar,avx2,avx512 --threads 1,2 --candidates 1,3 --processes 1 -r 2 --events 150 --seed 7 --out "$m")
+"$vb" "${args[@]}" --dry-run >"$tmp/dry.txt"
+check "dry run: cells and an estimate, nothing written" "grep -q 'repetition runs to do, estimated' $tmp/dry.txt && [ ! -e $m ]"
+"$vb" "${args[@]}" >/dev/null 2>&1 &
+pid=$!
+for _ in $(seq 1 600); do  # until 3 repetitions are in the file
+  n=$($py -c "import json; print(sum(len(c.get('repetitions',[])) for c in json.load(open('$m'))['cells']))" 2>/dev/null || echo 0)
+  [ "$n" -ge 3 ] && break
+  sleep 0.1
+done
+kill -9 $pid
+wait $pid 2>/dev/null
+check "killed matrix: file valid, some repetitions kept" "valid $m && $py -c 'import json; j=json.load(open(\"$m\")); n=sum(len(c[\"repetitions\"]) for c in j[\"cells\"]); assert 3<=n<24, n'"
+"$vb" "${args[@]}" --resume --threads 1 2>"$tmp/err" >/dev/null
+check "resume with other options refused, naming them" "[ $? -eq 2 ] && grep -q -- '--threads' $tmp/err"
+"$vb" "${args[@]}" --resume >"$tmp/summary.txt" 2>/dev/null
+check "resumed matrix: every cell has both rounds once" "valid $m && $py -c 'import json; j=json.load(open(\"$m\")); c=j[\"cells\"]; assert len(c)==12 and all(x[\"status\"]==\"ok\" and sorted(r[\"round\"] for r in x[\"repetitions\"])==[0,1] for x in c)'"
+check "matrix: ratios to scalar within each round" "$py -c 'import json; c=[x for x in json.load(open(\"$m\"))[\"cells\"] if x[\"config\"][\"backend\"]==\"avx2\"][0]; s=c[\"summary\"][\"speedup_vs_scalar\"]; assert len(s[\"per_round\"])==2 and s[\"median\"]>1'"
+check "matrix summary table printed" "grep -q 'avx512/t2/N3/p1/buffered' $tmp/summary.txt"
+$py - "$m" "$tmp/v99.json" <<'PY'
+import json, sys
+j = json.load(open(sys.argv[1])); j["schema_version"] = 99; json.dump(j, open(sys.argv[2], "w"))
+PY
+"$vb" "${args[@]/$m/$tmp/v99.json}" --resume 2>"$tmp/err" >/dev/null
+check "another schema version refused by velobench" "[ $? -eq 2 ] && grep -q 'schema version 99' $tmp/err"
+"$src/scripts/validate-results" "$tmp/v99.json" 2>"$tmp/err" >/dev/null
+check "and by the Python reader" "[ $? -eq 2 ] && grep -q 'schema version 99' $tmp/err"
+
+# The kernels under the harness, into a results file.
+if [ -x "$(dirname "$vb")/velobench-kernels" ]; then
+  "$vb" kernels --filter 'atan2/scalar$' -r 1 --min-time 0.01 --out "$tmp/kernels.json" --gbench-json "$tmp/kernels-gb.json" >/dev/null
+  check "kernels: results file valid, pinned, harness counters and frequency per benchmark" "valid $tmp/kernels.json && $py -c 'import json; k=json.load(open(\"$tmp/kernels.json\"))[\"kernels\"]; b=k[\"benchmarks\"][0]; assert b[\"name\"]==\"atan2/scalar\" and b[\"freq_scalar_ghz\"]>0 and len(k[\"bound_cpus\"])>=1'"
+  check "kernels: Google Benchmark JSON" "$py -c 'import json; b=json.load(open(\"$tmp/kernels-gb.json\"))[\"benchmarks\"]; assert b[0][\"name\"]==\"atan2/scalar\" and b[0][\"time_unit\"]'"
+fi
+
+echo "harness: $pass passed, $fail failed"
+[ "$fail" -eq 0 ]
