@@ -342,10 +342,13 @@ void clusteringReference(benchmark::State& state) {
 // Under the harness (`velobench kernels`): --velobench_cpus=LIST pins the benchmark thread by
 // the harness's plan; --velobench_harness adds to every benchmark the harness's counters (per
 // iteration, counted over the benchmark's whole run, setup included) and the core clock probed
-// after it (scalar and the backend's width), as user counters of Google Benchmark's output.
+// before and after it (scalar; after it also the backend's width), as user counters of Google
+// Benchmark's output.
 class HarnessCounters {
 public:
-  HarnessCounters() : m_plan(defaultCounterNames()), m_counters(m_plan) { m_counters.start(); }
+  HarnessCounters() : m_plan(defaultCounterNames()), m_counters(m_plan), m_scalarGhz(measureFrequency(FrequencyClass::Scalar, 0.002) / 1e9) {
+    m_counters.start();
+  }
   // Measures once per benchmark, whichever reporter asks first.
   const std::map<std::string, double>& measure(const std::string& name, double iterations) {
     if (name == m_last) return m_values;
@@ -357,7 +360,9 @@ public:
       if (list[i].source != CounterSource::Unavailable)
         m_values[list[i].name + "_per_iter"] = iterations > 0 ? double(m_counters.values()[i] - m_previous[i]) / iterations : 0;
     m_previous = m_counters.values();
-    m_values["freq_scalar_ghz"] = measureFrequency(FrequencyClass::Scalar, 0.002) / 1e9;
+    m_values["freq_scalar_before_ghz"] = m_scalarGhz;  // probed after the previous benchmark (or at the start)
+    m_scalarGhz = measureFrequency(FrequencyClass::Scalar, 0.002) / 1e9;
+    m_values["freq_scalar_ghz"] = m_scalarGhz;
     std::vector<std::string> parts;  // "compress/avx2/default" -> compress, avx2, default
     std::stringstream path(name);
     for (std::string p; std::getline(path, p, '/');) parts.push_back(p);
@@ -376,6 +381,7 @@ private:
   CounterPlan m_plan;
   ThreadCounters m_counters;
   std::vector<std::uint64_t> m_previous = std::vector<std::uint64_t>(m_plan.counters().size(), 0);
+  double m_scalarGhz;
   std::string m_last;
   std::map<std::string, double> m_values;
 };

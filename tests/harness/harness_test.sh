@@ -85,10 +85,24 @@ check "another schema version refused by velobench" "[ $? -eq 2 ] && grep -q 'sc
 "$src/scripts/validate-results" "$tmp/v99.json" 2>"$tmp/err" >/dev/null
 check "and by the Python reader" "[ $? -eq 2 ] && grep -q 'schema version 99' $tmp/err"
 
+# SIGTERM: the finished repetitions stay, the matrix says how to resume, exit 128 + 15.
+t="$tmp/term.json"
+"$vb" matrix --backends scalar --threads 1 -r 3 --events 400 --out "$t" >/dev/null 2>"$tmp/term.err" &
+pid=$!
+for _ in $(seq 1 600); do
+  n=$($py -c "import json; print(sum(len(c.get('repetitions',[])) for c in json.load(open('$t'))['cells']))" 2>/dev/null || echo 0)
+  [ "$n" -ge 1 ] && break
+  sleep 0.1
+done
+kill -TERM $pid
+wait $pid
+rc=$?
+check "SIGTERM: exit 143, resume message, file valid" "[ $rc -eq 143 ] && grep -q -- '--resume' $tmp/term.err && valid $t"
+
 # The kernels under the harness, into a results file.
 if [ -x "$(dirname "$vb")/velobench-kernels" ]; then
   "$vb" kernels --filter 'atan2/scalar$' -r 1 --min-time 0.01 --out "$tmp/kernels.json" --gbench-json "$tmp/kernels-gb.json" >/dev/null
-  check "kernels: results file valid, pinned, harness counters and frequency per benchmark" "valid $tmp/kernels.json && $py -c 'import json; k=json.load(open(\"$tmp/kernels.json\"))[\"kernels\"]; b=k[\"benchmarks\"][0]; assert b[\"name\"]==\"atan2/scalar\" and b[\"freq_scalar_ghz\"]>0 and len(k[\"bound_cpus\"])>=1'"
+  check "kernels: results file valid, pinned, harness counters and frequency per benchmark" "valid $tmp/kernels.json && $py -c 'import json; k=json.load(open(\"$tmp/kernels.json\"))[\"kernels\"]; b=k[\"benchmarks\"][0]; assert b[\"name\"]==\"atan2/scalar\" and b[\"freq_scalar_ghz\"]>0 and b[\"freq_scalar_before_ghz\"]>0 and len(k[\"bound_cpus\"])>=1'"
   check "kernels: Google Benchmark JSON" "$py -c 'import json; b=json.load(open(\"$tmp/kernels-gb.json\"))[\"benchmarks\"]; assert b[0][\"name\"]==\"atan2/scalar\" and b[0][\"time_unit\"]'"
 fi
 
