@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "harness/Clock.h"
+#include "harness/Statistics.h"
 #include "topology/Binding.h"
 
 namespace velobench {
@@ -76,13 +77,6 @@ std::uint64_t runChain(FrequencyClass c, std::uint64_t iterations) {
   return 1;
 }
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 }  // namespace
 
 const char* frequencyClassName(FrequencyClass c) {
@@ -135,13 +129,15 @@ double measureFrequency(FrequencyClass c, double seconds) {
   return double(iterations) * kAddsPerIteration * tscHz() / double(best);
 }
 
-nlohmann::json probeFrequencies(const std::vector<int>& cpus, double seconds) {
+nlohmann::json probeFrequencies(const std::vector<int>& cpus, double seconds, std::vector<FrequencyClass> classes) {
+  if (classes.empty())
+    for (FrequencyClass c : kAllFrequencyClasses)
+      if (cpuRunsClass(c)) classes.push_back(c);
   nlohmann::json out;
   out["cpus"] = cpus;
   out["method"] = "dependent 1-cycle scalar adds against the TSC, with independent vector adds (light) or FMAs (heavy) of the class interleaved";
   std::vector<int> targets = cpus.empty() ? std::vector<int>{-1} : cpus;
-  for (FrequencyClass c : kAllFrequencyClasses) {
-    if (!cpuRunsClass(c)) continue;
+  for (FrequencyClass c : classes) {
     std::vector<double> ghz;
     for (int cpu : targets) {
       double hz = 0;
@@ -153,7 +149,7 @@ nlohmann::json probeFrequencies(const std::vector<int>& cpus, double seconds) {
       ghz.push_back(hz / 1e9);
       out["ghz"][frequencyClassName(c)][cpu >= 0 ? std::to_string(cpu) : "unbound"] = hz / 1e9;
     }
-    out["median_ghz"][frequencyClassName(c)] = median(ghz);
+    out["median_ghz"][frequencyClassName(c)] = describe(ghz).median;
   }
   return out;
 }

@@ -22,9 +22,9 @@ std::vector<FrequencyClass> classesOfWidth(int bits);
 // Measures the calling thread's core clock in Hz for a class, over about `seconds`.
 double measureFrequency(FrequencyClass c, double seconds = 0.005);
 
-// Every class this CPU runs, on each of `cpus` in turn (a thread bound to each; an empty list
-// measures on an unbound thread). JSON: {"cpus": [...], "ghz": {class: {cpu: GHz}},
-// "median_ghz": {class: GHz}}.
-nlohmann::json probeFrequencies(const std::vector<int>& cpus, double seconds = 0.005);
+// The classes (default: every class this CPU runs) on each of `cpus` in turn, a thread bound to
+// each (an empty list measures on an unbound thread). JSON: {"cpus": [...], "method",
+// "ghz": {class: {cpu: GHz}}, "median_ghz": {class: GHz}}.
+nlohmann::json probeFrequencies(const std::vector<int>& cpus, double seconds = 0.005, std::vector<FrequencyClass> classes = {});
 
 }  // namespace velobench

@@ -71,26 +71,6 @@ int idleCpu(const MachineTopology& machine, const Placement& plan) {
   return -1;
 }
 
-nlohmann::json probeClasses(const std::vector<int>& cpus, const std::vector<FrequencyClass>& classes) {
-  nlohmann::json out = {{"cpus", cpus}};
-  std::vector<double> dummy;
-  for (FrequencyClass c : classes) {
-    std::vector<double> ghz;
-    for (int cpu : cpus) {
-      double hz = 0;
-      std::thread t([&] {
-        bindThisThread({cpu});
-        hz = measureFrequency(c, 0.002);
-      });
-      t.join();
-      ghz.push_back(hz / 1e9);
-      out["ghz"][frequencyClassName(c)][std::to_string(cpu)] = hz / 1e9;
-    }
-    out["median_ghz"][frequencyClassName(c)] = describe(ghz).median;
-  }
-  return out;
-}
-
 // The original arguments with the options a child must not inherit removed.
 std::vector<std::string> childArguments(const std::vector<std::string>& args) {
   static const std::vector<std::string> drop = {"--json", "--gbench-json", "--repetitions", "-r"};
@@ -187,7 +167,7 @@ void addRunCommand(CLI::App& app, Common& common) {
     for (int rep = 0; rep < o.repetitions; ++rep) {
       nlohmann::json r;
       r["round"] = o.round >= 0 ? o.round : rep;
-      if (o.probe) r["frequency"]["before"] = probeClasses(probeCpus, classes);
+      if (o.probe) r["frequency"]["before"] = probeFrequencies(probeCpus, 0.002, classes);
       IdleCoreProbe during(o.probe ? idle : -1);
       if (plan.processes.size() == 1) {
         spec.placement = plan.processes[0];
@@ -226,7 +206,7 @@ void addRunCommand(CLI::App& app, Common& common) {
       }
       if (o.probe) {
         r["frequency"]["during_idle_core"] = during.finish();
-        r["frequency"]["after"] = probeClasses(probeCpus, classes);
+        r["frequency"]["after"] = probeFrequencies(probeCpus, 0.002, classes);
       }
       cell["repetitions"].push_back(r);
     }

@@ -4,14 +4,7 @@
 set -u
 vb=$1
 src=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-pass=0
-fail=0
-check() {  # name, condition (command)
-  if eval "$2"; then pass=$((pass + 1)); else echo "FAIL: $1"; fail=$((fail + 1)); fi
-}
-py=/usr/bin/python3
+source "$(dirname "$0")/check.sh"
 
 "$vb" info "$src/data/bsphiphi.vpev" --json --max-events 5 >"$tmp/info.json"
 check "info exits 0" "[ $? -eq 0 ]"
@@ -60,5 +53,4 @@ echo '{"x": [1,' >"$tmp/bad.json"
 "$vb" info "$tmp/bad.json" 2>"$tmp/err" >/dev/null
 check "malformed JSON exits 2 naming the file" "[ $? -eq 2 ] && grep -q bad.json $tmp/err"
 
-echo "cli: $pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish cli

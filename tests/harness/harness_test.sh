@@ -7,14 +7,7 @@
 set -u
 vb=$1
 src=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-pass=0
-fail=0
-check() {  # name, condition (command)
-  if eval "$2"; then pass=$((pass + 1)); else echo "FAIL: $1"; fail=$((fail + 1)); fi
-}
-py=/usr/bin/python3
+source "$(dirname "$0")/check.sh"
 valid() { "$src/scripts/validate-results" "$@" >/dev/null; }
 ncpu=$(nproc)
 
@@ -106,5 +99,4 @@ if [ -x "$(dirname "$vb")/velobench-kernels" ]; then
   check "kernels: Google Benchmark JSON" "$py -c 'import json; b=json.load(open(\"$tmp/kernels-gb.json\"))[\"benchmarks\"]; assert b[0][\"name\"]==\"atan2/scalar\" and b[0][\"time_unit\"]'"
 fi
 
-echo "harness: $pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish harness
