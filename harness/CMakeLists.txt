@@ -48,10 +48,12 @@ add_executable(velobench
   cli/KernelsCommand.cpp
   cli/KernelsRun.cpp
   cli/ProbeCommand.cpp
+  cli/ReportCommand.cpp
   cli/TopologyCommand.cpp
   cli/ParametersCommand.cpp
 )
 target_link_libraries(velobench PRIVATE velobench::harness CLI11::CLI11)
+target_compile_definitions(velobench PRIVATE VELOBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Kernels alone, with their peers (Google Benchmark); the Highway peer uses Highway's own
 # dynamic dispatch.

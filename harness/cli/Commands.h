@@ -24,5 +24,6 @@ void addParametersCommand(CLI::App& app, Common& common);
 void addProbeCommand(CLI::App& app, Common& common);
 void addMatrixCommand(CLI::App& app, Common& common);
 void addKernelsCommand(CLI::App& app, Common& common);
+void addReportCommand(CLI::App& app, Common& common);
 
 }  // namespace velobench::cli

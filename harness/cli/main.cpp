@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   cli::addProbeCommand(app, common);
   cli::addMatrixCommand(app, common);
   cli::addKernelsCommand(app, common);
+  cli::addReportCommand(app, common);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,67 @@
+#!/usr/bin/python3
+"""analysis/model.py on synthetic results with a known tau and known clocks: both methods
+recover tau, each stage's own tau is what was built in, and the predictions meet the measured
+speed-ups; capacity arithmetic."""
+import pathlib
+import sys
+
+sys.path.insert(0, str(pathlib.Path(sys.argv[1]) / "analysis"))
+import model  # noqa: E402
+
+failures = 0
+
+
+def check(name, ok):
+    global failures
+    print(("ok   " if ok else "FAIL ") + name)
+    failures += not ok
+
+
+TAU = 0.85
+FREQ = {"scalar": 3.0, "128-light": 3.0, "128-heavy": 2.9, "256-light": 2.9, "256-heavy": 2.6, "512-light": 2.6, "512-heavy": 2.2}
+SCALAR_US = 1000.0  # scalar time per event
+
+
+def probe():
+    return {"before": {"cpus": [0], "ghz": {}, "median_ghz": FREQ}, "after": {"cpus": [0], "ghz": {}, "median_ghz": FREQ}}
+
+
+def cell(backend, noise=(1.0, 1.0, 1.0)):
+    lanes, cls = model.BACKENDS[backend]
+    f = FREQ[cls] / FREQ["scalar"]
+    # Vectorised stages (seeding, extending) run c lanes at freq(c); the others at freq(c) only.
+    stages = {"preparation": 0.05, "seeding": 0.55, "extending": 0.30, "merging": 0.06, "fit": 0.04}
+    us = {s: SCALAR_US * share / f / (lanes if s in model.VECTORISED_STAGES else 1) for s, share in stages.items()}
+    total = sum(us.values())
+    reps = []
+    for r, k in enumerate(noise):
+        rate = 1e6 / total * k
+        reps.append({"round": r, "events_per_s": rate, "frequency": probe(),
+                     "processes": [{"events": 1000, "stage_seconds": {s: 1000 * v * 1e-6 for s, v in us.items()}}]})
+    rates = sorted(x["events_per_s"] for x in reps)
+    return {"id": backend, "status": "ok", "repetitions": reps, "summary": {"median": rates[len(rates) // 2], "min": rates[0], "max": rates[-1], "cv": 0.0},
+            "config": {"backend": backend, "threads": 1, "candidates": 3, "processes": 1, "bind": "core", "source": "buffered", "instrumentation": True}}
+
+
+data = {"schema": "velobench-results", "schema_version": 1, "kind": "matrix", "machine": {"frequencies": {"median_ghz": FREQ}},
+        "cells": [cell(b) for b in model.BACKENDS]}
+g = model.model_report(data)[0]
+check("method 1 (stage shares of scalar) recovers tau", abs(g["tau_stages"]["tau"] - TAU) < 1e-9)
+check("method 2 (fit to the speed-ups with the clocks) recovers tau", abs(g["tau_fit"][0] - TAU) < 1e-4)
+check("each stage's own tau: 1 for the vectorised ones, 0 for the others",
+      all(abs(g["stage_tau"][s][0] - (1.0 if s in model.VECTORISED_STAGES else 0.0)) < 1e-3 for s in model.STAGES))
+check("predictions meet the measured speed-ups", all(abs(r["error_fitted_tau"]) < 1e-3 and abs(r["error_stage_tau"]) < 1e-6 for r in g["rows"]))
+avx512 = next(r for r in g["rows"] if r["backend"] == "avx512")
+check("the AVX-512 heavy clock is in its prediction (2.2 / 3.0)", abs(avx512["freq_ratio"] - 2.2 / 3.0) < 1e-12)
+check("amdahl at tau = 1 is c times the clock ratio", abs(model.amdahl(1.0, 16, 0.5) - 8.0) < 1e-12)
+
+# Noisy rounds: the speed-up is the median of the within-round ratios, and the fit still lands near tau.
+noisy = {"schema": "velobench-results", "schema_version": 1, "kind": "matrix", "machine": {"frequencies": {"median_ghz": FREQ}},
+         "cells": [cell("scalar", (1.0, 0.8, 1.1))] + [cell(b, (1.0, 0.8, 1.1)) for b in model.BACKENDS if b != "scalar"]}
+gn = model.model_report(noisy)[0]
+check("a VM speed change shared by a round cancels in the within-round ratios", abs(gn["tau_fit"][0] - TAU) < 1e-4)
+
+check("capacity: 30 MHz at 10 kHz per server with every event kept is 3000 servers", abs(model.capacity(1e4) - 3000) < 1e-9)
+check("capacity: the GEC's rejected events cost nothing", abs(model.capacity(1e4, 0.93) - 2790) < 1e-6)
+check("every published frequency table cites a source", all(v["source"] for v in model.PUBLISHED_FREQUENCIES.values()))
+sys.exit(1 if failures else 0)
