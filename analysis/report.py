@@ -214,7 +214,10 @@ def section_physics(page, data):
     if not cells:
         page.missing("The input had no truth (or physics was skipped): run a matrix on data/bsphiphi.vpev for the paper's tables 2-4.")
         return
-    pick = next((c for c in cells if c["config"]["candidates"] == 3), cells[0])
+    # The paper's tables are for N = 3; of those cells, the fastest backend's (the physics of the
+    # FMA backends is identical, tests/reco/BackendAgreementTest.cpp).
+    n3 = [c for c in cells if c["config"]["candidates"] == 3] or cells
+    pick = max(n3, key=lambda c: c["summary"]["median"])
     ph = pick["physics"]
     cats = ("velo", "long", "from_b", "from_d", "strange")
     page.p(f"{pick['id']}: {ph.get('tracks')} tracks, fake rate {100 * ph.get('fake_rate', 0):.2f}% (2 < eta < 5, not electrons).")
