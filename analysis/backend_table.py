@@ -43,7 +43,7 @@ def group_key(cell):
 
 def table(data):
     rows = []
-    cells = results.ok_cells(data)
+    cells = results.simd_cells(data)
     for key in sorted({group_key(c) for c in cells}):
         group = [c for c in cells if group_key(c) == key]
         scalar = next((c for c in group if c["config"]["backend"] == "scalar"), None)

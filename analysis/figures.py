@@ -17,7 +17,7 @@ COLOURS = dict(zip(ORDER, ("#555555", "#1f77b4", "#2ca02c", "#d62728", "#9467bd"
 
 def _cells(data, **want):
     out = []
-    for c in results.ok_cells(data):
+    for c in results.simd_cells(data):
         cfg = c["config"]
         if all(cfg.get(k) == v for k, v in want.items()):
             out.append(c)
@@ -27,7 +27,7 @@ def _cells(data, **want):
 def common_setting(data):
     """The most frequent (N, source, instrumentation) among the cells: what the threads and
     backend figures hold fixed."""
-    keys = [(c["config"]["candidates"], c["config"]["source"], c["config"]["instrumentation"]) for c in results.ok_cells(data)]
+    keys = [(c["config"]["candidates"], c["config"]["source"], c["config"]["instrumentation"]) for c in results.simd_cells(data)]
     if not keys:
         return None
     n3 = [k for k in keys if k[0] == 3 and k[1] == "buffered" and k[2]]
@@ -64,6 +64,13 @@ def throughput_vs_threads(data):
             f = model.cell_frequencies(c).get("scalar")
             if f:
                 freq_at.setdefault(tt, []).append(f)
+    # The Search by Pair baseline beside them (the paper's figures 12-13 left), dashed.
+    for tracker, colour in (("sbp-fast", "#17becf"), ("sbp-best", "#bcbd22")):
+        pts = sorted((c["config"]["threads"], _rate(c)) for c in results.ok_cells(data)
+                     if results.tracker_of(c) == tracker and c["config"]["processes"] == 1 and c["config"]["source"] == source and c["config"]["instrumentation"] == instr)
+        if pts:
+            ax.errorbar([p[0] for p in pts], [p[1][0] for p in pts], yerr=np.array([[p[1][1] for p in pts], [p[1][2] for p in pts]]),
+                        marker="s", ls="--", capsize=3, color=colour, label=f"{tracker} (scalar)")
     ax.set_xlabel("threads (1 process, pinned)")
     ax.set_ylabel("events/s (median; bars min-max)")
     ax.set_title(f"Throughput against threads, N = {n} (dotted: ideal from 1 thread)")
@@ -82,7 +89,7 @@ def throughput_vs_threads(data):
 
 
 def throughput_vs_n(data):
-    cells = [c for c in results.ok_cells(data) if c["config"]["threads"] == 1 and c["config"]["processes"] == 1]
+    cells = [c for c in results.simd_cells(data) if c["config"]["threads"] == 1 and c["config"]["processes"] == 1]
     ns = sorted({c["config"]["candidates"] for c in cells})
     if len(ns) < 2:
         return None
@@ -232,7 +239,7 @@ def kernels(data):
 
 def physics_vs_n(data):
     pts = {}
-    for c in results.ok_cells(data):
+    for c in results.simd_cells(data):
         if "physics" in c and c["config"]["threads"] == 1 and c["config"]["processes"] == 1:
             pts.setdefault(c["config"]["backend"], {})[c["config"]["candidates"]] = c["physics"]
     best = max(pts.items(), key=lambda kv: len(kv[1]), default=(None, {}))

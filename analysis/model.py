@@ -82,7 +82,7 @@ def machine_frequencies(data):
     probes around the cells where they have that class."""
     freq = dict(((data.get("machine") or {}).get("frequencies") or {}).get("median_ghz") or {})
     per_class = {}
-    for c in results.ok_cells(data):
+    for c in results.simd_cells(data):
         for cls, ghz in cell_frequencies(c).items():
             per_class.setdefault(cls, []).append(ghz)
     freq.update({cls: _median(v) for cls, v in per_class.items()})
@@ -104,7 +104,7 @@ def group_key(cell):
 def groups(data):
     """Cells that differ only in the backend, {key: {backend: cell}}."""
     out = {}
-    for c in results.ok_cells(data):
+    for c in results.simd_cells(data):
         out.setdefault(group_key(c), {})[c["config"]["backend"]] = c
     return out
 

@@ -230,6 +230,75 @@ def section_physics(page, data):
     page.figure("efficiency_vs_eta_docaz", figures.physics_vs_eta_docaz(ph), "Velo efficiency against eta and docaz (the paper's figure 15).")
 
 
+TRACKERS = ("sbp-fast", "sbp-best")
+
+
+def _by_round(cell):
+    return {r["round"]: r["events_per_s"] for r in cell["repetitions"]}
+
+
+def _tracking_us(cell):
+    st = model.stage_times(cell)
+    return statistics.median(1e6 * (r["seeding"] + r["extending"]) for r in st) if st else None
+
+
+def section_trackers(page, data):
+    page.h("SIMD tracking against the Search by Pair baseline")
+    cells = results.ok_cells(data)
+    base = {}
+    for c in cells:
+        t = results.tracker_of(c)
+        if t in TRACKERS:
+            cfg = c["config"]
+            base[(t, cfg["threads"], cfg["processes"], cfg["source"], cfg["instrumentation"])] = c
+    if not base:
+        page.missing("No Search by Pair cells: run a matrix with --trackers simd,sbp-fast,sbp-best.")
+        return
+    rows = []
+    for c in results.simd_cells(data):
+        cfg = c["config"]
+        if cfg["candidates"] != 3:
+            continue
+        row = [c["id"], fmt(c["summary"]["median"], ".0f")]
+        for t in TRACKERS:
+            b = base.get((t, cfg["threads"], cfg["processes"], cfg["source"], cfg["instrumentation"]))
+            if b is None:
+                row += ["-", "-", "-"]
+                continue
+            ra, rb = _by_round(c), _by_round(b)
+            ratios = [ra[k] / rb[k] for k in ra if k in rb and rb[k] > 0]
+            ta, tb = _tracking_us(c), _tracking_us(b)
+            row += [fmt(b["summary"]["median"], ".0f"), fmt(statistics.median(ratios) if ratios else None),
+                    fmt(tb / ta if ta and tb else None)]
+        rows.append(row)
+    page.p("Events/s of every SIMD cell at N = 3 beside the Search by Pair cell of the same threads, processes and source; the speed-up is the median "
+           "of the ratios within each round; the tracking speed-up is the ratio of the seeding + extending time per event (the Search by Pair's "
+           "tracking is all counted as seeding). The Search by Pair is scalar code, so it runs on one backend.")
+    page.raw(table(("SIMD cell", "events/s") + sum(((f"{t} events/s", f"x over {t}", f"tracking x over {t}") for t in TRACKERS), ()), rows))
+    phys = {}
+    for c in cells:
+        if "physics" not in c:
+            continue
+        t = results.tracker_of(c)
+        if t == "simd" and c["config"]["candidates"] != 3:
+            continue
+        if t not in phys or c["summary"]["median"] > phys[t]["summary"]["median"]:
+            phys[t] = c
+    if len(phys) < 2:
+        page.missing("The physics side by side needs an input with truth (e.g. data/bsphiphi.vpev) in the matrix.")
+        return
+    cats = ("velo", "from_b", "from_d", "strange")
+    order = [t for t in ("sbp-fast", "sbp-best", "simd") if t in phys]
+    label = lambda t: t if t != "simd" else f"SIMD ({phys[t]['config']['backend']}, N = 3)"
+    page.p("The paper's tables 2 (efficiency, fakes), 3 (clones) and 4 (hit efficiencies), 2 < eta < 5, not electrons, in %:")
+    page.raw(table(("tracker", "fakes") + cats, [(label(t), fmt(100 * phys[t]["physics"]["fake_rate"])) +
+                                                  tuple(fmt(100 * phys[t]["physics"]["categories"][k]["efficiency"]) for k in cats) for t in order]))
+    page.raw(table(("tracker",) + tuple(f"{k} clones" for k in cats), [(label(t),) + tuple(fmt(100 * phys[t]["physics"]["categories"][k]["clone_rate"]) for k in cats)
+                                                                       for t in order]))
+    for key, name in (("hit_efficiency", "all hits"), ("first3_hit_efficiency", "first 3 hits"), ("last_hit_efficiency", "last hit")):
+        page.raw(table((f"hit efficiency, {name}",) + cats, [(label(t),) + tuple(fmt(100 * phys[t]["physics"]["categories"][k][key]) for k in cats) for t in order]))
+
+
 def section_flags(page, data):
     page.h("Flagged cells")
     flagged = [(c["id"], "; ".join(c["flags"])) for c in results.ok_cells(data) if c.get("flags")]
@@ -256,6 +325,7 @@ def one_file(page, data, path):
     section_capacity(page, data)
     section_counters(page, data)
     section_physics(page, data)
+    section_trackers(page, data)
     section_flags(page, data)
 
 

@@ -33,3 +33,12 @@ def validate(data):
 
 def ok_cells(data):
     return [c for c in data.get("cells", []) if c.get("status") in ("ok", "partial") and c.get("repetitions")]
+
+
+def tracker_of(cell):
+    return cell.get("config", {}).get("tracker", "simd")
+
+
+def simd_cells(data):
+    """The measured cells of the SIMD tracker (what the backend figures and the model use)."""
+    return [c for c in ok_cells(data) if tracker_of(c) == "simd"]

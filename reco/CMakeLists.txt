@@ -10,6 +10,7 @@ add_library(velobench_reco
   Pipeline.cpp
   TrackingParameters.cpp
   SeedAcceptance.cpp
+  SearchByPair.cpp
   SharedHitSeeding.cpp
   TrackingBackend.cpp
   TrackingContainers.cpp

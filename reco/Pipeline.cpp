@@ -33,6 +33,20 @@ void Reconstruction::run(const Event& ev, StageTicks* ticks) {
   }
   m_tracker.computePhi(m_hits);
   const std::uint64_t t1 = __rdtsc();
+  if (m_config.tracker != Tracker::Simd) {
+    // The baseline: its pair search and extension interleave, so its tracking time is all
+    // counted as seeding; none of the SIMD tracker's additions run after it.
+    searchByPair(m_hits, m_config.params, m_searchByPair, m_tracks);
+    const std::uint64_t t2 = __rdtsc();
+    if (m_config.fit) fitTracks(m_hits, m_tracks, m_fitted);
+    const std::uint64_t t3 = __rdtsc();
+    if (ticks) {
+      ticks->preparation += t1 - t0;
+      ticks->seeding += t2 - t1;
+      ticks->fit += t3 - t2;
+    }
+    return;
+  }
   m_tracking.seedingTicks = 0;
   m_tracker.findTracks(m_config.candidates, m_hits, m_config.params, m_tracking, m_tracks);
   const std::uint64_t t2 = __rdtsc();

@@ -13,6 +13,7 @@
 #include "reco/EventHits.h"
 #include "reco/Fit.h"
 #include "reco/OverlapSeeding.h"
+#include "reco/SearchByPair.h"
 #include "reco/SharedHitSeeding.h"
 #include "reco/TrackMerging.h"
 #include "reco/Tracking.h"
@@ -23,6 +24,7 @@ namespace velobench {
 enum class HitSource { Raw, Mc };
 
 struct PipelineConfig {
+  Tracker tracker = Tracker::Simd;
   Backend backend = Backend::Scalar;  // already resolved (see resolveBackend)
   int candidates = 3;
   TrackingParameters params;
@@ -74,6 +76,7 @@ private:
   FreeHits m_freeHits;  // for the overlap and shared-hit seeds
   OverlapSeedWorkspace m_overlapSeeds;
   SharedHitSeedWorkspace m_sharedHitSeeds;
+  SearchByPairWorkspace m_searchByPair;
   EventHits m_hits;
   TrackList m_tracks;
   std::vector<FittedTrack> m_fitted;

@@ -54,3 +54,29 @@ TrackingParameters trackingPreset(const std::string& name) {
 }
 
 }  // namespace velobench
+
+namespace velobench {
+
+const char* trackerName(Tracker t) {
+  switch (t) {
+    case Tracker::Simd: return "simd";
+    case Tracker::SbpFast: return "sbp-fast";
+    case Tracker::SbpBest: return "sbp-best";
+  }
+  return "?";
+}
+
+Tracker parseTracker(const std::string& name) {
+  for (Tracker t : {Tracker::Simd, Tracker::SbpFast, Tracker::SbpBest})
+    if (name == trackerName(t)) return t;
+  throw std::invalid_argument("unknown tracker '" + name + "' (simd, sbp-fast, sbp-best)");
+}
+
+void applyTrackerConfiguration(Tracker t, TrackingParameters& p) {
+  if (t == Tracker::SbpFast) {
+    p.sbpPhiWindow = 3.0f;
+    p.sbpMaxR2Beam = 25.0f;
+  }
+}
+
+}  // namespace velobench

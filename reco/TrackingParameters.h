@@ -31,7 +31,16 @@ namespace velobench {
   X(float, maxScatterOverlapSeed,   max_scatter_overlap_seed,    0.03f,  "mm^2", "the third hit of an overlap seed") \
   X(bool,  sharedHitSeeds,          shared_hit_seeds,            true,   "", "3-hit tracks from a free pair and a track's first hit (SharedHitSeeding.h)") \
   X(float, sharedHitSeedMaxSlope,   shared_hit_seed_max_slope,   0.2f,   "", "largest slopes dx/dz and dy/dz (absolute) of the free pair of a shared-hit seed") \
-  X(float, maxScatterSharedHitSeed, max_scatter_shared_hit_seed, 0.005f, "mm^2", "the shared first hit's squared distance to the pair's line")
+  X(float, maxScatterSharedHitSeed, max_scatter_shared_hit_seed, 0.005f, "mm^2", "the shared first hit's squared distance to the pair's line") \
+  X(float, sbpPhiWindow,            sbp_phi_window,              20.0f,  "deg", "Search by Pair: phi window of a seed pair and of the extension search (sbp-fast: 3)") \
+  X(float, sbpMaxSlope,             sbp_max_slope,               0.4f,   "", "Search by Pair: largest slopes dx/dz and dy/dz (absolute) of a seed (acceptance)") \
+  X(float, sbpMaxR2Beam,            sbp_max_r2_beam,             0.0f,   "mm^2", "Search by Pair speed flag: largest squared distance of a seed's line to the beam axis, 0 for none (sbp-fast: 25)") \
+  X(float, sbpExtrapolationTolerance, sbp_extrapolation_tolerance, 0.2f, "mm", "Search by Pair: search window around the extrapolated position") \
+  X(float, sbpMaxScatter,           sbp_max_scatter,             0.004f, "rad", "Search by Pair: scattering angle the search window grows by, per mm of z") \
+  X(int,   sbpMaxMissed,            sbp_max_missed,              3,      "planes", "Search by Pair: consecutive planes without a hit that end the search") \
+  X(float, sbpMaxChi2PerHit,        sbp_max_chi2_per_hit,        60.0f, "", "Search by Pair: largest chi2 per degree of freedom (pixel resolution only) of a track of 4 or more hits") \
+  X(float, sbpMaxChi2Short,         sbp_max_chi2_short,          6.0f,   "", "Search by Pair: largest chi2 per degree of freedom of a 3-hit track") \
+  X(float, sbpMaxR2BeamShort,       sbp_max_r2_beam_short,       1.0f,   "mm^2", "Search by Pair: largest squared distance of a 3-hit track's line to the beam axis")
 // clang-format on
 
 struct TrackingParameters {
@@ -57,5 +66,14 @@ const std::vector<TrackingParameterInfo>& trackingParameterList();
 const std::vector<std::string>& trackingPresetNames();
 // std::invalid_argument for an unknown name.
 TrackingParameters trackingPreset(const std::string& name);
+
+// The tracker a reconstruction runs: the SIMD tracking of the paper, or the Search by Pair
+// baseline in its two configurations (reco/SearchByPair.h).
+enum class Tracker { Simd, SbpFast, SbpBest };
+const char* trackerName(Tracker t);          // "simd", "sbp-fast", "sbp-best"
+Tracker parseTracker(const std::string& name);  // std::invalid_argument for an unknown one
+// The configuration's values over `p`: sbp-fast narrows the phi window to 3 degrees and turns on
+// the beam-distance speed flag (25 mm^2); the others change nothing.
+void applyTrackerConfiguration(Tracker t, TrackingParameters& p);
 
 }  // namespace velobench

@@ -21,6 +21,7 @@ add_executable(velobench_tests
   reco/GecTest.cpp
   reco/OverlapSeedingTest.cpp
   reco/PipelineTest.cpp
+  reco/SearchByPairTest.cpp
   reco/SharedHitSeedingTest.cpp
   reco/TrackingTest.cpp
   reco/TrackMergingTest.cpp

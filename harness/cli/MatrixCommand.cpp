@@ -40,12 +40,13 @@ volatile sig_atomic_t g_signal = 0;
 void onSignal(int s) { g_signal = s; }
 
 struct CellSpec {
+  std::string tracker;
   std::string backend;
   int threads, candidates, processes;
   std::string source;
   bool instrumentation;
   std::string id() const {
-    std::string s = backend + "/t" + std::to_string(threads) + "/N" + std::to_string(candidates) + "/p" + std::to_string(processes) + "/" + source;
+    std::string s = (tracker == "simd" ? "" : tracker + "/") + backend + "/t" + std::to_string(threads) + "/N" + std::to_string(candidates) + "/p" + std::to_string(processes) + "/" + source;
     return instrumentation ? s : s + "/uninstrumented";
   }
 };
@@ -130,7 +131,10 @@ void addMatrixCommand(CLI::App& app, Common& common) {
   cmd->add_option("--instrumentation", opt->instrumentation, "on, off or on,off (event and stage times, counters)")->capture_default_str();
   cmd->add_option("--repetitions,-r", opt->repetitions, "Repetitions of every cell, interleaved")->capture_default_str()->check(CLI::Range(1, 1000));
   cmd->add_option("--events,-e", opt->events, "Events per process and repetition (default as velobench run)");
-  cmd->add_option("--tracker", opt->tracker, "Tracker: simd (the reconstruction)")->capture_default_str()->check(CLI::IsMember({"simd"}));
+  cmd->add_option("--trackers,--tracker", opt->tracker,
+                  "Trackers: simd, sbp-fast, sbp-best (comma-separated; the Search by Pair cells run once, on the scalar backend and the first N: "
+                  "it is scalar code without N)")
+      ->capture_default_str();
   cmd->add_option("--preset", opt->preset, "Tracking parameters: default or paper")->capture_default_str()->check(CLI::IsMember({"default", "paper"}));
   cmd->add_option("--gec", opt->gec, "Global event cut (as velobench run)")->capture_default_str();
   cmd->add_option("--kernels", opt->kernels, "Also run the kernel benchmarks matching this regex (velobench-kernels) into the file");
@@ -156,7 +160,9 @@ void addMatrixCommand(CLI::App& app, Common& common) {
                procs = parseIntList("--processes", o.processes);
     for (int n : ns)
       if (!isCompiledCandidateCount(n)) throwInputError("--candidates", "N = " + std::to_string(n) + " is not compiled in (" + candidateCountList() + ")");
-    const auto sources = splitList(o.sources), instr = splitList(o.instrumentation);
+    const auto sources = splitList(o.sources), instr = splitList(o.instrumentation), trackers = splitList(o.tracker);
+    for (const auto& t : trackers)
+      if (t != "simd" && t != "sbp-fast" && t != "sbp-best") throwInputError("--trackers", "'" + t + "' is not simd, sbp-fast or sbp-best");
     for (const auto& s : sources)
       if (s != "buffered" && s != "direct") throwInputError("--sources", "'" + s + "' is not buffered or direct");
     for (const auto& s : instr)
@@ -165,16 +171,19 @@ void addMatrixCommand(CLI::App& app, Common& common) {
     // The cells, in a fixed order; the skipped ones say why.
     nlohmann::json cells = nlohmann::json::array();
     std::vector<CellSpec> specs;
+    for (const auto& tracker : trackers)
     for (const auto& b : backends)
       for (int t : threads)
         for (int n : ns)
           for (int p : procs)
             for (const auto& s : sources)
               for (const auto& i : instr) {
-                CellSpec c{b, t, n, p, s, i == "on"};
+                if (tracker != "simd" && (b != backends.front() || n != ns.front())) continue;
+                const std::string backend = tracker == "simd" ? b : "scalar";
+                CellSpec c{tracker, backend, t, n, p, s, i == "on"};
                 nlohmann::json cell = {{"id", c.id()},
                                        {"config",
-                                        {{"backend", b},
+                                        {{"backend", backend},
                                          {"threads", t},
                                          {"candidates", n},
                                          {"processes", p},
@@ -183,12 +192,12 @@ void addMatrixCommand(CLI::App& app, Common& common) {
                                          {"source", s},
                                          {"instrumentation", c.instrumentation},
                                          {"preset", o.preset},
-                                         {"tracker", o.tracker}}},
+                                         {"tracker", tracker}}},
                                        {"status", "pending"},
                                        {"repetitions", nlohmann::json::array()}};
-                if (!cpuSupports(*parseBackend(b))) {
+                if (!cpuSupports(*parseBackend(backend))) {
                   cell["status"] = "skipped";
-                  cell["reason"] = "this CPU lacks " + std::string(backendInfo(*parseBackend(b)).isa);
+                  cell["reason"] = "this CPU lacks " + std::string(backendInfo(*parseBackend(backend)).isa);
                 } else {
                   try {
                     cell["plan"] = toJson(planPlacement(machine, {bind, p, t, o.smt}));
@@ -314,6 +323,7 @@ void addMatrixCommand(CLI::App& app, Common& common) {
                                        "--backend",   c.backend,    "--threads",         std::to_string(c.threads), "--candidates", std::to_string(c.candidates),
                                        "--processes", std::to_string(c.processes), "--bind", o.bind, "--source", c.source,
                                        "--preset",    o.preset,     "--gec",             o.gec,         "--repetitions", "1",
+                                       "--tracker",   c.tracker,
                                        "--round",     std::to_string(t.round), "--cv-threshold", std::to_string(o.cvThreshold),
                                        "--frequency-threshold", std::to_string(o.frequencyThreshold), "--json", json};
       if (o.smt) args.push_back("--smt");
@@ -359,11 +369,11 @@ void addMatrixCommand(CLI::App& app, Common& common) {
 
     // Speed-ups over scalar as ratios within each round (both measured minutes apart at most).
     for (auto& cell : results["cells"]) {
-      if (cell["config"]["backend"] == "scalar" || cell["repetitions"].empty()) continue;
+      if (cell["config"]["backend"] == "scalar" || cell["repetitions"].empty() || cell["config"]["tracker"] != "simd") continue;
       for (const auto& base : results["cells"]) {
         nlohmann::json a = cell["config"], b = base["config"];
         a.erase("backend"), b.erase("backend"), a.erase("backend_flags"), b.erase("backend_flags");
-        if (base["config"]["backend"] != "scalar" || a != b) continue;
+        if (base["config"]["backend"] != "scalar" || base["config"]["tracker"] != "simd" || a != b) continue;
         std::vector<double> ratios;
         nlohmann::json perRound = nlohmann::json::array();
         for (const auto& r : cell["repetitions"])

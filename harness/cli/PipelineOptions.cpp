@@ -5,8 +5,15 @@
 
 namespace velobench::cli {
 
-void PipelineOptions::add(CLI::App* cmd, const char* defaultGec) {
+void PipelineOptions::add(CLI::App* cmd, const char* defaultGec, bool withTruthTracker) {
   gec = defaultGec;
+  std::vector<std::string> trackers = {"simd", "sbp-fast", "sbp-best"};
+  if (withTruthTracker) trackers.push_back("truth");
+  cmd->add_option("--tracker", tracker,
+                  std::string("simd: the SIMD tracking; sbp-fast, sbp-best: the 2018 Search by Pair baseline") +
+                      (withTruthTracker ? "; truth: perfect tracks from the truth" : ""))
+      ->capture_default_str()
+      ->check(CLI::IsMember(trackers));
   std::vector<std::string> names;
   for (Backend b : kAllBackends) names.push_back(backendName(b));
   cmd->add_option("--backend", backend, backendNameList() + " (default: the best this CPU runs, or VELOBENCH_BACKEND)")
@@ -54,8 +61,11 @@ GecConfig PipelineOptions::gecConfig() const {
   }
 }
 
+Tracker PipelineOptions::trackerKind() const { return tracker == "truth" ? Tracker::Simd : parseTracker(tracker); }
+
 TrackingParameters PipelineOptions::parameters() const {
   TrackingParameters p = trackingPreset(preset);
+  applyTrackerConfiguration(trackerKind(), p);
   const auto& list = trackingParameterList();
   for (std::size_t i = 0; i < list.size(); ++i)
     if (m_options[i]->count() > 0) std::visit([&](auto m) { p.*m = m_given.*m; }, list[i].member);
@@ -64,6 +74,7 @@ TrackingParameters PipelineOptions::parameters() const {
 
 PipelineConfig PipelineOptions::pipelineConfig(Backend b, int n) const {
   PipelineConfig c;
+  c.tracker = trackerKind();
   c.backend = b;
   c.candidates = n;
   c.params = parameters();
@@ -77,6 +88,7 @@ nlohmann::json PipelineOptions::parametersJson() const {
   for (const auto& info : trackingParameterList()) std::visit([&](auto m) { j[info.key] = p.*m; }, info.member);
   j["hits"] = hits;
   j["preset"] = preset;
+  j["tracker"] = tracker;
   return j;
 }
 

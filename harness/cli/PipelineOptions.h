@@ -18,14 +18,17 @@ struct PipelineOptions {
   std::string gec;      // "", "off" or a fraction
   std::uint64_t gecMaxSps = 0;
   std::string hits = "raw";
+  std::string tracker = "simd";  // simd, sbp-fast, sbp-best (and truth for validate)
 
-  void add(CLI::App* cmd, const char* defaultGec);
+  // `withTruthTracker`: also offer --tracker truth (validate).
+  void add(CLI::App* cmd, const char* defaultGec, bool withTruthTracker = false);
+  Tracker trackerKind() const;  // truth counts as simd (it runs no reconstruction)
   BackendChoice chooseBackend() const;  // prints nothing; the caller reports the choice
   GecConfig gecConfig() const;
   // The preset's values, with every option given on the command line over them.
   TrackingParameters parameters() const;
   PipelineConfig pipelineConfig(Backend b, int n) const;
-  nlohmann::json parametersJson() const;  // every parameter, the hits and the preset
+  nlohmann::json parametersJson() const;  // every parameter, the hits, the preset and the tracker
 
 private:
   TrackingParameters m_given;               // what the options parse into

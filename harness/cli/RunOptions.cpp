@@ -54,7 +54,8 @@ std::vector<std::string> RunOptions::counterNames() const {
 }
 
 std::string RunOptions::cellId(Backend selected) const {
-  std::string id = std::string(backendName(selected)) + "/t" + std::to_string(threads) + "/N" + std::to_string(pipeline.candidates) + "/p" +
+  const std::string prefix = pipeline.tracker == "simd" ? "" : pipeline.tracker + "/";
+  std::string id = prefix + std::string(backendName(selected)) + "/t" + std::to_string(threads) + "/N" + std::to_string(pipeline.candidates) + "/p" +
                    std::to_string(processes) + "/" + bind + (smtFirst ? "+smt" : "") + "/" + source;
   if (!instrumentation) id += "/uninstrumented";
   return id;
@@ -74,7 +75,7 @@ nlohmann::json RunOptions::configJson(const BackendChoice& choice) const {
           {"events_per_process", events},
           {"preset", pipeline.preset},
           {"hits", pipeline.hits},
-          {"tracker", "simd"}};
+          {"tracker", pipeline.tracker}};
 }
 
 }  // namespace velobench::cli

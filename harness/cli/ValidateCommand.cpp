@@ -42,7 +42,7 @@ std::vector<int> parseList(const std::string& s) {
 
 void addValidateCommand(CLI::App& app, Common& common) {
   struct Options {
-    std::string input, tracker = "simd", json, dump, scan;
+    std::string input, json, dump, scan;
     std::size_t maxEvents = 0;
     bool explain = false;
     PipelineOptions pipeline;
@@ -50,15 +50,12 @@ void addValidateCommand(CLI::App& app, Common& common) {
   auto opt = std::make_shared<Options>();
   auto* cmd = app.add_subcommand("validate", "Physics performance against Monte-Carlo truth (paper tables 2-4)");
   cmd->add_option("--input", opt->input, "Events with truth (.vpev, velopix .json or folder)")->required()->check(CLI::ExistingPath);
-  cmd->add_option("--tracker", opt->tracker, "simd: the reconstruction; truth: perfect tracks from the truth")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"simd", "truth"}));
   cmd->add_option("--json", opt->json, "Write the figures as JSON to this file");
   cmd->add_option("--dump-tracks", opt->dump, "Write every event's tracks as lists of input cluster indices (JSON)");
   cmd->add_option("--scan-candidates", opt->scan, "Comma-separated N values: efficiencies and fake rate against N");
   cmd->add_flag("--explain", opt->explain, "Also sort the clones, missed particles, lost last hits and fakes by cause");
   cmd->add_option("--max-events", opt->maxEvents, "Validate at most this many events (0: all)");
-  opt->pipeline.add(cmd, "");
+  opt->pipeline.add(cmd, "", true);
   cmd->callback([opt, &common] {
     SensorOffsetMap offsets;  // the frame the events were made in (EventFile.h)
     auto events = loadEvents(opt->input, common.geometryPath, opt->maxEvents, &offsets);
@@ -83,7 +80,7 @@ void addValidateCommand(CLI::App& app, Common& common) {
       Reconstruction reco(geometry, opt->pipeline.pipelineConfig(choice.selected, n));
       for (auto i : kept.kept) {
         const Event& ev = events[i];
-        if (opt->tracker == "truth") {
+        if (opt->pipeline.tracker == "truth") {
           const auto tracks = truthTracks(ev.truth);
           validator.addEvent(ev.truth, tracks);
           if (dump) (*dump)["events"].push_back({{"event", ev.number}, {"tracks", tracks}});
@@ -112,20 +109,22 @@ void addValidateCommand(CLI::App& app, Common& common) {
     dump["input"] = opt->input;
     dump["events"] = nlohmann::json::array();
     const auto [result, bankErrors] = validateWith(opt->pipeline.candidates, opt->dump.empty() ? nullptr : &dump);
-    if (opt->tracker == "simd")
+    if (opt->pipeline.tracker == "simd")
       std::printf("tracker simd: backend %s%s%s, N = %d, hits %s\n", backendName(choice.selected), choice.note.empty() ? "" : " - ",
                   choice.note.c_str(), opt->pipeline.candidates, opt->pipeline.hits.c_str());
+    else if (opt->pipeline.tracker != "truth")
+      std::printf("tracker %s: the Search by Pair baseline (scalar), hits %s\n", opt->pipeline.tracker.c_str(), opt->pipeline.hits.c_str());
     else
       std::printf("tracker truth: perfect tracks from the Monte-Carlo truth\n");
     std::printf("%s", toText(result).c_str());
     if (opt->explain) std::printf("\n%s", toText(losses.result()).c_str());
     if (!opt->json.empty()) {
       nlohmann::json j = toJson(result);
-      j["tracker"] = opt->tracker;
+      j["tracker"] = opt->pipeline.tracker;
       j["input"] = opt->input;
       j["gec"] = gec.describe();
       j["events_input"] = events.size();
-      if (opt->tracker == "simd") {
+      if (opt->pipeline.tracker != "truth") {
         j["backend"] = backendName(choice.selected);
         j["backend_requested"] = backendName(choice.requested);
         j["candidates"] = opt->pipeline.candidates;

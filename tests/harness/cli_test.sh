@@ -18,7 +18,7 @@ check "truth tracker: 100% efficiency, no fakes" "$py -c 'import json; j=json.lo
 check "validate simd exits 0" "[ $? -eq 0 ]"
 check "validate JSON keys" "$py -c 'import json; j=json.load(open(\"$tmp/simd.json\")); c=j[\"categories\"][\"velo\"]; assert all(k in c for k in (\"reconstructible\",\"reconstructed\",\"efficiency\",\"clones\",\"clone_rate\",\"hit_efficiency\",\"first3_hit_efficiency\",\"last_hit_efficiency\")); assert \"categories_all\" in j and 0<=j[\"fake_rate\"]<=1'"
 "$vb" parameters --json >"$tmp/parameters.json"
-check "validate JSON parameters: every row of velobench parameters, the hits and the preset" "$py -c 'import json; p=json.load(open(\"$tmp/simd.json\"))[\"parameters\"]; rows=json.load(open(\"$tmp/parameters.json\")); assert len(rows)>=18; assert set(p)=={r[\"key\"] for r in rows}|{\"hits\",\"preset\"}, sorted(p); assert p[\"preset\"]==\"default\"'"
+check "validate JSON parameters: every row of velobench parameters, the hits and the preset" "$py -c 'import json; p=json.load(open(\"$tmp/simd.json\"))[\"parameters\"]; rows=json.load(open(\"$tmp/parameters.json\")); assert len(rows)>=18; assert set(p)=={r[\"key\"] for r in rows}|{\"hits\",\"preset\",\"tracker\"}, sorted(p); assert p[\"preset\"]==\"default\" and p[\"tracker\"]==\"simd\"'"
 "$vb" validate --input "$src/data/bsphiphi.vpev" --max-events 3 --preset paper --max-scatter-3hits 0.015 --json "$tmp/paper.json" >/dev/null
 check "--preset paper, an option over it" "$py -c 'import json; p=json.load(open(\"$tmp/paper.json\"))[\"parameters\"]; assert p[\"preset\"]==\"paper\" and p[\"seeding_rounds\"]==1 and not p[\"merge_segments\"] and abs(p[\"max_scatter_seeding\"]-0.1)<1e-6 and abs(p[\"max_scatter_3hits\"]-0.015)<1e-6'"
 sed -n '/<!-- parameters:begin -->/,/<!-- parameters:end -->/p' "$src/README.md" | sed '1d;$d' >"$tmp/readme-table.md"
@@ -36,6 +36,11 @@ check "dump-tracks has every event" "$py -c 'import json; j=json.load(open(\"$tm
 "$vb" run --input "$src/data/minbias.vpev" --events 300 --json "$tmp/run.json" >/dev/null
 check "run exits 0" "[ $? -eq 0 ]"
 check "run JSON keys" "$py -c 'import json; j=json.load(open(\"$tmp/run.json\")); c=j[\"cells\"][0]; r=c[\"repetitions\"][0]; assert j[\"kind\"]==\"run\" and r[\"events_per_s\"]>0 and c[\"config\"][\"threads\"]==1 and c[\"config\"][\"candidates\"]==3 and r[\"events\"]==300 and c[\"tracks\"]>0; assert set(r[\"stage_seconds\"])=={\"preparation\",\"seeding\",\"extending\",\"merging\",\"fit\"}'"
+
+"$vb" validate --input "$src/data/bsphiphi.vpev" --max-events 10 --tracker sbp-fast --json "$tmp/sbp.json" >/dev/null
+check "validate --tracker sbp-fast: the configuration's values recorded" "$py -c 'import json; j=json.load(open(\"$tmp/sbp.json\")); p=j[\"parameters\"]; assert j[\"tracker\"]==\"sbp-fast\" and p[\"tracker\"]==\"sbp-fast\" and abs(p[\"sbp_phi_window\"]-3)<1e-6 and p[\"sbp_max_r2_beam\"]>0 and j[\"tracks\"]>0'"
+"$vb" validate --input "$src/data/bsphiphi.vpev" --max-events 10 --tracker sbp-best --sbp-phi-window 10 --json "$tmp/sbp.json" >/dev/null
+check "validate --tracker sbp-best with an option over it" "$py -c 'import json; p=json.load(open(\"$tmp/sbp.json\"))[\"parameters\"]; assert abs(p[\"sbp_phi_window\"]-10)<1e-6 and p[\"sbp_max_r2_beam\"]==0'"
 
 "$vb" import --format mdf -o "$tmp/mdf.vpev" "$src/data/minbias_2018_10events.mdf" >/dev/null
 check "import mdf" "[ $? -eq 0 ] && [ -s $tmp/mdf.vpev ]"

@@ -78,6 +78,10 @@ check "another schema version refused by velobench" "[ $? -eq 2 ] && grep -q 'sc
 "$src/scripts/validate-results" "$tmp/v99.json" 2>"$tmp/err" >/dev/null
 check "and by the Python reader" "[ $? -eq 2 ] && grep -q 'schema version 99' $tmp/err"
 
+# A matrix of the three trackers: the Search by Pair cells once each, on scalar.
+"$vb" matrix --trackers simd,sbp-fast,sbp-best --backends avx2 --threads 1 --candidates 1,3 -r 1 --events 150 --out "$tmp/trackers.json" >/dev/null 2>&1
+check "trackers in one matrix" "valid $tmp/trackers.json && $py -c 'import json; ids=sorted(c[\"id\"] for c in json.load(open(\"$tmp/trackers.json\"))[\"cells\"]); assert ids==[\"avx2/t1/N1/p1/buffered\",\"avx2/t1/N3/p1/buffered\",\"sbp-best/scalar/t1/N1/p1/buffered\",\"sbp-fast/scalar/t1/N1/p1/buffered\"], ids'"
+
 # SIGTERM: the finished repetitions stay, the matrix says how to resume, exit 128 + 15.
 t="$tmp/term.json"
 "$vb" matrix --backends scalar --threads 1 -r 3 --events 400 --out "$t" >/dev/null 2>"$tmp/term.err" &
