@@ -35,8 +35,8 @@ namespace velobench {
   X(float, sbpPhiWindow,            sbp_phi_window,              20.0f,  "deg", "Search by Pair: phi window of a seed pair and of the extension search (sbp-fast: 3)") \
   X(float, sbpMaxSlope,             sbp_max_slope,               0.4f,   "", "Search by Pair: largest slopes dx/dz and dy/dz (absolute) of a seed (acceptance)") \
   X(float, sbpMaxR2Beam,            sbp_max_r2_beam,             0.0f,   "mm^2", "Search by Pair speed flag: largest squared distance of a seed's line to the beam axis, 0 for none (sbp-fast: 25)") \
-  X(float, sbpExtrapolationTolerance, sbp_extrapolation_tolerance, 0.2f, "mm", "Search by Pair: search window around the extrapolated position") \
-  X(float, sbpMaxScatter,           sbp_max_scatter,             0.004f, "rad", "Search by Pair: scattering angle the search window grows by, per mm of z") \
+  X(float, sbpExtrapolationTolerance, sbp_extrapolation_tolerance, 0.15f, "mm", "Search by Pair: search window around the extrapolated position") \
+  X(float, sbpMaxScatter,           sbp_max_scatter,             0.002f, "rad", "Search by Pair: scattering angle the search window grows by, per mm of z") \
   X(int,   sbpMaxMissed,            sbp_max_missed,              3,      "planes", "Search by Pair: consecutive planes without a hit that end the search") \
   X(float, sbpMaxChi2PerHit,        sbp_max_chi2_per_hit,        60.0f, "", "Search by Pair: largest chi2 per degree of freedom (pixel resolution only) of a track of 4 or more hits") \
   X(float, sbpMaxChi2Short,         sbp_max_chi2_short,          6.0f,   "", "Search by Pair: largest chi2 per degree of freedom of a 3-hit track") \
