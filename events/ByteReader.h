@@ -61,8 +61,23 @@ private:
 
 std::vector<std::uint8_t> readWholeFile(const std::string& path);
 
-// Writes `bytes` to `path` through a temporary file in the same folder and a rename,
-// so that a reader never sees a half-written file.
+// Writes `bytes` to `path`. A regular file (or a new one) is written through a temporary file in
+// the same folder and a rename, so that a reader never sees it half-written; a symlink is
+// followed and its target replaced that way (the link stays); "-" is standard output (see
+// reserveStdoutForData) and anything else that exists and is not a regular file (a device, a
+// FIFO) is written directly.
 void writeFileAtomically(const std::string& path, std::span<const std::uint8_t> bytes);
+
+// Several outputs, all or nothing: every regular file is staged under its temporary name
+// first, and only when all are written are they renamed (and "-" and devices written).
+struct PendingOutput {
+  std::string path;
+  std::vector<std::uint8_t> bytes;
+};
+void writeFilesAtomically(const std::vector<PendingOutput>& outputs);
+
+// When an output is "-", the data must own standard output: this sends what the command prints
+// for people (stdout) to stderr from now on, and keeps the original standard output for data.
+void reserveStdoutForData();
 
 }  // namespace velobench

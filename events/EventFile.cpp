@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <limits>
 
 #include "events/ByteReader.h"
 #include "events/Crc32.h"
@@ -117,13 +118,20 @@ Event decodeEventPayload(std::span<const std::uint8_t> payload, const std::strin
     in.readArray(c.y, n, "cluster y");
     in.readArray(c.z, n, "cluster z");
     if (in.read<std::uint32_t>("time flag")) in.readArray(c.t, n, "cluster t");
+    for (const auto* column : {&c.x, &c.y, &c.z, &c.t})
+      for (float v : *column)
+        if (!std::isfinite(v)) in.fail("a cluster coordinate is not finite");
     const auto nParticles = in.read<std::uint32_t>("particle count");
     if (nParticles > in.remaining() / 40) in.fail("particle count " + std::to_string(nParticles) + " larger than the record");
     ev.truth.particles.resize(nParticles);
     for (auto& p : ev.truth.particles) {
       p.key = in.read<std::int64_t>("particle key");
       p.pid = in.read<std::int32_t>("particle pid");
-      for (float* f : {&p.p, &p.pt, &p.eta, &p.phi, &p.charge}) *f = in.read<float>("particle kinematics");
+      for (float* f : {&p.p, &p.pt, &p.eta, &p.phi, &p.charge}) {
+        *f = in.read<float>("particle kinematics");
+        if (!std::isfinite(*f)) in.fail("particle kinematics not finite");
+      }
+      if (p.pid == std::numeric_limits<std::int32_t>::min()) in.fail("particle pid -2^31 is not a PDG code");
       p.flags = in.read<std::uint32_t>("particle flags");
       const auto h = in.read<std::uint32_t>("particle cluster count");
       in.readArray(p.clusters, h, "particle clusters");

@@ -1,6 +1,7 @@
 #include "events/MdfReader.h"
 
 #include <array>
+#include <cstdio>
 
 #include "events/ByteReader.h"
 
@@ -11,6 +12,19 @@ constexpr std::uint16_t kBankMagic = 0xCBCB;
 constexpr std::size_t kGenericHeaderSize = 20;
 constexpr std::size_t kBankHeaderSize = 8;
 }  // namespace
+
+std::uint32_t mdfHash32(std::span<const std::uint8_t> bytes) {
+  std::uint32_t h = 0;
+  for (std::uint8_t b : bytes) {
+    h += static_cast<std::uint32_t>(static_cast<std::int32_t>(static_cast<std::int8_t>(b)));  // LHCb hashes signed chars
+    h += h << 10;
+    h ^= h >> 6;
+  }
+  h += h << 3;
+  h ^= h >> 11;
+  h += h << 15;
+  return h;
+}
 
 MdfReader::MdfReader(std::string path) : m_path(std::move(path)), m_bytes(readWholeFile(m_path)) {
   std::size_t pos = 0;
@@ -23,7 +37,7 @@ MdfReader::MdfReader(std::string path) : m_path(std::move(path)), m_bytes(readWh
     const auto size0 = hdr.read<std::uint32_t>("size");
     const auto size1 = hdr.read<std::uint32_t>("size");
     const auto size2 = hdr.read<std::uint32_t>("size");
-    hdr.read<std::uint32_t>("checksum");
+    const auto checksum = hdr.read<std::uint32_t>("checksum");
     const auto compression = hdr.read<std::uint8_t>("compression");
     const auto headerByte = hdr.read<std::uint8_t>("header type");
     hdr.read<std::uint16_t>("spare");
@@ -32,6 +46,14 @@ MdfReader::MdfReader(std::string path) : m_path(std::move(path)), m_bytes(readWh
     const std::size_t subHeader = std::size_t(headerByte & 0x0F) * 4;
     if (size0 < kGenericHeaderSize + subHeader) hdr.fail("MDF event size " + std::to_string(size0) + " smaller than its header");
     if (size0 > n - pos) hdr.fail("MDF event of " + std::to_string(size0) + " bytes runs past the end of the file");
+    // LHCb writes a Hash32 of the event after its first four header words; 0 means none.
+    if (checksum == 0) {
+      ++m_withoutChecksum;
+    } else if (const std::uint32_t found = mdfHash32(all.subspan(pos + 16, size0 - 16)); found != checksum) {
+      char text[96];
+      std::snprintf(text, sizeof text, "checksum mismatch (header 0x%08x, the event's bytes give 0x%08x)", checksum, found);
+      throwInputError(m_path, where + " at byte offset " + std::to_string(pos) + ": " + text);
+    }
 
     MdfEventSummary ev;
     ev.fileOffset = pos;
@@ -42,7 +64,11 @@ MdfReader::MdfReader(std::string path) : m_path(std::move(path)), m_bytes(readWh
       if (body.remaining() < kBankHeaderSize) body.fail("raw bank header runs past the event");
       const std::size_t bankStart = body.fileOffset();
       const auto magic = body.read<std::uint16_t>("bank magic");
-      if (magic != kBankMagic) body.fail("bad raw bank magic word " + std::to_string(magic));
+      if (magic != kBankMagic) {
+        char text[64];
+        std::snprintf(text, sizeof text, "bad raw bank magic word 0x%04x (0xcbcb expected)", magic);
+        throwInputError(m_path, where + ": " + text + " at byte offset " + std::to_string(bankStart));
+      }
       MdfBankHeader b;
       b.size = body.read<std::uint16_t>("bank size");
       b.type = body.read<std::uint8_t>("bank type");

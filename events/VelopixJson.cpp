@@ -1,5 +1,9 @@
 #include "events/VelopixJson.h"
 
+#include <type_traits>
+
+#include <limits>
+
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -18,16 +22,38 @@ const json& need(const json& j, const char* key, const std::string& file) {
   return *it;
 }
 
+// A JSON number as T, refused where it enters when it is not finite or does not fit T (so no
+// float-to-integer conversion is ever out of range, and no NaN reaches the validator's bins).
+template <typename T>
+T checkedNumber(const json& v, const std::string& file, const std::string& what) {
+  if (!v.is_number()) throwInputError(file, what + " is not a number");
+  if constexpr (std::is_integral_v<T>) {
+    if (v.is_number_integer()) {
+      if (v.is_number_unsigned() ? v.get<std::uint64_t>() > std::uint64_t(std::numeric_limits<T>::max())
+                                 : (v.get<std::int64_t>() < std::int64_t(std::numeric_limits<T>::min()) + (std::is_signed_v<T> ? 1 : 0) ||
+                                    v.get<std::int64_t>() > std::int64_t(std::numeric_limits<T>::max())))
+        throwInputError(file, what + " " + v.dump() + " is out of range");
+      return static_cast<T>(v.get<std::int64_t>());
+    }
+    const double d = v.get<double>();
+    if (!std::isfinite(d) || d != std::floor(d) || d <= double(std::numeric_limits<T>::min()) || d > double(std::numeric_limits<T>::max()))
+      throwInputError(file, what + " " + v.dump() + " is not an integer in range");
+    return static_cast<T>(d);
+  } else {
+    const double d = v.get<double>();
+    if (!std::isfinite(d) || std::abs(d) > double(std::numeric_limits<float>::max()))
+      throwInputError(file, what + " " + v.dump() + " is not a finite number");
+    return static_cast<T>(d);
+  }
+}
+
 template <typename T>
 std::vector<T> numberArray(const json& j, const char* key, const std::string& file) {
   const json& a = need(j, key, file);
   if (!a.is_array()) throwInputError(file, std::string("'") + key + "' is not an array");
   std::vector<T> out;
   out.reserve(a.size());
-  for (const auto& v : a) {
-    if (!v.is_number()) throwInputError(file, std::string("'") + key + "' holds a non-number");
-    out.push_back(v.get<T>());
-  }
+  for (const auto& v : a) out.push_back(checkedNumber<T>(v, file, std::string("'") + key + "'[" + std::to_string(out.size()) + "]"));
   return out;
 }
 
@@ -55,6 +81,8 @@ Event parseVelopixJson(const std::string& text, const std::string& file) {
     j = json::parse(text);
   } catch (const json::parse_error& e) {
     throwInputError(file, std::string("malformed JSON: ") + e.what());
+  } catch (const json::exception& e) {  // a number beyond double range, say
+    throwInputError(file, std::string("unreadable JSON: ") + e.what());
   }
   if (!j.is_object()) throwInputError(file, "top level is not a JSON object");
   Event ev;
@@ -95,17 +123,18 @@ Event parseVelopixJson(const std::string& text, const std::string& file) {
       if (!row.is_array() || row.size() != 16) throwInputError(file, "montecarlo particle row does not have the 16 documented columns");
       for (int k = 0; k < 15; ++k)
         if (!row[k].is_number()) throwInputError(file, "montecarlo particle column " + std::to_string(k) + " is not a number");
-      p.key = row[0].get<std::int64_t>();
-      p.pid = static_cast<std::int32_t>(row[1].get<double>());
-      p.p = row[2].get<float>();
-      p.pt = row[3].get<float>();
-      p.eta = row[4].get<float>();
-      p.phi = row[5].get<float>();
+      const std::string where = "montecarlo particle " + std::to_string(ev.truth.particles.size());
+      p.key = checkedNumber<std::int64_t>(row[0], file, where + " key");
+      p.pid = checkedNumber<std::int32_t>(row[1], file, where + " pid");
+      p.p = checkedNumber<float>(row[2], file, where + " p");
+      p.pt = checkedNumber<float>(row[3], file, where + " pt");
+      p.eta = checkedNumber<float>(row[4], file, where + " eta");
+      p.phi = checkedNumber<float>(row[5], file, where + " phi");
       const ParticleFlag flagCols[] = {kIsLong, kIsDown, kHasVelo, kHasUT, kHasScifi, kFromBeauty, kFromCharm, kFromStrange};
       for (int k = 0; k < 8; ++k)
         if (row[6 + k].get<double>() != 0.0) p.flags |= flagCols[k];
       p.flags |= kKinematicsKnown;
-      p.charge = row[14].get<float>();
+      p.charge = checkedNumber<float>(row[14], file, where + " charge");
       checkHits(row[15], p);
     } else {
       // Upgrade 2: each particle is its list of cluster indices.

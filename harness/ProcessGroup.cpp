@@ -89,7 +89,7 @@ std::vector<nlohmann::json> runProcessGroup(int processes, const std::vector<std
     }
   }
   fs::remove_all(dir);
-  if (!failure.empty()) throw std::runtime_error(failure);
+  if (!failure.empty()) throwInputError("--processes", failure + " (its own message is above)");
   return results;
 }
 

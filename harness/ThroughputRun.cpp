@@ -13,6 +13,7 @@
 #include <optional>
 #include <set>
 #include <stdexcept>
+#include <exception>
 #include <thread>
 
 #include "harness/Clock.h"
@@ -41,7 +42,7 @@ struct Slot {
   StageTicks ticks;
   WorkerReport report;
   std::thread::id thread;
-  std::string error;
+  std::exception_ptr error;  // what stopped this worker (rethrown as it was)
 };
 
 }  // namespace
@@ -75,41 +76,45 @@ ThroughputResult runThroughput(const EventSource& source, const PipelineConfig& 
       s.reco.emplace(source.geometry(), config);
       if (spec.instrumented && spec.counters) s.counters = std::make_unique<ThreadCounters>(*spec.counters);
       for (std::size_t i = 0; i < source.size(); ++i) s.reco->run(source[i]);
-    } catch (const std::exception& e) {
-      s.error = e.what();
+    } catch (...) {
+      s.error = std::current_exception();
     }
     warm.fetch_add(1, std::memory_order_acq_rel);
     while (!go.load(std::memory_order_acquire)) std::this_thread::yield();
-    if (!s.error.empty()) {
+    if (s.error) {
       finished.fetch_add(1);
       return;
     }
-    std::vector<char> seen(static_cast<std::size_t>(maxCpu), 0);
-    if (s.counters) s.counters->start();
-    std::size_t sequence = 0;
-    std::size_t n = 0;
-    while (const Event* ev = feed.next(s.cursor, sequence)) {
-      if (spec.instrumented) {
-        const std::uint64_t t0 = __rdtsc();
-        s.reco->run(*ev, &s.ticks);
-        const std::uint64_t t1 = __rdtsc();
-        done[sequence] = t1;
-        eventTicks[sequence] = t1 - t0;
-        if ((n & 15) == 0) {
-          const int cpu = currentCpu();
-          if (cpu >= 0 && cpu < maxCpu) seen[static_cast<std::size_t>(cpu)] = 1;
+    try {
+      std::vector<char> seen(static_cast<std::size_t>(maxCpu), 0);
+      if (s.counters) s.counters->start();
+      std::size_t sequence = 0;
+      std::size_t n = 0;
+      while (const Event* ev = feed.next(s.cursor, sequence)) {
+        if (spec.instrumented) {
+          const std::uint64_t t0 = __rdtsc();
+          s.reco->run(*ev, &s.ticks);
+          const std::uint64_t t1 = __rdtsc();
+          done[sequence] = t1;
+          eventTicks[sequence] = t1 - t0;
+          if ((n & 15) == 0) {
+            const int cpu = currentCpu();
+            if (cpu >= 0 && cpu < maxCpu) seen[static_cast<std::size_t>(cpu)] = 1;
+          }
+        } else {
+          s.reco->run(*ev);
+          done[sequence] = __rdtsc();
         }
-      } else {
-        s.reco->run(*ev);
-        done[sequence] = __rdtsc();
+        ++n;
       }
-      ++n;
+      if (s.counters) s.counters->stop();
+      s.report.events = n;
+      s.report.stalls = s.cursor.stalls;
+      for (int c = 0; c < maxCpu; ++c)
+        if (seen[static_cast<std::size_t>(c)]) s.report.cpusSeen.push_back(c);
+    } catch (...) {  // a worker that throws stops; the others finish, and the run reports it
+      s.error = std::current_exception();
     }
-    if (s.counters) s.counters->stop();
-    s.report.events = n;
-    s.report.stalls = s.cursor.stalls;
-    for (int c = 0; c < maxCpu; ++c)
-      if (seen[static_cast<std::size_t>(c)]) s.report.cpusSeen.push_back(c);
     finished.fetch_add(1, std::memory_order_acq_rel);
   };
 
@@ -137,7 +142,7 @@ ThroughputResult runThroughput(const EventSource& source, const PipelineConfig& 
   for (auto& t : entrants) t.join();
   if (!failure.empty()) throw std::runtime_error(failure);
   for (const auto& s : slots)
-    if (!s.error.empty()) throw std::runtime_error(s.error);
+    if (s.error) std::rethrow_exception(s.error);
 
   ThroughputResult result;
   result.events = spec.events;

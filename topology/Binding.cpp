@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "events/Error.h"
+
 namespace velobench {
 
 namespace {
@@ -37,7 +39,7 @@ void bindThisThread(const std::vector<int>& cpus) {
     hwloc_bitmap_list_asprintf(&text, b.set);
     const std::string list = text ? text : "?";
     free(text);
-    throw std::runtime_error("could not bind a thread to PUs " + list + " (outside this process's allowed CPUs?)");
+    throwInputError("--bind", "the kernel refused to bind a thread to PUs " + list + " (outside this process's allowed CPUs? taskset or cgroups)");
   }
 }
 

@@ -6,7 +6,7 @@
 namespace velobench {
 
 // Binds the calling thread to these OS PUs (an empty list leaves it unbound). Throws
-// std::runtime_error when the kernel refuses (a PU outside the process's cgroup, say).
+// InputError when the kernel refuses (a PU outside the process's cgroup, say).
 void bindThisThread(const std::vector<int>& cpus);
 std::vector<int> thisThreadBinding();  // the PUs the calling thread may run on, sorted
 int currentCpu();                      // sched_getcpu(): the PU it runs on now

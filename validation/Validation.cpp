@@ -11,7 +11,7 @@
 namespace velobench {
 
 void BinnedEfficiency::fill(double v, bool found) {
-  if (v < edges.front() || v >= edges.back()) return;
+  if (!(v >= edges.front() && v < edges.back())) return;  // NaN is outside every bin too
   const auto bin = std::upper_bound(edges.begin(), edges.end(), v) - edges.begin() - 1;
   ++reconstructible[bin];
   reconstructed[bin] += found;

@@ -27,7 +27,7 @@ void addInfoCommand(CLI::App& app, Common& common) {
   auto* cmd = app.add_subcommand("info", "Summarise an event file: events, clusters, SPs, banks, truth, digitisation round trip");
   cmd->add_option("input", opt->input, "Event file (.vpev, .mdf, velopix .json or folder)")->required()->check(CLI::ExistingPath);
   cmd->add_flag("--json", opt->json, "Print JSON instead of text");
-  cmd->add_option("--max-events", opt->maxEvents, "Read at most this many events (0: all)");
+  cmd->add_option("--max-events", opt->maxEvents, "Read at most this many events (0: all)")->check(CLI::Range(0.0, 1e9));
   cmd->callback([opt, &common] {
     // The events are clustered in the frame their positions were made in: the nominal geometry
     // moved by the file's sensor offsets (zero for raw data).

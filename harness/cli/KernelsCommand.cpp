@@ -35,8 +35,7 @@ void addKernelsCommand(CLI::App& app, Common& common) {
     results["build"] = buildJson();
     results["cells"] = nlohmann::json::array();
     results["kernels"] = runKernelBenchmarks(machine, opt->filter, opt->repetitions, opt->minTime);
-    writeJsonFile(opt->out, results);
-    if (!opt->gbench.empty()) writeJsonFile(opt->gbench, gbenchJson(results));
+    writeJsonFiles({{opt->out, results}, {opt->gbench, opt->gbench.empty() ? nlohmann::json() : gbenchJson(results)}});
     std::printf("%zu kernel benchmark entries written to %s\n", results["kernels"]["benchmarks"].size(), opt->out.c_str());
   });
 }

@@ -66,9 +66,9 @@ nlohmann::json runKernelBenchmarks(const MachineTopology& machine, const std::st
       if (!line.empty()) lastLine = line;
   }
   std::filesystem::remove_all(pattern);
-  if (!(WIFEXITED(status) && WEXITSTATUS(status) == 0)) throw std::runtime_error("velobench-kernels failed: " + lastLine);
+  if (!(WIFEXITED(status) && WEXITSTATUS(status) == 0)) throwInputError(exe, "failed: " + lastLine);
   nlohmann::json gb = nlohmann::json::parse(text.str(), nullptr, false);
-  if (gb.is_discarded() || !gb.contains("benchmarks")) throw std::runtime_error("velobench-kernels wrote no Google Benchmark JSON");
+  if (gb.is_discarded() || !gb.contains("benchmarks")) throwInputError(exe, "wrote no Google Benchmark JSON");
   return {{"executable", exe},
           {"filter", filter},
           {"bound_cpus", cpus},

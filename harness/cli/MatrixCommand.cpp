@@ -17,6 +17,7 @@
 
 #include "events/Error.h"
 #include "harness/CellResult.h"
+#include "events/ByteReader.h"
 #include "harness/Checksum.h"
 #include "harness/FrequencyProbe.h"
 #include "harness/GbenchJson.h"
@@ -130,7 +131,7 @@ void addMatrixCommand(CLI::App& app, Common& common) {
   cmd->add_option("--sources", opt->sources, "Event sources: buffered, direct")->capture_default_str();
   cmd->add_option("--instrumentation", opt->instrumentation, "on, off or on,off (event and stage times, counters)")->capture_default_str();
   cmd->add_option("--repetitions,-r", opt->repetitions, "Repetitions of every cell, interleaved")->capture_default_str()->check(CLI::Range(1, 1000));
-  cmd->add_option("--events,-e", opt->events, "Events per process and repetition (default as velobench run)");
+  cmd->add_option("--events,-e", opt->events, "Events per process and repetition (default as velobench run)")->check(CLI::Range(0.0, 1e8));
   cmd->add_option("--trackers,--tracker", opt->tracker,
                   "Trackers: simd, sbp-fast, sbp-best (comma-separated; the Search by Pair cells run once, on the scalar backend and the first N: "
                   "it is scalar code without N)")
@@ -148,6 +149,8 @@ void addMatrixCommand(CLI::App& app, Common& common) {
   cmd->callback([opt, &common] {
     MatrixOptions& o = *opt;
     if (o.out.empty() && !o.dryRun) throwInputError("--out", "a results file is required (or --dry-run)");
+    if (o.out == "-") throwInputError("--out", "a matrix writes its file after every repetition and resumes from it: give a file, not -");
+    if (o.gbenchJson == "-") reserveStdoutForData();
     const MachineTopology machine = MachineTopology::discover();
     const BindMode bind = parseBindMode(o.bind);
 

@@ -1,5 +1,7 @@
 #include "harness/cli/PipelineOptions.h"
 
+#include <cmath>
+
 #include "events/Error.h"
 #include "kernels/CandidateCounts.h"
 
@@ -31,7 +33,7 @@ void PipelineOptions::add(CLI::App* cmd, const char* defaultGec, bool withTruthT
                info.member);
   }
   cmd->add_option("--gec", gec, "Global event cut: a fraction of the largest events to drop, or 'off'")->capture_default_str();
-  cmd->add_option("--gec-max-sps", gecMaxSps, "Global event cut: drop events with more SPs than this");
+  cmd->add_option("--gec-max-sps", gecMaxSps, "Global event cut: drop events with more SPs than this")->check(CLI::Range(0.0, 1e12));
   cmd->add_option("--hits", hits, "raw: cluster the raw banks; mc: track the MC clusters directly")
       ->capture_default_str()
       ->check(CLI::IsMember({"raw", "mc"}));
@@ -69,6 +71,15 @@ TrackingParameters PipelineOptions::parameters() const {
   const auto& list = trackingParameterList();
   for (std::size_t i = 0; i < list.size(); ++i)
     if (m_options[i]->count() > 0) std::visit([&](auto m) { p.*m = m_given.*m; }, list[i].member);
+  // Every cut is a distance, a count or an angle: finite and not negative (seeding rounds >= 1).
+  for (const auto& info : list)
+    std::visit(
+        [&](auto m) {
+          const double v = static_cast<double>(p.*m);
+          if (!std::isfinite(v) || v < 0) throwInputError(info.option(), "must be a finite number >= 0, not " + info.valueText(p));
+        },
+        info.member);
+  if (p.seedingRounds < 1) throwInputError("--seeding-rounds", "must be at least 1");
   return p;
 }
 

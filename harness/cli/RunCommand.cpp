@@ -103,6 +103,7 @@ void addRunCommand(CLI::App& app, Common& common) {
   opt->add(cmd);
   cmd->callback([opt, &common] {
     const RunOptions& o = *opt;
+    if (o.json == "-" || o.gbenchJson == "-") reserveStdoutForData();
     const MachineTopology machine = MachineTopology::discover();
     const Placement plan = planPlacement(machine, o.placementRequest());
     const FeedMode feed = o.feedMode();
@@ -242,8 +243,7 @@ void addRunCommand(CLI::App& app, Common& common) {
       results["input"] = inputJson(o.input, source, gecConfig);
       results["parameters"] = o.pipeline.parametersJson();
       results["cells"] = nlohmann::json::array({cell});
-      if (!o.json.empty()) writeJsonFile(o.json, results);
-      if (!o.gbenchJson.empty()) writeJsonFile(o.gbenchJson, gbenchJson(results));
+      writeJsonFiles({{o.json, results}, {o.gbenchJson, o.gbenchJson.empty() ? nlohmann::json() : gbenchJson(results)}});
     }
   });
 }

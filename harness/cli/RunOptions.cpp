@@ -14,7 +14,8 @@ void RunOptions::add(CLI::App* cmd) {
       ->check(CLI::Range(1, 1024));
   cmd->add_option("--bind", bind, std::string("Placement: ") + bindModeNames())->capture_default_str();
   cmd->add_flag("--smt", smtFirst, "Use a core's second hardware thread before the next core (default: cores first)");
-  cmd->add_option("--events,-e", events, "Events per process and repetition, cycling over the input (default: 20 x input, at least 2000)");
+  cmd->add_option("--events,-e", events, "Events per process and repetition, cycling over the input (default: 20 x input, at least 2000)")
+      ->check(CLI::Range(0.0, 1e8));
   cmd->add_option("--repetitions,-r", repetitions, "Repetitions (median, min, max, coefficient of variation)")
       ->capture_default_str()
       ->check(CLI::Range(1, 1000));

@@ -9,6 +9,7 @@
 #include "validation/Validation.h"
 #include "harness/cli/Commands.h"
 #include "harness/cli/ListOption.h"
+#include "events/ByteReader.h"
 #include "kernels/CandidateCounts.h"
 #include "harness/ResultsWriter.h"
 #include "harness/cli/PipelineOptions.h"
@@ -54,9 +55,13 @@ void addValidateCommand(CLI::App& app, Common& common) {
   cmd->add_option("--dump-tracks", opt->dump, "Write every event's tracks as lists of input cluster indices (JSON)");
   cmd->add_option("--scan-candidates", opt->scan, "Comma-separated N values: efficiencies and fake rate against N");
   cmd->add_flag("--explain", opt->explain, "Also sort the clones, missed particles, lost last hits and fakes by cause");
-  cmd->add_option("--max-events", opt->maxEvents, "Validate at most this many events (0: all)");
+  cmd->add_option("--max-events", opt->maxEvents, "Validate at most this many events (0: all)")->check(CLI::Range(0.0, 1e9));
   opt->pipeline.add(cmd, "", true);
   cmd->callback([opt, &common] {
+    if (!opt->scan.empty() && (!opt->json.empty() || !opt->dump.empty()))
+      throwInputError("--scan-candidates", "prints a table and writes no JSON: drop --json and --dump-tracks, or the scan");
+    if (opt->pipeline.tracker == "truth" && opt->explain) throwInputError("--explain", "explains the losses of a tracker; the truth tracker has none");
+    if (opt->json == "-" || opt->dump == "-") reserveStdoutForData();
     SensorOffsetMap offsets;  // the frame the events were made in (EventFile.h)
     auto events = loadEvents(opt->input, common.geometryPath, opt->maxEvents, &offsets);
     for (const auto& ev : events)
@@ -118,6 +123,7 @@ void addValidateCommand(CLI::App& app, Common& common) {
       std::printf("tracker truth: perfect tracks from the Monte-Carlo truth\n");
     std::printf("%s", toText(result).c_str());
     if (opt->explain) std::printf("\n%s", toText(losses.result()).c_str());
+    std::vector<std::pair<std::string, nlohmann::json>> outputs;
     if (!opt->json.empty()) {
       nlohmann::json j = toJson(result);
       j["tracker"] = opt->pipeline.tracker;
@@ -132,9 +138,10 @@ void addValidateCommand(CLI::App& app, Common& common) {
         j["bank_errors"] = bankErrors;
         if (opt->explain) j["losses"] = toJson(losses.result());
       }
-      writeJsonFile(opt->json, j);
+      outputs.push_back({opt->json, j});
     }
-    if (!opt->dump.empty()) writeJsonFile(opt->dump, dump);
+    if (!opt->dump.empty()) outputs.push_back({opt->dump, dump});
+    writeJsonFiles(outputs);
   });
 }
 

@@ -35,8 +35,9 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "velobench: %s\n", e.what());
     return 2;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "velobench: error: %s\n", e.what());
-    return 1;
+    // Whatever a user can cause is an InputError (exit 2); anything else is a bug.
+    std::fprintf(stderr, "velobench: internal error: %s (please report it with the command line)\n", e.what());
+    return 3;
   }
   return common.exitCode;
 }

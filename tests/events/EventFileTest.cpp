@@ -77,3 +77,22 @@ TEST(EventFile, RoundTripsAndDetectsCorruption) {
     EXPECT_NE(errorOf([&] { EventFileReader rr(path); rr.readAll(); }), "") << "cut at " << cut;
   }
 }
+
+TEST(EventFile, RefusesNonFiniteTruth) {
+  // A NaN in a stored particle (from a damaged or crafted file) is refused on reading, so it never
+  // reaches the validator's eta and docaz bins.
+  auto events = loadEvents(dataPath("bsphiphi.vpev"), dataPath("velo_geometry.bin"), 1);
+  ASSERT_FALSE(events[0].truth.particles.empty());
+  events[0].truth.particles[0].eta = std::nanf("");
+  const auto path = test::tempPath("nan.vpev");
+  {
+    EventFileWriter w(path);
+    w.add(events[0]);
+    w.finish();
+  }
+  const std::string msg = errorOf([&] {
+    EventFileReader r(path);
+    r.read(0);
+  });
+  EXPECT_NE(msg.find("not finite"), std::string::npos) << msg;
+}

@@ -27,3 +27,27 @@ TEST(VelopixJson, ImportsAndRefusesMalformed) {
   EXPECT_NE(errorOf([] { parseVelopixJson("{\"x\": [1,", "broken.json"); }).find("broken.json: malformed JSON"), std::string::npos);
   EXPECT_NE(errorOf([] { parseVelopixJson("{\"x\": []}", "nokey.json"); }).find("missing key 'module_prefix_sum'"), std::string::npos);
 }
+
+TEST(VelopixJson, RefusesNonFiniteAndOutOfRangeNumbers) {
+  // Each bad value replaces one field of a valid event; every one is refused where it enters,
+  // naming the file and the field (no NaN reaches the validator, no float-to-int overflow).
+  std::string prefix;
+  for (int i = 0; i < 50; ++i) prefix += "1,";
+  const auto event = [&](const std::string& x, const std::string& pid, const std::string& eta, const std::string& last) {
+    return R"({"module_prefix_sum":[0,1,)" + prefix + last + R"(],"x":[)" + x +
+           R"(],"y":[2.0],"z":[-287.5],"montecarlo":{"description":["key","pid","p","pt","eta","phi","isLong","isDown","hasVelo","hasUT","hasScifi","fromBeautyDecay","fromCharmDecay","fromStrangeDecay","charge","hits"],"particles":[[7,)" +
+           pid + ",1000.0,100.0," + eta + R"(,0.1,1,0,1,1,1,1,0,0,1.0,[0]]]}})";
+  };
+  EXPECT_NO_THROW(parseVelopixJson(event("1.0", "211", "3.0", "1"), "ok.json"));
+  const auto refused = [&](const std::string& text, const char* field) {
+    const std::string msg = errorOf([&] { parseVelopixJson(text, "bad.json"); });
+    EXPECT_NE(msg.find("bad.json"), std::string::npos) << msg;
+    EXPECT_NE(msg.find(field), std::string::npos) << msg;
+  };
+  refused(event("1.0", "211", "1e39", "1"), "eta");                 // beyond float: would be inf
+  refused(event("1e400", "211", "3.0", "1"), "unreadable JSON");    // beyond double
+  refused(event("1.0", "3e9", "3.0", "1"), "pid");                  // beyond int32
+  refused(event("1.0", "-2147483648", "3.0", "1"), "pid");          // std::abs would overflow
+  refused(event("1.0", "211.5", "3.0", "1"), "pid");                // not an integer
+  refused(event("1.0", "211", "3.0", "1e30"), "module_prefix_sum"); // a float where an index goes
+}

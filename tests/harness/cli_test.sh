@@ -58,4 +58,42 @@ echo '{"x": [1,' >"$tmp/bad.json"
 "$vb" info "$tmp/bad.json" 2>"$tmp/err" >/dev/null
 check "malformed JSON exits 2 naming the file" "[ $? -eq 2 ] && grep -q bad.json $tmp/err"
 
+# Outputs: "-" is standard output (what the command says for people goes to stderr), a symlink
+# is written through (the link stays), a device is written directly, several outputs are all or
+# nothing, an output that is an input is refused.
+"$vb" validate --input "$src/data/bsphiphi.vpev" --max-events 3 --json - 2>"$tmp/err" >"$tmp/stdout.json"
+check "--json -: JSON on stdout, the summary on stderr" "$py -c 'import json; j=json.load(open(\"$tmp/stdout.json\")); assert j[\"events\"]==3' && grep -q 'fake rate' $tmp/err"
+echo old >"$tmp/target.json"
+ln -s "$tmp/target.json" "$tmp/link.json"
+"$vb" validate --input "$src/data/bsphiphi.vpev" --max-events 2 --json "$tmp/link.json" >/dev/null
+check "a symlink output is written through" "[ -L $tmp/link.json ] && $py -c 'import json; assert json.load(open(\"$tmp/target.json\"))[\"events\"]==2'"
+"$vb" validate --input "$src/data/bsphiphi.vpev" --max-events 2 --json /dev/null >/dev/null
+check "a device output is written, not replaced" "[ \$? -eq 0 ] && [ -c /dev/null ]"
+rm -f "$tmp/first.json"
+"$vb" validate --input "$src/data/bsphiphi.vpev" --max-events 2 --json "$tmp/first.json" --dump-tracks "$tmp/no/such/folder/t.json" 2>"$tmp/err" >/dev/null
+check "two outputs, the second impossible: exit 2, neither written" "[ \$? -eq 2 ] && [ ! -e $tmp/first.json ] && [ -z \"\$(ls $tmp | grep '\\.tmp\\.')\" ]"
+cp "$src/data/minbias.vpev" "$tmp/self.vpev"
+"$vb" import --format mdf -o "$tmp/self.vpev" "$tmp/self.vpev" 2>"$tmp/err" >/dev/null
+check "import onto its own input refused, the input intact" "[ \$? -eq 2 ] && grep -q 'is also an input' $tmp/err && cmp -s $tmp/self.vpev $src/data/minbias.vpev"
+"$vb" matrix --out - --backends scalar 2>"$tmp/err" >/dev/null
+check "matrix --out - refused (it resumes from its file)" "[ \$? -eq 2 ] && [ \$(wc -l <$tmp/err) -eq 1 ]"
+
+# MDF: a flipped payload bit is caught by the event's checksum; an empty file is refused.
+$py -c "b=bytearray(open('$src/data/minbias_2018_10events.mdf','rb').read()); b[5000]^=0x10; open('$tmp/flip.mdf','wb').write(b)"
+"$vb" import --format mdf -o "$tmp/flip.vpev" "$tmp/flip.mdf" 2>"$tmp/err" >/dev/null
+check "MDF checksum mismatch refused, no output" "[ \$? -eq 2 ] && grep -q 'checksum mismatch' $tmp/err && [ ! -e $tmp/flip.vpev ]"
+: >"$tmp/empty.mdf"
+"$vb" import --format mdf -o "$tmp/empty.vpev" "$tmp/empty.mdf" 2>"$tmp/err" >/dev/null
+check "empty MDF refused" "[ \$? -eq 2 ] && grep -q 'no MDF event' $tmp/err && [ ! -e $tmp/empty.vpev ]"
+
+# Options out of range: one line naming the option, exit 2.
+for bad in "run --events -1" "run --events 1e12" "validate --input $src/data/bsphiphi.vpev --max-events -1" "run --gec-max-sps -5" \
+           "validate --input $src/data/bsphiphi.vpev --max-scatter-seeding -0.1" "validate --input $src/data/bsphiphi.vpev --max-scatter-seeding nan" \
+           "validate --input $src/data/bsphiphi.vpev --seeding-rounds 0" "validate --input $src/data/bsphiphi.vpev --scan-candidates 1,3 --json $tmp/x.json" \
+           "validate --input $src/data/bsphiphi.vpev --tracker truth --explain"; do
+  "$vb" $bad 2>"$tmp/err" >/dev/null
+  rc=$?
+  check "refused with exit 2 and one line: velobench $bad" "[ $rc -eq 2 ] && [ \$(wc -l <$tmp/err) -eq 1 ]"
+done
+
 finish cli

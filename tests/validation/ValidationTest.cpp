@@ -1,5 +1,6 @@
 // The validation definitions of the paper (validation/Validation.h) on a hand-made event.
 #include <gtest/gtest.h>
+#include <limits>
 
 #include <cmath>
 #include <set>
@@ -86,3 +87,9 @@ TEST(Validation, DocazOfAStraightLine) {
   EXPECT_NEAR(docaz(p, t.clusters), 1.0, 1e-4);
 }
 
+TEST(Validation, NonFiniteValuesFallOutsideEveryBin) {
+  BinnedEfficiency b{{0.0, 1.0, 2.0}};
+  for (double v : {std::nan(""), std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(), 2.0, -0.5}) b.fill(v, true);
+  b.fill(0.5, true);
+  EXPECT_EQ(b.reconstructible[0] + b.reconstructible[1], 1u);
+}
