@@ -342,10 +342,25 @@ std::vector<Event> loadEvents(const std::string& path, const std::string& geomet
   SensorOffsetMap found;
   std::vector<Event> events;
   auto full = [&] { return maxEvents && events.size() >= maxEvents; };
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const auto status = fs::status(path, ec);
+  if (ec || !fs::exists(status)) throwInputError(path, "no such file or folder");
+  if (fs::is_directory(status) && (endsWith(path, ".vpev") || endsWith(path, ".mdf")))
+    throwInputError(path, "is a folder, not a " + fs::path(path).extension().string() + " file");
+  if (!fs::is_directory(status) && !fs::is_regular_file(status)) throwInputError(path, "is not a regular file (a FIFO or a device?)");
   if (std::filesystem::is_directory(path) || endsWith(path, ".json")) {
     events = importVelopixEvents({path}, geometryPath, maxEvents, found);
   } else if (endsWith(path, ".mdf")) {
     MdfReader mdf(path);
+    std::size_t withVp = 0;
+    for (std::size_t i = 0; i < mdf.eventCount(); ++i)
+      for (const auto& b : mdf.summary(i).banks)
+        if (b.type == kVpBankType) {
+          ++withVp;
+          break;
+        }
+    if (mdf.eventCount() > 0 && withVp == 0) throwInputError(path, "none of its " + std::to_string(mdf.eventCount()) + " events has a VELO (type 63) raw bank");
     for (std::size_t i = 0; i < mdf.eventCount() && !full(); ++i) events.push_back(mdf.vpEvent(i));
   } else {
     EventFileReader reader(path);

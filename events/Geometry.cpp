@@ -32,12 +32,27 @@ VeloGeometry VeloGeometry::load(const std::string& path) {
   const auto nSensors = in.read<std::uint64_t>("n_sensors");
   const auto nTrans = in.read<std::uint64_t>("n_trans");
   if (nSensors != kNumSensors || nTrans != 12) in.fail("sensor transforms: expected 208 x 12");
-  for (auto& s : g.m_sensors) {
+  for (int sensor = 0; sensor < kNumSensors; ++sensor) {
+    auto& s = g.m_sensors[static_cast<std::size_t>(sensor)];
     for (auto& r : s.matrix) r = in.read<float>("rotation");
     for (auto& t : s.translation) t = in.read<float>("translation");
+    // A rotation: finite, each row of unit length and orthogonal to the others (to 1e-4: the
+    // file stores floats); the inverse below is its transpose only then.
+    bool ok = true;
+    for (float v : s.matrix) ok = ok && std::isfinite(v);
+    for (float v : s.translation) ok = ok && std::isfinite(v) && std::abs(v) < 1e4f;
+    for (int i = 0; i < 3 && ok; ++i)
+      for (int j = 0; j < 3; ++j) {
+        double dot = 0;
+        for (int k = 0; k < 3; ++k) dot += double(s.matrix[3 * i + k]) * s.matrix[3 * j + k];
+        ok = ok && std::abs(dot - (i == j ? 1.0 : 0.0)) < 1e-4;
+      }
+    if (!ok) throwInputError(path, "sensor " + std::to_string(sensor) + ": the transform is not a finite rotation and translation");
     for (int i = 0; i < 3; ++i)
       for (int k = 0; k < 3; ++k) s.inverse[3 * i + k] = s.matrix[3 * k + i];
   }
+  for (float z : g.m_moduleZ)
+    if (!std::isfinite(z)) throwInputError(path, "a module z is not finite");
   for (int c = 0; c < kSensorColumns; ++c) {
     if (!(g.m_xPitch[c] > 0.f) || (c > 0 && !(g.m_localX[c] > g.m_localX[c - 1])))
       throwInputError(path, "column table is not increasing at column " + std::to_string(c));

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <set>
 
 #include "events/ByteReader.h"
@@ -59,4 +60,29 @@ TEST(Geometry, RefusesWrongSizeWithBothSizes) {
   EXPECT_NE(msg.find(path), std::string::npos);
   EXPECT_NE(msg.find("16376"), std::string::npos);
   EXPECT_NE(msg.find("16366"), std::string::npos);
+}
+
+TEST(Geometry, RefusesTransformsThatAreNotRotations) {
+  // The file: three counted float tables (uint64 count + floats), two uint64 counts, then 208
+  // sensors of 9 rotation and 3 translation floats. Damage sensor 7's rotation.
+  const auto good = readWholeFile(dataPath("velo_geometry.bin"));
+  std::size_t pos = 0;
+  for (int table = 0; table < 3; ++table) {
+    std::uint64_t n = 0;
+    std::memcpy(&n, good.data() + pos, 8);
+    pos += 8 + 4 * n;
+  }
+  pos += 16;
+  const std::size_t sensor7 = pos + 7 * 12 * 4;
+  const auto path = test::tempPath("bad-geometry.bin");
+  const auto refusedWith = [&](std::vector<float> rotation) {
+    auto bytes = good;
+    std::memcpy(bytes.data() + sensor7, rotation.data(), 9 * 4);
+    writeBytes(path, bytes);
+    return errorOf([&] { VeloGeometry::load(path); });
+  };
+  EXPECT_EQ(refusedWith({1, 0, 0, 0, 1, 0, 0, 0, 1}), "");  // a rotation: read
+  EXPECT_NE(refusedWith({0, 0, 0, 0, 0, 0, 0, 0, 0}).find("sensor 7"), std::string::npos);
+  EXPECT_NE(refusedWith({std::nanf(""), 0, 0, 0, 1, 0, 0, 0, 1}).find("not a finite rotation"), std::string::npos);
+  EXPECT_NE(refusedWith({2, 0, 0, 0, 1, 0, 0, 0, 1}).find("sensor 7"), std::string::npos);  // scaled
 }

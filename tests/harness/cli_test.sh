@@ -86,6 +86,32 @@ check "MDF checksum mismatch refused, no output" "[ \$? -eq 2 ] && grep -q 'chec
 "$vb" import --format mdf -o "$tmp/empty.vpev" "$tmp/empty.mdf" 2>"$tmp/err" >/dev/null
 check "empty MDF refused" "[ \$? -eq 2 ] && grep -q 'no MDF event' $tmp/err && [ ! -e $tmp/empty.vpev ]"
 
+# Inputs that are not what their name says.
+mkdir -p "$tmp/folder.vpev"
+"$vb" info "$tmp/folder.vpev" 2>"$tmp/err" >/dev/null
+check "a folder named .vpev: said so" "[ \$? -eq 2 ] && grep -q 'is a folder, not a .vpev file' $tmp/err"
+mkfifo "$tmp/pipe.vpev"
+"$vb" info "$tmp/pipe.vpev" 2>"$tmp/err" >/dev/null
+check "a FIFO: not a regular file" "[ \$? -eq 2 ] && grep -q 'not a regular file' $tmp/err"
+$py - "$src/data/minbias_2018_10events.mdf" "$tmp/novp.mdf" <<'PY'
+import struct, sys
+# Every bank's type byte changed from VP (63) to 0, checksums cleared (0: unverified).
+b = bytearray(open(sys.argv[1], 'rb').read())
+pos = 0
+while pos < len(b):
+    size = struct.unpack_from('<I', b, pos)[0]
+    b[pos + 12:pos + 16] = bytes(4)
+    q = pos + 20 + (b[pos + 17] & 0x0F) * 4
+    while q < pos + size:
+        bsize = struct.unpack_from('<H', b, q + 2)[0]
+        if b[q + 4] == 63: b[q + 4] = 0
+        q += (bsize + 3) // 4 * 4
+    pos += size
+open(sys.argv[2], 'wb').write(b)
+PY
+"$vb" import --format mdf -o "$tmp/novp.vpev" "$tmp/novp.mdf" 2>"$tmp/err" >/dev/null
+check "an MDF without VELO banks refused" "[ \$? -eq 2 ] && grep -q 'has a VELO (type 63) raw bank' $tmp/err && [ ! -e $tmp/novp.vpev ]"
+
 # Options out of range: one line naming the option, exit 2.
 for bad in "run --events -1" "run --events 1e12" "validate --input $src/data/bsphiphi.vpev --max-events -1" "run --gec-max-sps -5" \
            "validate --input $src/data/bsphiphi.vpev --max-scatter-seeding -0.1" "validate --input $src/data/bsphiphi.vpev --max-scatter-seeding nan" \
