@@ -47,6 +47,7 @@ add_executable(velobench
   cli/MatrixCommand.cpp
   cli/KernelsCommand.cpp
   cli/KernelsRun.cpp
+  cli/ChildProcess.cpp
   cli/ProbeCommand.cpp
   cli/ReportCommand.cpp
   cli/TopologyCommand.cpp

@@ -11,6 +11,7 @@
 #include "events/Error.h"
 #include "harness/Counters.h"
 #include "harness/RunContext.h"
+#include "harness/cli/ChildProcess.h"
 #include "topology/Placement.h"
 
 namespace velobench::cli {
@@ -45,28 +46,13 @@ nlohmann::json runKernelBenchmarks(const MachineTopology& machine, const std::st
                                    "--benchmark_out=" + out,
                                    "--benchmark_out_format=json"};
   if (pmu) args.push_back("--benchmark_perf_counters=CYCLES,INSTRUCTIONS");
-  const pid_t pid = fork();
-  if (pid == 0) {
-    if (!std::freopen("/dev/null", "w", stdout) || !std::freopen(log.c_str(), "w", stderr)) _exit(126);
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    execv(exe.c_str(), argv.data());
-    _exit(127);
-  }
-  int status = 0;
-  waitpid(pid, &status, 0);
+  const int status = runChild(args, log);
   std::ifstream in(out);
   std::stringstream text;
   text << in.rdbuf();
-  std::string lastLine;
-  {
-    std::ifstream err(log);
-    for (std::string line; std::getline(err, line);)
-      if (!line.empty()) lastLine = line;
-  }
+  const std::string failure = lastLine(log);
   std::filesystem::remove_all(pattern);
-  if (!(WIFEXITED(status) && WEXITSTATUS(status) == 0)) throwInputError(exe, "failed: " + lastLine);
+  if (!(WIFEXITED(status) && WEXITSTATUS(status) == 0)) throwInputError(exe, "failed: " + failure);
   nlohmann::json gb = nlohmann::json::parse(text.str(), nullptr, false);
   if (gb.is_discarded() || !gb.contains("benchmarks")) throwInputError(exe, "wrote no Google Benchmark JSON");
   return {{"executable", exe},

@@ -3,7 +3,6 @@
 // interleaved (round r of every cell, in a shuffled order recorded with its seed, before round
 // r+1); every finished repetition written to the results file at once (temporary name and
 // rename), so an interrupted matrix keeps them and --resume runs only what is missing.
-#include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -25,6 +24,7 @@
 #include "harness/Statistics.h"
 #include "harness/ResultsWriter.h"
 #include "harness/RunContext.h"
+#include "harness/cli/ChildProcess.h"
 #include "harness/cli/Commands.h"
 #include "harness/cli/KernelsRun.h"
 #include "harness/cli/ListOption.h"
@@ -79,40 +79,6 @@ std::string duration(double s) {
   else
     std::snprintf(buf, sizeof buf, "%.0fs", s);
   return buf;
-}
-
-// Runs a command (argv[0] an executable path) with stdout to /dev/null; returns its wait status,
-// or -1 if a signal to this process interrupted it (the child is then stopped too).
-int runChild(const std::vector<std::string>& args, const std::string& log) {
-  const pid_t pid = fork();
-  if (pid < 0) throw std::runtime_error("fork failed");
-  if (pid == 0) {
-    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (fd >= 0) dup2(fd, 1), dup2(fd, 2);
-    std::vector<char*> argv;
-    for (auto& a : const_cast<std::vector<std::string>&>(args)) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    execv(argv[0], argv.data());
-    _exit(127);
-  }
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) throw std::runtime_error("waitpid failed");
-    if (g_signal) kill(pid, SIGTERM);
-  }
-  return g_signal ? -1 : status;
-}
-
-std::string lastLine(const std::string& path) {
-  std::FILE* f = std::fopen(path.c_str(), "r");
-  if (!f) return "";
-  char line[1024];
-  std::string last;
-  while (std::fgets(line, sizeof line, f))
-    if (line[0] != '\n') last = line;
-  std::fclose(f);
-  while (!last.empty() && last.back() == '\n') last.pop_back();
-  return last;
 }
 
 }  // namespace
@@ -334,7 +300,7 @@ void addMatrixCommand(CLI::App& app, Common& common) {
       if (o.events) args.insert(args.end(), {"--events", std::to_string(o.events)});
       if (!cell["repetitions"].empty() || cell.contains("physics")) args.push_back("--no-physics");
       const auto r0 = std::chrono::steady_clock::now();
-      const int status = runChild(args, log);
+      const int status = runChild(args, log, &g_signal);
       const double runSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - r0).count();
       if (status < 0 || g_signal) break;
       if (!(WIFEXITED(status) && WEXITSTATUS(status) == 0)) {
