@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <limits>
@@ -17,7 +18,11 @@ namespace velobench {
 
 namespace {
 constexpr std::uint32_t kRecordMagic = 0x56455645;  // "EVEV"
-constexpr std::size_t kFileHeaderSize = 32;
+// Version 3 adds a reserved word and a CRC-32 of the header's first 36 bytes to the 32 of
+// versions 1 and 2, so that a flipped bit in the flags or the index offset is found.
+constexpr std::size_t kFileHeaderSize = 40;
+constexpr std::size_t kOldFileHeaderSize = 32;
+constexpr std::uint32_t kRecordTruthFlag = 1u;
 constexpr std::size_t kRecordHeaderSize = 24;
 constexpr std::size_t kIndexEntrySize = 24;
 constexpr std::uint32_t kSensorOffsetsMagic = 0x46464f53;  // "SOFF"
@@ -141,10 +146,13 @@ Event decodeEventPayload(std::span<const std::uint8_t> payload, const std::strin
     const auto nLinks = in.read<std::uint32_t>("pixel link count");
     if (nLinks > in.remaining() / 8) in.fail("pixel link count larger than the record");
     ev.truth.pixelLinks.resize(nLinks);
-    for (auto& l : ev.truth.pixelLinks) {
+    for (std::size_t k = 0; k < nLinks; ++k) {
+      auto& l = ev.truth.pixelLinks[k];
       l.channel = in.read<std::uint32_t>("pixel link");
       l.mcCluster = in.read<std::uint32_t>("pixel link");
       if (l.mcCluster >= n) in.fail("pixel link to a cluster out of range");
+      // The digitiser writes one link per pixel, by channel; the truth matching relies on it.
+      if (k > 0 && l.channel <= ev.truth.pixelLinks[k - 1].channel) in.fail("pixel links are not sorted by channel (link " + std::to_string(k) + ")");
     }
   }
   if (!in.atEnd()) in.fail("trailing bytes after the event payload");
@@ -194,6 +202,9 @@ void EventFileWriter::finish() {
   std::memcpy(m_bytes.data() + 12, &flags, 4);
   std::memcpy(m_bytes.data() + 16, &count, 8);
   std::memcpy(m_bytes.data() + 24, &indexOffset, 8);
+  std::memset(m_bytes.data() + 32, 0, 4);  // reserved
+  const std::uint32_t headerCrc = crc32(std::span(m_bytes).first(36));
+  std::memcpy(m_bytes.data() + 36, &headerCrc, 4);
   writeFileAtomically(m_path, m_bytes);
 }
 
@@ -205,12 +216,25 @@ EventFileReader::EventFileReader(std::string path) : m_path(std::move(path)), m_
   m_in.seekg(0);
   m_in.read(reinterpret_cast<char*>(header.data()), static_cast<std::streamsize>(header.size()));
   ByteReader h(header, m_path);
-  if (m_fileSize < kFileHeaderSize)
+  if (m_fileSize < kOldFileHeaderSize)
     throwInputError(m_path, "truncated: " + std::to_string(m_fileSize) + " bytes is smaller than the 32-byte .vpev header");
   if (std::memcmp(header.data(), kEventFileMagic, 8) != 0) throwInputError(m_path, "bad magic: not a .vpev event file");
   h.skip(8, "magic");
   const auto version = h.read<std::uint32_t>("version");
-  if (version != 1 && version != kEventFileVersion) throwInputError(m_path, "unsupported .vpev version " + std::to_string(version));
+  if (version < 1 || version > kEventFileVersion)
+    throwInputError(m_path, "unsupported .vpev version " + std::to_string(version) + " (this velobench reads 1 to " +
+                                std::to_string(kEventFileVersion) + ")");
+  m_headerSize = version >= 3 ? kFileHeaderSize : kOldFileHeaderSize;
+  if (m_fileSize < m_headerSize)
+    throwInputError(m_path, "truncated: " + std::to_string(m_fileSize) + " bytes is smaller than the " + std::to_string(m_headerSize) +
+                                "-byte header of .vpev version " + std::to_string(version));
+  if (version >= 3) {
+    std::uint32_t reserved, stored;
+    std::memcpy(&reserved, header.data() + 32, 4);
+    std::memcpy(&stored, header.data() + 36, 4);
+    if (stored != crc32(std::span(header).first(36))) throwInputError(m_path, "header checksum mismatch (corrupted header) at byte offset 0");
+    if (reserved != 0) throwInputError(m_path, "reserved header word is " + std::to_string(reserved) + ", not 0, at byte offset 32");
+  }
   const auto fileFlags = h.read<std::uint32_t>("flags");
   if (version == 1 ? fileFlags != 0 : (fileFlags & ~kFileHasSensorOffsets) != 0)
     throwInputError(m_path, "unknown header flags " + std::to_string(fileFlags) + " for .vpev version " + std::to_string(version));
@@ -218,7 +242,7 @@ EventFileReader::EventFileReader(std::string path) : m_path(std::move(path)), m_
   const auto indexOffset = h.read<std::uint64_t>("index offset");
   // Events end where the sensor offsets begin, when there are any, else at the index.
   const std::uint64_t offsetsSize = (fileFlags & kFileHasSensorOffsets) ? kSensorOffsetsSize : 0;
-  if (indexOffset < kFileHeaderSize + offsetsSize || indexOffset > m_fileSize || count > (m_fileSize - indexOffset) / kIndexEntrySize ||
+  if (indexOffset < m_headerSize + offsetsSize || indexOffset > m_fileSize || count > (m_fileSize - indexOffset) / kIndexEntrySize ||
       m_fileSize - indexOffset != count * kIndexEntrySize + 4)
     throwInputError(m_path, "truncated or corrupted: the index of " + std::to_string(count) + " events at byte offset " +
                                 std::to_string(indexOffset) + " does not fit a file of " + std::to_string(m_fileSize) + " bytes");
@@ -247,15 +271,25 @@ EventFileReader::EventFileReader(std::string path) : m_path(std::move(path)), m_
   m_in.read(reinterpret_cast<char*>(index.data()), static_cast<std::streamsize>(index.size()));
   ByteReader in(index, m_path, indexOffset);
   m_index.resize(count);
+  std::uint64_t expectedOffset = m_headerSize;  // records follow the header and each other
   for (auto& e : m_index) {
     e.offset = in.read<std::uint64_t>("index");
     e.size = in.read<std::uint64_t>("index");
     e.crc32 = in.read<std::uint32_t>("index");
     e.flags = in.read<std::uint32_t>("index");
-    if (e.offset < kFileHeaderSize || e.offset > eventsEnd || eventsEnd - e.offset < kRecordHeaderSize ||
+    if (e.offset < m_headerSize || e.offset > eventsEnd || eventsEnd - e.offset < kRecordHeaderSize ||
         e.size > eventsEnd - e.offset - kRecordHeaderSize)
       throwInputError(m_path, "corrupted index entry for event " + std::to_string(&e - m_index.data()));
+    if (e.flags & ~kRecordTruthFlag)
+      throwInputError(m_path, "unknown record flags " + std::to_string(e.flags) + " in the index entry of event " + std::to_string(&e - m_index.data()));
+    if (e.offset != expectedOffset)
+      throwInputError(m_path, "index entry for event " + std::to_string(&e - m_index.data()) + " points to byte offset " + std::to_string(e.offset) +
+                                  ", where the records give " + std::to_string(expectedOffset));
+    expectedOffset = e.offset + kRecordHeaderSize + e.size;
   }
+  if (expectedOffset != eventsEnd)
+    throwInputError(m_path, "the records end at byte offset " + std::to_string(expectedOffset) + ", not where the " +
+                                (offsetsSize ? "sensor offsets begin" : "index begins") + " (" + std::to_string(eventsEnd) + ")");
   const auto storedCrc = in.read<std::uint32_t>("index checksum");
   if (storedCrc != crc32(std::span(index).first(count * kIndexEntrySize)))
     throwInputError(m_path, "index checksum mismatch at byte offset " + std::to_string(indexOffset));
@@ -275,10 +309,12 @@ Event EventFileReader::read(std::size_t i) {
   const auto size = h.read<std::uint64_t>("record size");
   const auto crc = h.read<std::uint32_t>("record checksum");
   if (flags != e.flags || size != e.size || crc != e.crc32) h.fail("event record header disagrees with the index");
+  if (const auto reserved = h.read<std::uint32_t>("record reserved word"); reserved != 0)
+    h.fail("reserved record word is " + std::to_string(reserved) + ", not 0");
   const auto payload = std::span(record).subspan(kRecordHeaderSize);
   if (crc32(payload) != e.crc32)
     throwInputError(name, "checksum mismatch (corrupted payload) at byte offset " + std::to_string(e.offset + kRecordHeaderSize));
-  return decodeEventPayload(payload, name, (flags & 1u) != 0, e.offset + kRecordHeaderSize);
+  return decodeEventPayload(payload, name, (flags & kRecordTruthFlag) != 0, e.offset + kRecordHeaderSize);
 }
 
 std::vector<Event> EventFileReader::readAll() {
@@ -312,8 +348,9 @@ std::vector<std::string> jsonFilesIn(const std::string& folder) {
 }  // namespace
 
 std::vector<Event> importVelopixEvents(const std::vector<std::string>& inputs, const std::string& geometryPath,
-                                       std::size_t maxEvents, SensorOffsetMap& offsets) {
+                                       std::size_t maxEvents, SensorOffsetMap& offsets, std::string* note) {
   std::vector<Event> events;
+  std::vector<std::string> sourceFile;
   const auto geometry = VeloGeometry::load(geometryPath);
   const Digitiser nominal(geometry);
   for (const auto& path : inputs) {
@@ -325,6 +362,7 @@ std::vector<Event> importVelopixEvents(const std::vector<std::string>& inputs, c
       ev.number = events.size();
       nominal.digitise(ev);
       events.push_back(std::move(ev));
+      sourceFile.push_back(f);
     }
   }
   // Second pass on the grid the positions were made on (DigitisationRoundTrip.h).
@@ -333,12 +371,29 @@ std::vector<Event> importVelopixEvents(const std::vector<std::string>& inputs, c
   offsets = check.fitInputGridOffset();
   const VeloGeometry moved = geometry.withSensorOffsets(offsets);
   const Digitiser digitiser(moved);
-  for (auto& ev : events) digitiser.digitise(ev);
+  DigitiserStats stats;
+  std::size_t eventsWithOutside = 0;
+  std::string first;
+  for (std::size_t i = 0; i < events.size(); ++i) {
+    const std::size_t before = stats.outsideSensors;
+    digitiser.digitise(events[i], &stats);
+    if (stats.outsideSensors == before) continue;
+    if (eventsWithOutside++ == 0) {
+      const auto& c = events[i].truth.clusters;
+      const auto k = static_cast<std::size_t>(stats.firstOutside);
+      char where[160];
+      std::snprintf(where, sizeof where, "cluster %zu of module %d at (%.3f, %.3f, %.3f) mm", k, c.moduleOf(k), c.x[k], c.y[k], c.z[k]);
+      first = sourceFile[i] + ", " + where;
+    }
+  }
+  if (note && stats.outsideSensors > 0)
+    *note = std::to_string(stats.outsideSensors) + " of " + std::to_string(stats.clusters) + " MC clusters (in " + std::to_string(eventsWithOutside) +
+            " events) lie outside every sensor of their module and have no pixels, so --hits raw cannot find them; the first: " + first;
   return events;
 }
 
 std::vector<Event> loadEvents(const std::string& path, const std::string& geometryPath, std::size_t maxEvents,
-                              SensorOffsetMap* offsets) {
+                              SensorOffsetMap* offsets, std::string* note) {
   SensorOffsetMap found;
   std::vector<Event> events;
   auto full = [&] { return maxEvents && events.size() >= maxEvents; };
@@ -350,7 +405,7 @@ std::vector<Event> loadEvents(const std::string& path, const std::string& geomet
     throwInputError(path, "is a folder, not a " + fs::path(path).extension().string() + " file");
   if (!fs::is_directory(status) && !fs::is_regular_file(status)) throwInputError(path, "is not a regular file (a FIFO or a device?)");
   if (std::filesystem::is_directory(path) || endsWith(path, ".json")) {
-    events = importVelopixEvents({path}, geometryPath, maxEvents, found);
+    events = importVelopixEvents({path}, geometryPath, maxEvents, found, note);
   } else if (endsWith(path, ".mdf")) {
     MdfReader mdf(path);
     std::size_t withVp = 0;

@@ -12,7 +12,7 @@
 namespace velobench {
 
 inline constexpr char kEventFileMagic[8] = {'V', 'P', 'E', 'V', 'E', 'N', 'T', '\0'};
-inline constexpr std::uint32_t kEventFileVersion = 2;  // 1 is read too (no sensor offsets)
+inline constexpr std::uint32_t kEventFileVersion = 3;  // 1 and 2 are read too (EventFile.md)
 
 struct EventIndexEntry {
   std::uint64_t offset;  // of the event record header, from the start of the file
@@ -57,20 +57,24 @@ private:
   SensorOffsetMap m_sensorOffsets;
   std::ifstream m_in;
   std::uint64_t m_fileSize = 0;
+  std::uint64_t m_headerSize = 0;  // 40 bytes from version 3, 32 before
   std::vector<EventIndexEntry> m_index;
 };
 
 // Imports velopix JSON events (files or folders of them, in order) and digitises them with the
 // geometry of `geometryPath` twice: the second time on that geometry moved by the input's
 // per-sensor offsets, fitted on the first pass's round trip and returned in `offsets`.
+// MC clusters that lie outside every sensor of their module get no pixels (they cannot be found
+// with --hits raw); when there are any, `note` (if given) receives one line saying how many and
+// where the first is, for the command to print.
 std::vector<Event> importVelopixEvents(const std::vector<std::string>& inputs, const std::string& geometryPath,
-                                       std::size_t maxEvents, SensorOffsetMap& offsets);
+                                       std::size_t maxEvents, SensorOffsetMap& offsets, std::string* note = nullptr);
 
 // Reads events from a .vpev file, an MDF file or velopix JSON (a file or a folder of them,
 // imported as above), chosen by extension. `offsets`, when given, receives the sensor offsets of
 // the frame the events' positions were made in: the file's (a .vpev), the fitted ones (JSON), or
 // zero (MDF). Reconstruct them on VeloGeometry::withSensorOffsets of those.
 std::vector<Event> loadEvents(const std::string& path, const std::string& geometryPath, std::size_t maxEvents = 0,
-                              SensorOffsetMap* offsets = nullptr);
+                              SensorOffsetMap* offsets = nullptr, std::string* note = nullptr);
 
 }  // namespace velobench

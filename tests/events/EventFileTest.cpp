@@ -2,9 +2,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <set>
 
 #include "events/ByteReader.h"
+#include "events/Crc32.h"
 #include "events/EventFile.h"
 #include "events/Digitiser.h"
 #include "tests/TestData.h"
@@ -28,18 +30,6 @@ TEST(EventFile, RoundTripsAndDetectsCorruption) {
   EXPECT_EQ(back.truth.pixelLinks.size(), events[2].truth.pixelLinks.size());
 
   EXPECT_EQ(r.sensorOffsets().terms[5][0][0], 0.0);  // none written
-  {
-    // Version 1 (before sensor offsets) reads the same; its flags must stay 0.
-    auto v1 = readWholeFile(path);
-    v1[8] = 1;
-    const auto old = test::tempPath("roundtrip-v1.vpev");
-    writeBytes(old, v1);
-    EXPECT_EQ(EventFileReader(old).read(2).banks.words, events[2].banks.words);
-    v1[12] = 1;
-    writeBytes(old, v1);
-    EXPECT_NE(errorOf([&] { EventFileReader rr(old); }).find("unknown header flags"), std::string::npos);
-  }
-
   // The sensor offsets of the input's frame travel with the file and are checked like events.
   SensorOffsetMap offsets;
   offsets.terms[5][0] = {0.5, -1.25, 0.75};
@@ -95,4 +85,117 @@ TEST(EventFile, RefusesNonFiniteTruth) {
     r.read(0);
   });
   EXPECT_NE(msg.find("not finite"), std::string::npos) << msg;
+}
+
+namespace {
+std::string olderFile(const char* name) { return std::string(VELOBENCH_SOURCE_DIR) + "/tests/events/data/" + name; }
+void putU32(std::vector<std::uint8_t>& b, std::size_t at, std::uint32_t v) { std::memcpy(b.data() + at, &v, 4); }
+void resealHeader(std::vector<std::uint8_t>& b) { putU32(b, 36, crc32(std::span(b).first(36))); }
+}  // namespace
+
+TEST(EventFile, ReadsOlderVersions) {
+  // Files written by velobench before version 3 (committed as written; tests/events/data), read
+  // alike by the version-3 reader: the same banks and truth as a version-3 copy.
+  for (const char* name : {"mdf-6banks-v2.vpev", "minbias-120clusters-v2.vpev"}) {
+    const auto bytes = readWholeFile(olderFile(name));
+    ASSERT_EQ(bytes[8], 2) << name;
+    EventFileReader old(olderFile(name));
+    const auto events = old.readAll();
+    ASSERT_EQ(events.size(), 1u);
+    const auto again = test::tempPath(std::string("v3-") + name);
+    EventFileWriter w(again);
+    w.add(events[0]);
+    if (bytes[12] & 1) w.setSensorOffsets(old.sensorOffsets());
+    w.finish();
+    const auto v3 = readWholeFile(again);
+    EXPECT_EQ(v3[8], 3);
+    EXPECT_EQ(v3.size(), bytes.size() + 8);  // the two new header words
+    EventFileReader r(again);
+    const Event back = r.read(0);
+    EXPECT_EQ(back.banks.words, events[0].banks.words);
+    EXPECT_EQ(back.truth.clusters.x, events[0].truth.clusters.x);
+    EXPECT_EQ(back.truth.pixelLinks.size(), events[0].truth.pixelLinks.size());
+    EXPECT_EQ(r.sensorOffsets().terms, old.sensorOffsets().terms);
+  }
+  // Version 1 has the layout of 2 without sensor offsets; its flags must stay 0.
+  auto v1 = readWholeFile(olderFile("mdf-6banks-v2.vpev"));
+  ASSERT_EQ(v1[12], 0);
+  v1[8] = 1;
+  const auto path = test::tempPath("v1.vpev");
+  writeBytes(path, v1);
+  EXPECT_EQ(EventFileReader(path).readAll().size(), 1u);
+  v1[12] = 1;
+  writeBytes(path, v1);
+  EXPECT_NE(errorOf([&] { EventFileReader r(path); }).find("unknown header flags"), std::string::npos);
+  v1[8] = 4;
+  writeBytes(path, v1);
+  EXPECT_NE(errorOf([&] { EventFileReader r(path); }).find("unsupported .vpev version 4"), std::string::npos);
+}
+
+TEST(EventFile, HeaderChecksumAndReservedWords) {
+  auto events = loadEvents(dataPath("bsphiphi.vpev"), dataPath("velo_geometry.bin"), 2);
+  const auto path = test::tempPath("header.vpev");
+  {
+    EventFileWriter w(path);
+    for (const auto& e : events) w.add(e);
+    w.finish();
+  }
+  const auto good = readWholeFile(path);
+  ASSERT_EQ(EventFileReader(path).readAll().size(), 2u);
+  // Any single flipped bit of the header is found (before version 3, a flipped flag bit dropped
+  // the sensor offsets silently).
+  for (std::size_t byte = 8; byte < 36; ++byte) {
+    auto b = good;
+    b[byte] ^= 0x01;
+    writeBytes(path, b);
+    const auto msg = errorOf([&] { EventFileReader r(path); r.readAll(); });
+    EXPECT_NE(msg, "") << "bit 0 of header byte " << byte;
+    if (byte >= 12) {
+      EXPECT_NE(msg.find("header checksum mismatch"), std::string::npos) << msg;
+    }
+  }
+  auto b = good;
+  putU32(b, 32, 7);
+  resealHeader(b);
+  writeBytes(path, b);
+  EXPECT_NE(errorOf([&] { EventFileReader r(path); }).find("reserved header word is 7"), std::string::npos);
+  b = good;
+  putU32(b, 40 + 20, 1);  // the first record's reserved word (not under the payload's CRC)
+  writeBytes(path, b);
+  EXPECT_NE(errorOf([&] { EventFileReader r(path); r.read(0); }).find("reserved record word is 1"), std::string::npos);
+  // An unknown record flag, with the index checksum made to match.
+  b = good;
+  std::uint64_t indexAt;
+  std::memcpy(&indexAt, b.data() + 24, 8);
+  b[indexAt + 20] |= 0x02;
+  putU32(b, b.size() - 4, crc32(std::span(b).subspan(indexAt, b.size() - 4 - indexAt)));
+  writeBytes(path, b);
+  EXPECT_NE(errorOf([&] { EventFileReader r(path); }).find("unknown record flags 3"), std::string::npos);
+}
+
+TEST(EventFile, RefusesImpossibleContent) {
+  auto events = loadEvents(dataPath("bsphiphi.vpev"), dataPath("velo_geometry.bin"), 1);
+  ASSERT_GT(events[0].truth.pixelLinks.size(), 10u);
+  const auto path = test::tempPath("impossible.vpev");
+  {
+    // Pixel links out of channel order would make the truth matching's binary search miss.
+    Event ev = events[0];
+    std::swap(ev.truth.pixelLinks[3], ev.truth.pixelLinks[7]);
+    EventFileWriter w(path);
+    w.add(ev);
+    w.finish();
+    const auto msg = errorOf([&] { EventFileReader r(path); r.read(0); });
+    EXPECT_NE(msg.find("pixel links are not sorted by channel"), std::string::npos) << msg;
+  }
+  for (double offset : {1.0e6, -2.0e3, std::nan("")}) {
+    // A sensor 1 m (or 2 mm) away from its nominal place is not an alignment: refused.
+    SensorOffsetMap offsets;
+    offsets.terms[100][1][0] = offset;
+    EventFileWriter w(path);
+    w.add(events[0]);
+    w.setSensorOffsets(offsets);
+    w.finish();
+    const auto msg = errorOf([&] { EventFileReader r(path); });
+    EXPECT_NE(msg.find("sensor offset out of range"), std::string::npos) << offset << ": " << msg;
+  }
 }
