@@ -151,7 +151,7 @@ void Digitiser::digitise(Event& ev, DigitiserStats* stats) const {
       const Point3 g{c.x[i], c.y[i], c.z[i]};
       const int s = findSensor(m, g);
       if (s < 0) {
-        ++local.outsideSensors;
+        if (local.outsideSensors++ == 0) local.firstOutside = i;
         continue;
       }
       const Point3 l = m_geometry.globalToLocal(s, g);
@@ -227,6 +227,7 @@ void Digitiser::digitise(Event& ev, DigitiserStats* stats) const {
   if (stats) {
     stats->clusters += local.clusters;
     stats->outsideSensors += local.outsideSensors;
+    stats->firstOutside = local.firstOutside;
     stats->pixels += local.pixels;
     stats->pixelCollisions += local.pixelCollisions;
     stats->superPixels += local.superPixels;

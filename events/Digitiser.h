@@ -39,6 +39,7 @@ struct DigitiserOptions {
 struct DigitiserStats {
   std::size_t clusters = 0;
   std::size_t outsideSensors = 0;     // no sensor of the module holds the cluster
+  std::int64_t firstOutside = -1;     // the first such cluster of the last event digitised, or -1
   std::size_t pixels = 0;
   std::size_t pixelCollisions = 0;    // pixels claimed by two MC clusters
   std::size_t superPixels = 0;

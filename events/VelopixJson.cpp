@@ -73,6 +73,12 @@ void kinematicsFromClusters(McParticle& p, const ClusterList& c) {
   p.eta = -std::log(std::tan(0.5f * theta));
   p.phi = std::atan2(sign * dy, sign * dx);
 }
+// nlohmann's message without its "[json.exception.parse_error.101] " tag.
+std::string reasonOf(const json::exception& e) {
+  const std::string what = e.what();
+  const auto tagEnd = what.find("] ");
+  return what.rfind("[json.exception.", 0) == 0 && tagEnd != std::string::npos ? what.substr(tagEnd + 2) : what;
+}
 }  // namespace
 
 Event parseVelopixJson(const std::string& text, const std::string& file) {
@@ -80,9 +86,9 @@ Event parseVelopixJson(const std::string& text, const std::string& file) {
   try {
     j = json::parse(text);
   } catch (const json::parse_error& e) {
-    throwInputError(file, std::string("malformed JSON: ") + e.what());
+    throwInputError(file, "malformed JSON: " + reasonOf(e));
   } catch (const json::exception& e) {  // a number beyond double range, say
-    throwInputError(file, std::string("unreadable JSON: ") + e.what());
+    throwInputError(file, "unreadable JSON: " + reasonOf(e));
   }
   if (!j.is_object()) throwInputError(file, "top level is not a JSON object");
   Event ev;
@@ -107,8 +113,21 @@ Event parseVelopixJson(const std::string& text, const std::string& file) {
   const json& mc = need(j, "montecarlo", file);
   const json& particles = need(mc, "particles", file);
   if (!particles.is_array()) throwInputError(file, "montecarlo.particles is not an array");
-  // Upgrade 1 describes 16 columns per particle; Upgrade 2 one column, the cluster list.
-  const bool withTable = mc.contains("description") && mc["description"].is_array() && mc["description"].size() == 16;
+  // Upgrade 1 describes 16 columns per particle; Upgrade 2 one column, the cluster list. The
+  // names are checked, not only counted: a table with its columns in another order would
+  // otherwise give every particle another's momentum or flags.
+  static const json kUpgrade1Columns = {"key",     "pid",      "p",     "pt",       "eta",          "phi",
+                                        "isLong",  "isDown",   "hasVelo", "hasUT",  "hasScifi",     "fromBeautyDecay",
+                                        "fromCharmDecay", "fromStrangeDecay", "charge", "hits"};
+  const auto description = mc.find("description");
+  if (description == mc.end())
+    throwInputError(file, "montecarlo.description is missing (it names the particle columns: the 16 of Upgrade 1, or [\"hits\"] for Upgrade 2)");
+  const bool withTable = *description == kUpgrade1Columns;
+  if (!withTable && *description != json::array({"hits"})) {
+    std::string shown = description->dump();
+    if (shown.size() > 120) shown = shown.substr(0, 117) + "...";
+    throwInputError(file, "montecarlo.description " + shown + " is neither the 16 Upgrade 1 columns nor [\"hits\"] (Upgrade 2)");
+  }
   auto checkHits = [&](const json& hits, McParticle& p) {
     if (!hits.is_array()) throwInputError(file, "particle hits are not an array");
     for (const auto& h : hits) {

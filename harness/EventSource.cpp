@@ -1,5 +1,7 @@
 #include "harness/EventSource.h"
 
+#include <cstdio>
+
 #include "events/Error.h"
 #include "events/EventFile.h"
 
@@ -7,7 +9,9 @@ namespace velobench {
 
 EventSource::EventSource(const std::string& input, const std::string& geometryPath, const GecConfig& gec) {
   SensorOffsetMap offsets;  // the frame the events were made in (EventFile.h)
-  m_all = loadEvents(input, geometryPath, 0, &offsets);
+  std::string note;
+  m_all = loadEvents(input, geometryPath, 0, &offsets, &note);
+  if (!note.empty()) std::fprintf(stderr, "velobench: note: %s\n", note.c_str());
   m_geometry = VeloGeometry::load(geometryPath).withSensorOffsets(offsets);
   if (m_all.empty()) throwInputError(input, "no events");
   std::vector<std::uint64_t> sps;

@@ -64,7 +64,9 @@ void addImportCommand(CLI::App& app, Common& common) {
     } else {
       // One import of every input: one fit of the sensor offsets of the frame they were made in.
       SensorOffsetMap offsets;
-      add(importVelopixEvents(opt->inputs, common.geometryPath, opt->maxEvents, offsets));
+      std::string note;
+      add(importVelopixEvents(opt->inputs, common.geometryPath, opt->maxEvents, offsets, &note));
+      if (!note.empty()) std::fprintf(stderr, "velobench: note: %s\n", note.c_str());
       writer.setSensorOffsets(offsets);
     }
     writer.finish();

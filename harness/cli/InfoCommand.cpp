@@ -32,7 +32,9 @@ void addInfoCommand(CLI::App& app, Common& common) {
     // The events are clustered in the frame their positions were made in: the nominal geometry
     // moved by the file's sensor offsets (zero for raw data).
     SensorOffsetMap offsets;
-    const auto events = loadEvents(opt->input, common.geometryPath, opt->maxEvents, &offsets);
+    std::string note;
+    const auto events = loadEvents(opt->input, common.geometryPath, opt->maxEvents, &offsets, &note);
+    if (!note.empty()) std::fprintf(stderr, "velobench: note: %s\n", note.c_str());
     const auto nominal = VeloGeometry::load(common.geometryPath);
     const auto geometry = nominal.withSensorOffsets(offsets);
     std::uint64_t clusters = 0, sps = 0, banks = 0, withTruth = 0, withLinks = 0, particles = 0, refClusters = 0, refPixels = 0;

@@ -63,7 +63,9 @@ void addValidateCommand(CLI::App& app, Common& common) {
     if (opt->pipeline.tracker == "truth" && opt->explain) throwInputError("--explain", "explains the losses of a tracker; the truth tracker has none");
     if (opt->json == "-" || opt->dump == "-") reserveStdoutForData();
     SensorOffsetMap offsets;  // the frame the events were made in (EventFile.h)
-    auto events = loadEvents(opt->input, common.geometryPath, opt->maxEvents, &offsets);
+    std::string note;
+    auto events = loadEvents(opt->input, common.geometryPath, opt->maxEvents, &offsets, &note);
+    if (!note.empty()) std::fprintf(stderr, "velobench: note: %s\n", note.c_str());
     for (const auto& ev : events)
       if (!ev.hasTruth) throwInputError(opt->input, "event " + std::to_string(ev.number) + " has no Monte-Carlo truth to validate against");
     std::vector<std::uint64_t> sps;

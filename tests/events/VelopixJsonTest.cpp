@@ -51,3 +51,23 @@ TEST(VelopixJson, RefusesNonFiniteAndOutOfRangeNumbers) {
   refused(event("1.0", "211.5", "3.0", "1"), "pid");                // not an integer
   refused(event("1.0", "211", "3.0", "1e30"), "module_prefix_sum"); // a float where an index goes
 }
+
+TEST(VelopixJson, ParticleLayoutComesFromTheDescription) {
+  std::string prefix;
+  for (int i = 0; i < 50; ++i) prefix += "1,";
+  const auto event = [&](const std::string& montecarlo) {
+    return R"({"module_prefix_sum":[0,1,)" + prefix + R"(1],"x":[1.0],"y":[2.0],"z":[-287.5],"montecarlo":)" + montecarlo + "}";
+  };
+  const std::string columns = R"(["key","pid","p","pt","eta","phi","isLong","isDown","hasVelo","hasUT","hasScifi","fromBeautyDecay","fromCharmDecay","fromStrangeDecay","charge","hits"])";
+  const std::string row = R"([[7,211,1000.0,100.0,3.0,0.1,1,0,1,1,1,1,0,0,1.0,[0]]])";
+  EXPECT_EQ(parseVelopixJson(event(R"({"description":)" + columns + R"(,"particles":)" + row + "}"), "u1.json").truth.particles[0].pid, 211);
+  EXPECT_EQ(parseVelopixJson(event(R"({"description":["hits"],"particles":[[[0]]]})"), "u2.json").truth.particles[0].clusters.size(), 1u);
+  // Missing: said as such, not as a malformed particle row.
+  auto msg = errorOf([&] { parseVelopixJson(event(R"({"particles":[[[0]]]})"), "nodesc.json"); });
+  EXPECT_NE(msg.find("nodesc.json: montecarlo.description is missing"), std::string::npos) << msg;
+  // Sixteen columns in another order would swap p and pt silently: refused.
+  std::string swapped = columns;
+  swapped.replace(swapped.find("\"p\",\"pt\""), 8, "\"pt\",\"p\"");
+  msg = errorOf([&] { parseVelopixJson(event(R"({"description":)" + swapped + R"(,"particles":)" + row + "}"), "order.json"); });
+  EXPECT_NE(msg.find("is neither the 16 Upgrade 1 columns"), std::string::npos) << msg;
+}
