@@ -14,8 +14,11 @@ inline constexpr int kResultsSchemaVersion = 1;
 // The header every results file starts with: schema, version, kind ("run", "matrix",
 // "kernels"), creation time (UTC, ISO 8601) and the command line.
 nlohmann::json newResults(const std::string& kind, const std::vector<std::string>& command);
-// InputError if the file is not JSON, not a results file or of another schema version.
+// InputError if the file is not JSON, not a results file, of another schema version, or if a
+// field this program reads back (matrix --resume, the matrix reading its runs) has the wrong
+// type or an impossible value; the message names the file and the field (cells[2].config.threads).
 nlohmann::json readResults(const std::string& path);
+nlohmann::json parseResults(const std::string& text, const std::string& nameForErrors);
 // Written with writeJsonFile (harness/ResultsWriter.h).
 
 }  // namespace velobench

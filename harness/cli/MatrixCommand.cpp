@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -120,6 +121,10 @@ void addMatrixCommand(CLI::App& app, Common& common) {
     const MachineTopology machine = MachineTopology::discover();
     const BindMode bind = parseBindMode(o.bind);
 
+    if (const char* env = std::getenv("VELOBENCH_BACKEND"); env && *env) {
+      (void)chooseBackend(env);  // a name that is no backend is refused here too
+      std::fprintf(stderr, "velobench: VELOBENCH_BACKEND=%s is not used by the matrix: --backends %s chooses its backends\n", env, o.backends.c_str());
+    }
     std::vector<std::string> backends = o.backends == "all" ? splitList(backendNameList()) : splitList(o.backends);
     for (auto& b : backends) {
       b.erase(std::remove(b.begin(), b.end(), ' '), b.end());
@@ -185,7 +190,8 @@ void addMatrixCommand(CLI::App& app, Common& common) {
     if (o.resume) {
       if (!std::filesystem::exists(o.out)) throwInputError(o.out, "--resume: no such results file");
       results = readResults(o.out);
-      const auto& m = results.at("matrix");
+      if (results["kind"] != "matrix") throwInputError(o.out, "--resume: a results file of kind " + results["kind"].dump() + ", not a matrix");
+      const auto& m = results["matrix"];
       std::vector<std::string> differs;
       if (m.value("binary_checksum", "") != binaryChecksum) differs.push_back("the velobench binary (checksum " + m.value("binary_checksum", "") + " there, " + binaryChecksum + " now)");
       if (m.value("input_checksum", "") != inputChecksum) differs.push_back("the input file's contents");
