@@ -9,6 +9,7 @@
 #include <sstream>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <numeric>
 
 #include "events/EventFile.h"
@@ -438,6 +439,9 @@ int main(int argc, char** argv) {
     benchmark::AddCustomContext("velobench_bound_cpus", cpus);
   }
 
+  // Every backend is measured side by side; use --benchmark_filter=/avx2/ to pick one.
+  if (const char* env = std::getenv("VELOBENCH_BACKEND"); env && *env)
+    std::fprintf(stderr, "velobench-kernels: VELOBENCH_BACKEND=%s is not used: every backend is measured (--benchmark_filter picks)\n", env);
   for (Backend b : kAllBackends) {
     if (!cpuSupports(b)) {
       std::printf("skipping backend %s: not supported by this CPU\n", backendName(b));

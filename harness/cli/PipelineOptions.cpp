@@ -1,6 +1,7 @@
 #include "harness/cli/PipelineOptions.h"
 
 #include <cmath>
+#include <cstdlib>
 
 #include "events/Error.h"
 #include "kernels/CandidateCounts.h"
@@ -41,7 +42,14 @@ void PipelineOptions::add(CLI::App* cmd, const char* defaultGec, bool withTruthT
 
 BackendChoice PipelineOptions::chooseBackend() const {
   if (backend.empty()) return defaultBackend();
-  return resolveBackend(*parseBackend(backend));  // checked against the names by the option
+  BackendChoice c = resolveBackend(*parseBackend(backend));  // checked against the names by the option
+  // The option wins over the environment, which is still checked and said to be overridden.
+  if (const char* env = std::getenv("VELOBENCH_BACKEND"); env && *env) {
+    const BackendChoice fromEnv = velobench::chooseBackend(env);  // InputError for a name that is no backend
+    if (fromEnv.requested != c.requested)
+      c.note = "VELOBENCH_BACKEND=" + std::string(env) + " overridden by --backend " + backend + (c.note.empty() ? "" : "; " + c.note);
+  }
+  return c;
 }
 
 GecConfig PipelineOptions::gecConfig() const {
