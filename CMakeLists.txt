@@ -15,10 +15,18 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 set(CMAKE_CXX_FLAGS_ASAN "-O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined")
 set(CMAKE_EXE_LINKER_FLAGS_ASAN "-fsanitize=address,undefined")
 set(CMAKE_SHARED_LINKER_FLAGS_ASAN "-fsanitize=address,undefined")
+# Fuzz (clang only, with VELOBENCH_FUZZ=ON; scripts/fuzz): the libraries instrumented for libFuzzer,
+# AddressSanitizer and UBSan with float-cast-overflow (which GCC's UBSan cannot check).
+set(CMAKE_CXX_FLAGS_FUZZ "-O1 -g -fno-omit-frame-pointer -fsanitize=fuzzer-no-link,address,undefined,float-cast-overflow -fno-sanitize-recover=all")
+set(CMAKE_EXE_LINKER_FLAGS_FUZZ "-fsanitize=address,undefined,float-cast-overflow")
+# Tsan: ThreadSanitizer, for the multi-threaded run and matrix (scripts/test).
+set(CMAKE_CXX_FLAGS_TSAN "-O1 -g -fno-omit-frame-pointer -fsanitize=thread")
+set(CMAKE_EXE_LINKER_FLAGS_TSAN "-fsanitize=thread")
 
 add_compile_options(-Wall -Wextra)
 
 option(VELOBENCH_SCALAR_AUTOVEC "Let the compiler auto-vectorise the scalar backend" OFF)
+option(VELOBENCH_FUZZ "Build the libFuzzer targets of fuzz/ (clang, CMAKE_BUILD_TYPE=Fuzz; scripts/fuzz)" OFF)
 include(CTest)
 
 include(cmake/Dependencies.cmake)
@@ -36,4 +44,7 @@ velobench_check_layers()
 
 if(BUILD_TESTING)
   add_subdirectory(tests)
+endif()
+if(VELOBENCH_FUZZ)
+  add_subdirectory(fuzz)
 endif()

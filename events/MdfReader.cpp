@@ -26,7 +26,13 @@ std::uint32_t mdfHash32(std::span<const std::uint8_t> bytes) {
   return h;
 }
 
-MdfReader::MdfReader(std::string path) : m_path(std::move(path)), m_bytes(readWholeFile(m_path)) {
+MdfReader::MdfReader(std::string path) : m_path(std::move(path)), m_bytes(readWholeFile(m_path)) { indexEvents(); }
+
+MdfReader::MdfReader(std::string name, std::vector<std::uint8_t> bytes) : m_path(std::move(name)), m_bytes(std::move(bytes)) {
+  indexEvents();
+}
+
+void MdfReader::indexEvents() {
   std::size_t pos = 0;
   const std::size_t n = m_bytes.size();
   while (pos < n) {

@@ -30,6 +30,7 @@ struct MdfEventSummary {
 class MdfReader {
 public:
   explicit MdfReader(std::string path);  // reads the whole file and indexes its events
+  MdfReader(std::string nameForErrors, std::vector<std::uint8_t> bytes);  // the same, from memory
 
   std::size_t eventCount() const { return m_events.size(); }
   // Events whose header carries no checksum (0): read, but not verified.
@@ -39,6 +40,8 @@ public:
   Event vpEvent(std::size_t i) const;
 
 private:
+  void indexEvents();
+
   std::string m_path;
   std::vector<std::uint8_t> m_bytes;
   std::vector<MdfEventSummary> m_events;

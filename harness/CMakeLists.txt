@@ -36,10 +36,13 @@ target_include_directories(velobench_harness PRIVATE ${CMAKE_CURRENT_BINARY_DIR}
 target_link_libraries(velobench_harness PUBLIC nlohmann_json::nlohmann_json PRIVATE TBB::tbb Threads::Threads PkgConfig::PAPI)
 velobench_layer(velobench_harness harness DEPENDS reco validation topology kernels events)
 
+# The options of a cell (run, validate, and the matrix's runs), shared with fuzz/OptionsFuzz.cpp.
+add_library(velobench_cli_options cli/PipelineOptions.cpp cli/RunOptions.cpp)
+add_library(velobench::cli_options ALIAS velobench_cli_options)
+target_link_libraries(velobench_cli_options PUBLIC velobench::harness CLI11::CLI11)
+
 add_executable(velobench
   cli/main.cpp
-  cli/PipelineOptions.cpp
-  cli/RunOptions.cpp
   cli/ImportCommand.cpp
   cli/InfoCommand.cpp
   cli/ValidateCommand.cpp
@@ -53,7 +56,7 @@ add_executable(velobench
   cli/TopologyCommand.cpp
   cli/ParametersCommand.cpp
 )
-target_link_libraries(velobench PRIVATE velobench::harness CLI11::CLI11)
+target_link_libraries(velobench PRIVATE velobench::cli_options)
 target_compile_definitions(velobench PRIVATE VELOBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Kernels alone, with their peers (Google Benchmark); the Highway peer uses Highway's own

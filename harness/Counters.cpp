@@ -158,7 +158,7 @@ nlohmann::json CounterPlan::toJson() const {
 }
 
 ThreadCounters::ThreadCounters(const CounterPlan& plan)
-    : m_plan(plan), m_fds(plan.counters().size(), -1), m_start(plan.counters().size(), 0), m_values(plan.counters().size(), 0) {
+    : m_fds(plan.counters().size(), -1), m_start(plan.counters().size(), 0), m_values(plan.counters().size(), 0) {
   const auto& list = plan.counters();
   for (std::size_t i = 0; i < list.size(); ++i) {
     if (list[i].source == CounterSource::PerfEvent) {

@@ -52,7 +52,6 @@ public:
   const std::vector<std::uint64_t>& values() const { return m_values; }
 
 private:
-  const CounterPlan& m_plan;
   std::vector<int> m_fds;    // perf_event file descriptors (-1 where not that source)
   int m_papiSet = -1;        // PAPI event set, or -1
   std::vector<std::size_t> m_papiIndex;  // counter index of each event in the PAPI set

@@ -48,7 +48,7 @@ int seedFromTrackFirstHits(const EventHits& hits, const TrackingParameters& para
       const float reach = maxSlope + 0.005f;
       for (std::int32_t j = 0; j < nb; ++j) {
         const float r = reach * std::abs(cz - bz[j]);
-        flag[j] = (std::abs(cx - bx[j]) <= r) & (std::abs(cy - by[j]) <= r);
+        flag[j] = static_cast<int>(std::abs(cx - bx[j]) <= r) & static_cast<int>(std::abs(cy - by[j]) <= r);  // no branch
       }
       for (std::int32_t j = 0; j < nb; ++j) {
         if (!flag[j]) continue;

@@ -10,7 +10,17 @@
 #include "kernels/simd/Targets.h"
 
 #define VELOBENCH_DO_PRAGMA(x) _Pragma(#x)
+#if defined(__clang__)
+// Clang (the fuzz build) has no `#pragma GCC target`; like Highway it gives every function of
+// the region the target attribute. Its target attribute takes no vector-width preference, which
+// only steers auto-vectorisation: the backends' own vectors are written out.
+#define VELOBENCH_TARGET_PRAGMA_(Id, name, lanes, next, isa, tune, what) \
+  VELOBENCH_DO_PRAGMA(clang attribute push(__attribute__((target(isa))), apply_to = function))
+#define VELOBENCH_BEGIN_TARGET(name) VELOBENCH_APPLY(VELOBENCH_TARGET_PRAGMA_, VELOBENCH_CAT(VELOBENCH_BACKEND_, name))
+#define VELOBENCH_END_TARGET() _Pragma("clang attribute pop")
+#else
 #define VELOBENCH_TARGET_PRAGMA_(Id, name, lanes, next, isa, tune, what) VELOBENCH_DO_PRAGMA(GCC target(isa, tune))
 #define VELOBENCH_BEGIN_TARGET(name) \
   _Pragma("GCC push_options") VELOBENCH_APPLY(VELOBENCH_TARGET_PRAGMA_, VELOBENCH_CAT(VELOBENCH_BACKEND_, name))
 #define VELOBENCH_END_TARGET() _Pragma("GCC pop_options")
+#endif

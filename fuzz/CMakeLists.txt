@@ -1,0 +1,26 @@
+# libFuzzer targets, one per input a user can hand VeloBench (fuzz/README.md); scripts/fuzz builds
+# and runs them. Clang only: GCC has no libFuzzer.
+if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "VELOBENCH_FUZZ needs clang (CXX=clang++, Debian package 'clang'); this is ${CMAKE_CXX_COMPILER_ID}")
+endif()
+if(NOT CMAKE_BUILD_TYPE STREQUAL "Fuzz")
+  message(FATAL_ERROR "VELOBENCH_FUZZ needs CMAKE_BUILD_TYPE=Fuzz (the sanitizer and libFuzzer instrumentation)")
+endif()
+
+set(VELOBENCH_FUZZ_TARGETS)
+function(velobench_fuzz_target name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE ${ARGN})
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE VELOBENCH_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+  set(VELOBENCH_FUZZ_TARGETS ${VELOBENCH_FUZZ_TARGETS} ${name} PARENT_SCOPE)
+endfunction()
+
+velobench_fuzz_target(MdfReaderFuzz velobench::events)
+velobench_fuzz_target(EventFileFuzz velobench::events)
+velobench_fuzz_target(VelopixJsonFuzz velobench::events)
+velobench_fuzz_target(RecoFromBanksFuzz velobench::reco velobench::events)
+velobench_fuzz_target(ResultsFileFuzz velobench::harness)
+velobench_fuzz_target(OptionsFuzz velobench::cli_options)
+add_custom_target(velobench_fuzz_targets DEPENDS ${VELOBENCH_FUZZ_TARGETS})
