@@ -13,6 +13,8 @@
 #include <stdexcept>
 
 #include "events/Error.h"
+#include "harness/RunFailure.h"
+#include "harness/TemporaryFolder.h"
 #include "harness/RunContext.h"
 
 namespace velobench {
@@ -33,9 +35,8 @@ ProcessSync parseProcessSync(const std::string& fds) {
 
 std::vector<nlohmann::json> runProcessGroup(int processes, const std::vector<std::string>& baseArgs) {
   namespace fs = std::filesystem;
-  char pattern[] = "/tmp/velobench-processes-XXXXXX";
-  if (!mkdtemp(pattern)) throw std::runtime_error("cannot create a temporary folder for the processes' results");
-  const fs::path dir = pattern;
+  const TemporaryFolder folder("velobench-processes");
+  const fs::path& dir = folder.path();
   int go[2];
   if (pipe(go) != 0) throw std::runtime_error("pipe failed");
   const std::string exe = selfExecutable();
@@ -70,7 +71,8 @@ std::vector<nlohmann::json> runProcessGroup(int processes, const std::vector<std
   std::string failure;
   for (int k = 0; k < processes && failure.empty(); ++k) {
     char c;
-    if (::read(readyFds[static_cast<std::size_t>(k)], &c, 1) != 1) failure = "process " + std::to_string(k) + " ended before it was ready";
+    if (::read(readyFds[static_cast<std::size_t>(k)], &c, 1) != 1)
+      failure = "process " + std::to_string(k) + " of " + std::to_string(processes) + " ended before it was ready";
   }
   ::close(go[1]);  // releases them all
   for (int fd : readyFds) ::close(fd);
@@ -78,18 +80,20 @@ std::vector<nlohmann::json> runProcessGroup(int processes, const std::vector<std
   for (int k = 0; k < processes; ++k) {
     int status = 0;
     waitpid(pids[static_cast<std::size_t>(k)], &status, 0);
-    if (failure.empty() && !(WIFEXITED(status) && WEXITSTATUS(status) == 0))
-      failure = "process " + std::to_string(k) + (WIFEXITED(status) ? " exited with status " + std::to_string(WEXITSTATUS(status)) : " was killed by a signal");
+    const std::string which = "process " + std::to_string(k) + " of " + std::to_string(processes);
+    if (failure.empty() && WIFSIGNALED(status))
+      failure = which + " was killed by signal " + std::to_string(WTERMSIG(status)) + " (" + strsignal(WTERMSIG(status)) + ")";
+    else if (failure.empty() && !(WIFEXITED(status) && WEXITSTATUS(status) == 0))
+      failure = which + " exited with status " + std::to_string(WEXITSTATUS(status)) + " (its own message is above)";
     if (failure.empty()) {
       std::ifstream in(dir / ("process-" + std::to_string(k) + ".json"));
       std::stringstream text;
       text << in.rdbuf();
       results.push_back(nlohmann::json::parse(text.str(), nullptr, false));
-      if (results.back().is_discarded()) failure = "process " + std::to_string(k) + " wrote no result";
+      if (results.back().is_discarded()) failure = which + " wrote no result";
     }
   }
-  fs::remove_all(dir);
-  if (!failure.empty()) throwInputError("--processes", failure + " (its own message is above)");
+  if (!failure.empty()) throw RunFailure("run failed: " + failure + "; the other processes' results are discarded");
   return results;
 }
 

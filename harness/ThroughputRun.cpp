@@ -12,10 +12,12 @@
 #include <mutex>
 #include <optional>
 #include <set>
-#include <stdexcept>
 #include <exception>
+#include <stdexcept>
+#include <string>
 #include <thread>
 
+#include "events/Error.h"
 #include "harness/Clock.h"
 #include "topology/Binding.h"
 
@@ -91,6 +93,7 @@ ThroughputResult runThroughput(const EventSource& source, const PipelineConfig& 
       std::size_t sequence = 0;
       std::size_t n = 0;
       while (const Event* ev = feed.next(s.cursor, sequence)) {
+        if (sequence == spec.failAtEvent) throw std::runtime_error("injected fault at event " + std::to_string(sequence) + " (VELOBENCH_FAULT_AT_EVENT)");
         if (spec.instrumented) {
           const std::uint64_t t0 = __rdtsc();
           s.reco->run(*ev, &s.ticks);
@@ -141,8 +144,18 @@ ThroughputResult runThroughput(const EventSource& source, const PipelineConfig& 
   go.store(true, std::memory_order_release);
   for (auto& t : entrants) t.join();
   if (!failure.empty()) throw std::runtime_error(failure);
-  for (const auto& s : slots)
-    if (s.error) std::rethrow_exception(s.error);
+  for (std::size_t k = 0; k < slots.size(); ++k) {
+    if (!slots[k].error) continue;
+    try {
+      std::rethrow_exception(slots[k].error);
+    } catch (const InputError&) {
+      throw;
+    } catch (const std::exception& e) {
+      std::string cpus;
+      for (int c : slots[k].placement->cpus) cpus += (cpus.empty() ? "" : ",") + std::to_string(c);
+      throw std::runtime_error("worker " + std::to_string(k) + " (CPUs " + (cpus.empty() ? "unbound" : cpus) + "): " + e.what());
+    }
+  }
 
   ThroughputResult result;
   result.events = spec.events;

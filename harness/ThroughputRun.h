@@ -28,6 +28,9 @@ struct ThroughputSpec {
   const CounterPlan* counters = nullptr;  // with instrumented
   // Called once every worker is warm, just before the clock starts (the multi-process barrier).
   std::function<void()> beforeStart;
+  // Fault injection for the harness's own tests (VELOBENCH_FAULT_AT_EVENT): the worker that takes
+  // this event of the timed phase throws, as a bug would. One compare per event.
+  std::size_t failAtEvent = static_cast<std::size_t>(-1);
 };
 
 struct WorkerReport {
@@ -51,6 +54,8 @@ struct ThroughputResult {
   int workerThreadsUsed = 0;  // distinct threads that ran a worker (oneTBB could run two on one)
 };
 
+// A worker's InputError is rethrown as it was; any other exception (a bug) as a runtime_error
+// naming the worker and its CPUs, after the other workers have finished.
 ThroughputResult runThroughput(const EventSource& source, const PipelineConfig& config, const ThroughputSpec& spec);
 
 }  // namespace velobench

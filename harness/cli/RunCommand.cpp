@@ -6,6 +6,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <thread>
 
 #include "events/Error.h"
@@ -44,15 +45,23 @@ public:
       }
     });
   }
+  IdleCoreProbe(const IdleCoreProbe&) = delete;
+  IdleCoreProbe& operator=(const IdleCoreProbe&) = delete;
+  // A run that throws leaves without finish(): the thread is stopped here, not left joinable.
+  ~IdleCoreProbe() { stop(); }
   nlohmann::json finish() {
     if (m_cpu < 0) return nullptr;
-    m_stop = true;
-    m_thread.join();
+    stop();
     const Distribution d = describe(m_ghz);
     return {{"cpu", m_cpu}, {"class", "scalar"}, {"samples", d.count}, {"median_ghz", d.median}, {"min_ghz", d.min}, {"max_ghz", d.max}};
   }
 
 private:
+  void stop() {
+    m_stop = true;
+    if (m_thread.joinable()) m_thread.join();
+  }
+
   int m_cpu;
   std::atomic<bool> m_stop{false};
   std::vector<double> m_ghz;
@@ -123,6 +132,11 @@ void addRunCommand(CLI::App& app, Common& common) {
     spec.feed = feed;
     spec.instrumented = o.instrumentation;
     spec.counters = &counters;
+    if (const char* fault = std::getenv("VELOBENCH_FAULT_AT_EVENT"); fault && *fault) {  // the harness tests' fault injection
+      char* end = nullptr;
+      spec.failAtEvent = std::strtoull(fault, &end, 10);
+      if (*end) throwInputError(std::string("VELOBENCH_FAULT_AT_EVENT=") + fault, "not an event number");
+    }
 
     if (o.processIndex >= 0) {  // one process of a group, started by the parent
       if (o.processIndex >= static_cast<int>(plan.processes.size())) throwInputError("--process-index", "outside the plan");

@@ -1,7 +1,11 @@
 // velobench: import events, inspect them, validate trackers, run the throughput benchmark.
+// Exit status: 0 done; 2 bad input or options (InputError); 3 a bug ("internal error"); 4 a run
+// that failed with good input (RunFailure: a process of the group, failed cells of a matrix);
+// 128 + N when stopped by signal N (the matrix: 130 for SIGINT, 143 for SIGTERM).
 #include <cstdio>
 
 #include "events/Error.h"
+#include "harness/RunFailure.h"
 #include "harness/cli/Commands.h"
 
 int main(int argc, char** argv) {
@@ -34,6 +38,9 @@ int main(int argc, char** argv) {
   } catch (const InputError& e) {
     std::fprintf(stderr, "velobench: %s\n", e.what());
     return 2;
+  } catch (const RunFailure& e) {
+    std::fprintf(stderr, "velobench: %s\n", e.what());
+    return 4;
   } catch (const std::exception& e) {
     // Whatever a user can cause is an InputError (exit 2); anything else is a bug.
     std::fprintf(stderr, "velobench: internal error: %s (please report it with the command line)\n", e.what());

@@ -3,7 +3,9 @@
 # (this machine, its hwloc XML, the paper's machines as synthetic topologies), probe, a pinned
 # run of one and two processes, a matrix killed with SIGKILL mid-way and resumed to the same
 # cells, every results file checked against the JSON Schema, the Google Benchmark JSON, and the
-# refusals (a plan the machine cannot hold, a resume with other options, another schema version).
+# refusals (a plan the machine cannot hold, a resume with other options, another schema version);
+# the faults: SIGINT and SIGTERM at several moments of a matrix, a worker that throws, a process of
+# a group killed, each with its exit status, the finished repetitions kept and nothing left over.
 set -u
 vb=$1
 src=$2
@@ -95,6 +97,48 @@ kill -TERM $pid
 wait $pid
 rc=$?
 check "SIGTERM: exit 143, resume message, file valid" "[ $rc -eq 143 ] && grep -q -- '--resume' $tmp/term.err && valid $t"
+
+# From here on the commands' temporary folders go to one place, which must end up empty.
+export TMPDIR="$tmp/tmpdir"
+mkdir -p "$TMPDIR"
+
+# SIGINT at three moments: before the first repetition is written, during the second, and after
+# the last started. Each time: exit 128 + 2, every repetition in the file whole (none half-kept),
+# and a resume completes the matrix with each round once.
+for delay in 0.2 1.5 3.0; do
+  t="$tmp/int-$delay.json"
+  "$vb" matrix --backends scalar,avx2 --threads 1 -r 2 --events 300 --out "$t" >/dev/null 2>"$tmp/int.err" &
+  pid=$!
+  sleep "$delay"
+  kill -INT $pid
+  wait $pid
+  rc=$?
+  check "SIGINT after ${delay} s: exit 130 (or done), file valid, repetitions whole" "{ [ $rc -eq 130 ] && grep -q -- '--resume' $tmp/int.err || [ $rc -eq 0 ]; } && valid $t && $py -c 'import json; j=json.load(open(\"$t\")); assert all(\"events_per_s\" in r and r[\"events_per_s\"]>0 for c in j[\"cells\"] for r in c[\"repetitions\"])'"
+  "$vb" matrix --backends scalar,avx2 --threads 1 -r 2 --events 300 --out "$t" --resume >/dev/null 2>&1
+  check "resumed after SIGINT at ${delay} s: every cell has rounds 0 and 1 once" "$py -c 'import json; c=json.load(open(\"$t\"))[\"cells\"]; assert len(c)==2 and all(x[\"status\"]==\"ok\" and sorted(r[\"round\"] for r in x[\"repetitions\"])==[0,1] for x in c)'"
+done
+
+# A worker that throws (fault injection: as a bug would): exit 3 naming the worker, no results
+# file; in a matrix, its cells fail with the reason, the matrix finishes, keeps them, exits 4.
+VELOBENCH_FAULT_AT_EVENT=120 "$vb" run --threads 2 --events 600 --no-probe --no-physics --json "$tmp/fault.json" >/dev/null 2>"$tmp/err"
+rc=$?
+check "worker throws: exit 3, internal error naming the worker, no file" "[ $rc -eq 3 ] && grep -q 'internal error: worker [01] (CPUs' $tmp/err && grep -q 'injected fault at event 120' $tmp/err && [ ! -e $tmp/fault.json ]"
+VELOBENCH_FAULT_AT_EVENT=120 "$vb" matrix --backends scalar --threads 1,2 -r 1 --events 300 --out "$tmp/fault-m.json" >"$tmp/out" 2>"$tmp/err"
+rc=$?
+check "matrix with a throwing worker: exit 4, cells failed with the reason, file valid" "[ $rc -eq 4 ] && grep -q '2 of 2 cells failed' $tmp/err && valid $tmp/fault-m.json && $py -c 'import json; c=json.load(open(\"$tmp/fault-m.json\"))[\"cells\"]; assert all(x[\"status\"]==\"failed\" and \"exited 3\" in x[\"reason\"] and \"injected fault\" in x[\"reason\"] for x in c)'"
+
+# A process of a two-process run killed while it runs: exit 4 naming it and the signal, no file.
+"$vb" run --processes 2 --events 40000 --no-probe --no-physics --json "$tmp/procs.json" >/dev/null 2>"$tmp/err" &
+pid=$!
+for _ in $(seq 1 100); do [ "$(pgrep -P $pid | wc -l)" -ge 2 ] && break; sleep 0.1; done
+sleep 1
+kill -KILL "$(pgrep -P $pid | tail -1)"
+wait $pid
+rc=$?
+check "a process of the group killed: exit 4, which and by what, no file" "[ $rc -eq 4 ] && grep -q 'process 1 of 2 was killed by signal 9' $tmp/err && [ ! -e $tmp/procs.json ]"
+
+check "signals, failed cells and a killed process leave no temporary folder" "[ -z \"\$(ls -A $TMPDIR)\" ]"
+unset TMPDIR
 
 # The kernels under the harness, into a results file.
 if [ -x "$(dirname "$vb")/velobench-kernels" ]; then
