@@ -11,6 +11,7 @@
 #include "events/Error.h"
 #include "harness/Counters.h"
 #include "harness/RunContext.h"
+#include "harness/TemporaryFolder.h"
 #include "harness/cli/ChildProcess.h"
 #include "topology/Placement.h"
 
@@ -34,9 +35,8 @@ nlohmann::json runKernelBenchmarks(const MachineTopology& machine, const std::st
   // Google Benchmark's own counters need libpfm and a PMU: only where the hardware ones open.
   const CounterPlan counters({"cycles", "instructions"});
   const bool pmu = counters.counters()[0].source != CounterSource::Unavailable && counters.counters()[1].source != CounterSource::Unavailable;
-  char pattern[] = "/tmp/velobench-kernels-XXXXXX";
-  if (!mkdtemp(pattern)) throw std::runtime_error("cannot create a temporary folder");
-  const std::string out = std::string(pattern) + "/kernels.json", log = std::string(pattern) + "/kernels.log";
+  const TemporaryFolder folder("velobench-kernels");
+  const std::string out = folder.file("kernels.json"), log = folder.file("kernels.log");
   std::vector<std::string> args = {exe,
                                    "--velobench_harness",
                                    "--velobench_cpus=" + cpuList,
@@ -51,7 +51,6 @@ nlohmann::json runKernelBenchmarks(const MachineTopology& machine, const std::st
   std::stringstream text;
   text << in.rdbuf();
   const std::string failure = lastLine(log);
-  std::filesystem::remove_all(pattern);
   if (!(WIFEXITED(status) && WEXITSTATUS(status) == 0)) throwInputError(exe, "failed: " + failure);
   nlohmann::json gb = nlohmann::json::parse(text.str(), nullptr, false);
   if (gb.is_discarded() || !gb.contains("benchmarks")) throwInputError(exe, "wrote no Google Benchmark JSON");

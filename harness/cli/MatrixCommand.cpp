@@ -22,6 +22,8 @@
 #include "harness/FrequencyProbe.h"
 #include "harness/GbenchJson.h"
 #include "harness/ResultsFile.h"
+#include "harness/RunFailure.h"
+#include "harness/TemporaryFolder.h"
 #include "harness/Statistics.h"
 #include "harness/ResultsWriter.h"
 #include "harness/RunContext.h"
@@ -276,9 +278,8 @@ void addMatrixCommand(CLI::App& app, Common& common) {
     sigaction(SIGTERM, &sa, nullptr);
 
     const std::string exe = selfExecutable();
-    char dirPattern[] = "/tmp/velobench-matrix-XXXXXX";
-    if (!mkdtemp(dirPattern)) throw std::runtime_error("cannot create a temporary folder");
-    const std::filesystem::path tmp = dirPattern;
+    const TemporaryFolder runFolder("velobench-matrix");
+    const std::filesystem::path& tmp = runFolder.path();
     const bool tty = isatty(2);
     const auto t0 = std::chrono::steady_clock::now();
     double left = estimated;
@@ -332,7 +333,6 @@ void addMatrixCommand(CLI::App& app, Common& common) {
       writeJsonFile(o.out, results);
       ++done;
     }
-    std::filesystem::remove_all(tmp);
     if (g_signal) {
       std::fprintf(stderr, "%sinterrupted: %zu of %zu repetition runs are in %s; resume with the same command and --resume\n", tty ? "\n" : "",
                    done, tasks.size(), o.out.c_str());
@@ -385,6 +385,11 @@ void addMatrixCommand(CLI::App& app, Common& common) {
                   100 * s["cv"].get<double>(), speedup.c_str(), flags.c_str());
     }
     std::printf("results: %s\n", o.out.c_str());
+    std::size_t failed = 0;
+    for (const auto& cell : results["cells"]) failed += cell["status"] == "failed";
+    if (failed)
+      throw RunFailure("run failed: " + std::to_string(failed) + " of " + std::to_string(results["cells"].size()) + " cells failed (their reasons are above and in " +
+                       o.out + "; the other cells are kept)");
   });
 }
 
