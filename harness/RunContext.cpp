@@ -19,7 +19,12 @@ std::string selfExecutable() { return std::filesystem::read_symlink("/proc/self/
 nlohmann::json buildJson() {
   nlohmann::json flags;
   for (Backend b : kAllBackends) flags[backendName(b)] = backendCompileFlags(b);
-  return {{"compiler", std::string("GCC ") + __VERSION__},
+#if defined(__clang__)
+  const std::string compiler = std::string("Clang ") + __clang_version__;
+#else
+  const std::string compiler = std::string("GCC ") + __VERSION__;
+#endif
+  return {{"compiler", compiler},
           {"build_type", VELOBENCH_BUILD_TYPE},
           {"cxx_flags", VELOBENCH_CXX_FLAGS},
           {"backend_flags", flags},
@@ -31,6 +36,13 @@ nlohmann::json buildJson() {
 }
 
 nlohmann::json tbbJson() {
+#if defined(__SANITIZE_THREAD__) || defined(__SANITIZE_ADDRESS__)
+  // tbb::info loads tbbbind with RTLD_DEEPBIND, which the sanitizer runtimes refuse to run with.
+  return {{"version", TBB_VERSION_STRING},
+          {"tbbbind", false},
+          {"numa_nodes_seen", 0},
+          {"placement", "hwloc (every worker bound by the harness); tbbbind not queried in a sanitizer build"}};
+#endif
   const auto nodes = tbb::info::numa_nodes();
   const bool bound = !(nodes.size() == 1 && nodes[0] == -1);
   return {{"version", TBB_VERSION_STRING},

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <ctime>
 
 using namespace velobench;
 
@@ -23,11 +24,18 @@ TEST(Counters, TaskClockCountsABusyThread) {
   if (plan.counters()[0].source == CounterSource::Unavailable) GTEST_SKIP() << "no task-clock here: " << plan.counters()[0].detail;
   ThreadCounters counters(plan);
   counters.start();
-  const auto t0 = std::chrono::steady_clock::now();
+  // Busy for 20 ms of this thread's own CPU time (the kernel's per-thread clock, independent of
+  // perf_event), however loaded the machine is: task-clock must have counted about as much.
+  const auto cpuNs = [] {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return std::uint64_t(ts.tv_sec) * 1'000'000'000u + std::uint64_t(ts.tv_nsec);
+  };
+  const std::uint64_t c0 = cpuNs();
   volatile std::uint64_t x = 0;
-  while (std::chrono::steady_clock::now() - t0 < std::chrono::milliseconds(20)) x = x + 1;
+  while (cpuNs() - c0 < 20'000'000u) x = x + 1;
   counters.stop();
-  EXPECT_GT(counters.values()[0], 10'000'000u);  // ns: most of the 20 ms spent on the CPU
+  EXPECT_GT(counters.values()[0], 15'000'000u);  // ns
   EXPECT_LT(counters.values()[0], 2'000'000'000u);
   const auto j = countersJson(plan, counters.values(), 10);
   EXPECT_TRUE(j.contains("task-clock"));
