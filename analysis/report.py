@@ -415,7 +415,7 @@ def main(argv):
         print(report(a.files, a.out))
         return 0
     except results.ResultsError as e:
-        print(f"report: {e}", file=sys.stderr)
+        print(f"velobench: {e}", file=sys.stderr)
         return 2
 
 

@@ -11,6 +11,7 @@ add_executable(velobench_tests
   harness/EventFeedTest.cpp
   harness/FrequencyProbeTest.cpp
   harness/GbenchJsonTest.cpp
+  harness/ResultsFileTest.cpp
   harness/StatisticsTest.cpp
   harness/ThroughputRunTest.cpp
   kernels/DispatchTest.cpp
@@ -38,6 +39,9 @@ gtest_discover_tests(velobench_tests DISCOVERY_TIMEOUT 60)
 
 # The command line: exit codes, one-line errors, JSON keys, the README's parameter table.
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/harness/cli_test.sh $<TARGET_FILE:velobench> ${PROJECT_SOURCE_DIR})
+
+# Bad input from the command line, one case per fault class; the README's bad-input table is its list.
+add_test(NAME bad_input COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/harness/bad_input_test.py $<TARGET_FILE:velobench> ${PROJECT_SOURCE_DIR})
 
 # No allocation per event once the buffers have grown (its own executable: it replaces operator new).
 add_executable(velobench_allocation_test reco/AllocationTest.cpp)
