@@ -44,7 +44,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   app.clear();
   std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 takes them last first
   try {
-    app.parse(reversed);
+    try {
+      app.parse(reversed);
+    } catch (const std::logic_error&) {  // std::stoll's inside CLI11: main says exit 2 for any before the command runs
+      return 0;
+    }
     const Placement plan = planPlacement(machine, o.placementRequest());
     if (plan.processes.empty()) __builtin_trap();
     (void)o.feedMode();

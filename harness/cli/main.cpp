@@ -26,6 +26,11 @@ int main(int argc, char** argv) {
   cli::addMatrixCommand(app, common);
   cli::addKernelsCommand(app, common);
   cli::addReportCommand(app, common);
+  // CLI11 converts some values with std::stoll and lets its exceptions through (a flag given
+  // --no-physics=99999999999999999999, found by fuzz/OptionsFuzz.cpp): before the commands run,
+  // every exception is the command line's fault.
+  bool parsed = false;
+  app.parse_complete_callback([&] { parsed = true; });
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -42,6 +47,10 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "velobench: %s\n", e.what());
     return 4;
   } catch (const std::exception& e) {
+    if (!parsed) {
+      std::fprintf(stderr, "velobench: a value on the command line is out of range or malformed (%s) (see velobench --help)\n", e.what());
+      return 2;
+    }
     // Whatever a user can cause is an InputError (exit 2); anything else is a bug.
     std::fprintf(stderr, "velobench: internal error: %s (please report it with the command line)\n", e.what());
     return 3;
