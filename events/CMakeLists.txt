@@ -6,8 +6,10 @@ add_library(velobench_events
   EventFile.cpp
   Geometry.cpp
   MdfReader.cpp
+  PileupMix.cpp
   RawBanks.cpp
   ReferenceClustering.cpp
+  SuperPixelMasks.cpp
   TruthLinks.cpp
   VelopixJson.cpp
 )

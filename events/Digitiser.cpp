@@ -7,6 +7,7 @@
 #include <unordered_map>
 
 #include "events/SuperPixel.h"
+#include "events/SuperPixelMasks.h"
 
 namespace velobench {
 
@@ -194,32 +195,10 @@ void Digitiser::digitise(Event& ev, DigitiserStats* stats) const {
     }
   }
 
-  std::array<std::vector<std::uint32_t>, kNumSensors> words;
-  {
-    // SP key (sensor, spCol, spRow) -> mask, in channel order so SP words come out sorted.
-    std::map<std::uint32_t, std::uint8_t> sps;
-    for (const auto& [id, owner] : pixelOwner) {
-      const int col = channelColumn(id), row = channelRow(id);
-      const std::uint32_t key = (std::uint32_t(channelSensor(id)) << 16) | (std::uint32_t(col / 2) << 6) | std::uint32_t(row / 4);
-      sps[key] |= std::uint8_t(1u << ((col & 1) * 4 + (row & 3)));
-    }
-    for (const auto& [key, mask] : sps) {
-      const int s = int(key >> 16), spc = int((key >> 6) & 0x3FF), spr = int(key & 0x3F);
-      bool isolated = true;
-      for (int a = -1; a <= 1 && isolated; ++a)
-        for (int b = -1; b <= 1; ++b) {
-          if ((a == 0 && b == 0) || spc + a < 0 || spr + b < 0 || spc + a >= kSpColumns || spr + b >= kSpRows) continue;
-          if (sps.count((std::uint32_t(s) << 16) | (std::uint32_t(spc + a) << 6) | std::uint32_t(spr + b))) {
-            isolated = false;
-            break;
-          }
-        }
-      words[s].push_back(encodeSuperPixel({mask, std::uint8_t(spr), std::uint16_t(spc), isolated}));
-      ++local.superPixels;
-      local.isolatedSuperPixels += isolated;
-    }
-  }
-  ev.banks = makeRawBanks(words);
+  SuperPixelMasks sps;
+  for (const auto& [id, owner] : pixelOwner) sps.addPixel(channelSensor(id), channelColumn(id), channelRow(id));
+  local.superPixels = sps.size();
+  ev.banks = sps.toBanks(&local.isolatedSuperPixels);
   ev.truth.pixelLinks.clear();
   ev.truth.pixelLinks.reserve(pixelOwner.size());
   for (const auto& [id, owner] : pixelOwner) ev.truth.pixelLinks.push_back({id, owner});

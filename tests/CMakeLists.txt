@@ -5,6 +5,7 @@ add_executable(velobench_tests
   events/EventFileTest.cpp
   events/GeometryTest.cpp
   events/MdfReaderTest.cpp
+  events/PileupMixTest.cpp
   events/SuperPixelTest.cpp
   events/VelopixJsonTest.cpp
   harness/CountersTest.cpp
