@@ -18,6 +18,7 @@ import tempfile
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 import results  # noqa: E402
+from model import group_key  # noqa: E402 (cells that differ only in the backend)
 
 STAGES = ("preparation", "seeding", "extending", "merging", "fit")
 ORDER = ("scalar", "sse", "avx2", "avx512", "avx256", "avx128")
@@ -34,11 +35,6 @@ def stage_us(cell):
                     values.append(1e6 * p["stage_seconds"][s] / p["events"])
         out[s] = statistics.median(values) if values else None
     return out
-
-
-def group_key(cell):
-    c = cell["config"]
-    return (c["threads"], c["candidates"], c["processes"], c.get("bind", ""), c["source"], c["instrumentation"])
 
 
 def table(data):
@@ -84,8 +80,8 @@ def main(argv):
     last = None
     for r in rows:
         if r["group"] != last:
-            t, n, p, bind, source, instr = r["group"]
-            print(f"\n{p} process(es) x {t} thread(s), N = {n}, --bind {bind}, source {source}{'' if instr else ', uninstrumented'}")
+            t, n, p, bind, source, instr, mix = r["group"]
+            print(f"\n{p} process(es) x {t} thread(s), N = {n}, --bind {bind}, source {source}{'' if instr else ', uninstrumented'}{f', pile-up x{mix}' if mix > 1 else ''}")
             print(f"  {'backend':8s} {'events/s':>10s} {'cv':>6s} {'x scalar':>9s} {'tracking x':>10s} " + " ".join(f"{s[:8]:>8s}" for s in STAGES) + "  (us/event)")
             last = r["group"]
         flags = f"  [{'; '.join(r['flags'])}]" if r["flags"] else ""

@@ -9,6 +9,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 import model  # noqa: E402
+import occupancy as occ  # noqa: E402
 import results  # noqa: E402
 
 ORDER = ("scalar", "sse", "avx2", "avx512", "avx256", "avx128")
@@ -16,10 +17,13 @@ COLOURS = dict(zip(ORDER, ("#555555", "#1f77b4", "#2ca02c", "#d62728", "#9467bd"
 
 
 def _cells(data, **want):
+    """SIMD cells with the given config values; at the sample's own occupancy unless pileup_mix
+    is asked for (the occupancy figure has the mixed cells)."""
+    mix = want.pop("pileup_mix", 1)
     out = []
     for c in results.simd_cells(data):
         cfg = c["config"]
-        if all(cfg.get(k) == v for k, v in want.items()):
+        if cfg.get("pileup_mix", 1) == mix and all(cfg.get(k) == v for k, v in want.items()):
             out.append(c)
     return out
 
@@ -279,5 +283,31 @@ def physics_vs_eta_docaz(physics):
         ax.set_ylabel("Velo efficiency (%)")
         ax.grid(alpha=0.3)
     fig.suptitle("Efficiency against eta and docaz")
+    fig.tight_layout()
+    return fig
+
+
+def occupancy(datas):
+    """Time per event against hits per event, log-log, one panel per curve (at most four), each
+    stage and the total with its fitted exponent."""
+    found = occ.curves(datas)
+    if not found:
+        return None
+    keys = sorted(found, key=lambda k: (k[2], k[1] != "avx512", k[1]))[:4]
+    fig, axes = plt.subplots(1, len(keys), figsize=(4.6 * len(keys), 4.2), squeeze=False)
+    for ax, key in zip(axes[0], keys):
+        c = found[key]
+        xs = [p["hits_per_event"] for p in c["points"]]
+        for s, colour in zip(occ.STAGES_AND_TOTAL, ("#8c564b", "#1f77b4", "#2ca02c", "#ff7f0e", "#7f7f7f", "#000000")):
+            ys = [p["us"][s] for p in c["points"]]
+            slope = c["exponents"].get(s, (None, None))[0]
+            if slope is None:
+                continue
+            ax.loglog(xs, ys, "o-", color=colour, lw=2 if s == "total" else 1, label=f"{s} ({slope:.2f})")
+        ax.set_xlabel("reconstructed hits per event")
+        ax.set_ylabel("us per event (worker time)")
+        ax.set_title(occ.label(key), fontsize=9)
+        ax.legend(fontsize=7, title="stage (exponent)", title_fontsize=7)
+        ax.grid(True, which="both", alpha=0.3)
     fig.tight_layout()
     return fig

@@ -98,7 +98,7 @@ def freq_ratio(freq, backend):
 
 def group_key(cell):
     c = cell["config"]
-    return (c["threads"], c["candidates"], c["processes"], c.get("bind", ""), c["source"], c["instrumentation"])
+    return (c["threads"], c["candidates"], c["processes"], c.get("bind", ""), c["source"], c["instrumentation"], c.get("pileup_mix", 1))
 
 
 def groups(data):

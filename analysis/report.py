@@ -21,6 +21,7 @@ import tempfile
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 import figures  # noqa: E402
 import model  # noqa: E402
+import occupancy  # noqa: E402
 import results  # noqa: E402
 
 CSS = """body{font-family:sans-serif;max-width:1100px;margin:2em auto;color:#222}
@@ -136,9 +137,9 @@ def section_model(page, data):
         return None
     first = reps[0]
     for g in reps[:4]:
-        t, n, p, bind, source, instr = g["group"]
+        t, n, p, bind, source, instr, mix = g["group"]
         m1, m2 = g["tau_stages"], g["tau_fit"]
-        page.p(f"{p} process(es) x {t} thread(s), N = {n}, --bind {bind}, source {source}: "
+        page.p(f"{p} process(es) x {t} thread(s), N = {n}, --bind {bind}, source {source}" + (f", pile-up x{mix}" if mix > 1 else "") + ": "
                f"tau from the stages {fmt(m1 and m1['tau'], '.3f')} +- {fmt(m1 and m1['tau_sd'], '.3f')}; "
                f"fitted {fmt(m2 and m2[0], '.3f')} +- {fmt(m2 and m2[1], '.3f')}; per stage (fitted): "
                + ", ".join(f"{s} {v[0]:.2f}" for s, v in g["stage_tau"].items()))
@@ -365,12 +366,32 @@ def section_comparison(page, files):
                         for r in rows]))
 
 
+def section_occupancy(page, datas):
+    """The cost against occupancy over every file given (the mixes of a matrix, other samples)."""
+    page.h("Cost against occupancy")
+    found = occupancy.curves(datas)
+    if not found:
+        page.missing("The occupancy curve needs instrumented cells at two or more occupancies: velobench matrix --pileup-mix 1,2,4,8 "
+                     "(and, for the Upgrade 2 sample, its own matrix given here too).")
+        return
+    page.figure("occupancy", figures.occupancy(datas), "Each stage's time per event against the reconstructed hits per event, log-log; "
+                "the exponent is the slope of the least-squares line (1: linear in the hits, 2: every pair tested).")
+    rows = []
+    for key, c in found.items():
+        pts = c["points"]
+        rows.append([occupancy.label(key), f"{pts[0]['hits_per_event']:.0f}-{pts[-1]['hits_per_event']:.0f} ({len(pts)})"] +
+                    [fmt(c["exponents"].get(s, (None, None))[0]) for s in occupancy.STAGES_AND_TOTAL])
+    page.raw(table(("cell", "hits per event (points)") + occupancy.STAGES_AND_TOTAL, rows))
+
+
 def report(paths, out):
     files = [(p, results.load(p)) for p in paths]
     page = Page(out)
     for i, (p, d) in enumerate(files):
         page.prefix = f"{i + 1}-" if len(files) > 1 else ""
         one_file(page, d, p)
+    page.prefix = ""
+    section_occupancy(page, [d for _, d in files])
     if len(files) > 1:
         section_comparison(page, files)
     else:

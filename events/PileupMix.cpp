@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "events/Error.h"
 #include "events/SuperPixelMasks.h"
 
 namespace velobench {
@@ -68,6 +69,15 @@ std::vector<Event> mixPileup(const std::vector<Event>& events, int k) {
     out.push_back(overlayEvents(parts));
   }
   return out;
+}
+
+std::vector<Event> mixPileupChecked(std::vector<Event> events, int k, const std::string& input) {
+  if (k < 1) throwInputError("--pileup-mix", std::to_string(k) + " is not a number of events to overlay (1 or more)");
+  if (static_cast<std::size_t>(k) > events.size())
+    throwInputError("--pileup-mix", std::to_string(k) + " needs at least " + std::to_string(k) + " events; " + input + " has " +
+                                        std::to_string(events.size()));
+  if (k == 1) return events;
+  return mixPileup(events, k);
 }
 
 }  // namespace velobench

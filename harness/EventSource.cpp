@@ -4,16 +4,19 @@
 
 #include "events/Error.h"
 #include "events/EventFile.h"
+#include "events/PileupMix.h"
 
 namespace velobench {
 
-EventSource::EventSource(const std::string& input, const std::string& geometryPath, const GecConfig& gec) {
+EventSource::EventSource(const std::string& input, const std::string& geometryPath, const GecConfig& gec, int pileupMix)
+    : m_pileupMix(pileupMix) {
   SensorOffsetMap offsets;  // the frame the events were made in (EventFile.h)
   std::string note;
   m_all = loadEvents(input, geometryPath, 0, &offsets, &note);
   if (!note.empty()) std::fprintf(stderr, "velobench: note: %s\n", note.c_str());
   m_geometry = VeloGeometry::load(geometryPath).withSensorOffsets(offsets);
   if (m_all.empty()) throwInputError(input, "no events");
+  m_all = mixPileupChecked(std::move(m_all), pileupMix, input);
   std::vector<std::uint64_t> sps;
   for (const auto& ev : m_all) sps.push_back(ev.banks.superPixelCount());
   for (auto i : applyGec(sps, gec).kept) m_kept.push_back(&m_all[i]);

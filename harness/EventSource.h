@@ -13,18 +13,21 @@ namespace velobench {
 
 class EventSource {
 public:
-  // InputError when the file holds no events, or the cut keeps none.
-  EventSource(const std::string& input, const std::string& geometryPath, const GecConfig& gec);
+  // InputError when the file holds no events, or the cut keeps none. `pileupMix` K > 1 overlays
+  // each event with the next K-1 (events/PileupMix.h) before the cut.
+  EventSource(const std::string& input, const std::string& geometryPath, const GecConfig& gec, int pileupMix = 1);
   const VeloGeometry& geometry() const { return m_geometry; }
   std::size_t inputEvents() const { return m_all.size(); }
   std::size_t size() const { return m_kept.size(); }  // after the cut
   const Event& operator[](std::size_t i) const { return *m_kept[i % m_kept.size()]; }
   bool allHaveTruth() const;
+  int pileupMix() const { return m_pileupMix; }
 
 private:
   std::vector<Event> m_all;
   VeloGeometry m_geometry;
   std::vector<const Event*> m_kept;
+  int m_pileupMix = 1;
 };
 
 }  // namespace velobench

@@ -49,15 +49,17 @@ struct CellSpec {
   int threads, candidates, processes;
   std::string source;
   bool instrumentation;
+  int pileupMix = 1;
   std::string id() const {
     std::string s = (tracker == "simd" ? "" : tracker + "/") + backend + "/t" + std::to_string(threads) + "/N" + std::to_string(candidates) + "/p" + std::to_string(processes) + "/" + source;
+    if (pileupMix > 1) s += "/mix" + std::to_string(pileupMix);
     return instrumentation ? s : s + "/uninstrumented";
   }
 };
 
 struct MatrixOptions {
   std::string input, out, gbenchJson, backends = "all", threads = "1,2", candidates = "3", processes = "1", bind = "core", sources = "buffered",
-                                        instrumentation = "on", tracker = "simd", preset = "default", gec = "0.07", kernels;
+                                        instrumentation = "on", tracker = "simd", preset = "default", gec = "0.07", kernels, pileupMix = "1";
   int repetitions = 3;
   std::size_t events = 0;
   std::uint64_t seed = 0;
@@ -69,7 +71,7 @@ struct MatrixOptions {
     return {{"input", input},   {"backends", backends}, {"threads", threads},   {"candidates", candidates},     {"processes", processes},
             {"bind", bind},     {"smt", smt},           {"sources", sources},   {"instrumentation", instrumentation}, {"tracker", tracker},
             {"preset", preset}, {"gec", gec},           {"events", events},     {"repetitions", repetitions},   {"kernels", kernels},
-            {"cv_threshold", cvThreshold}, {"frequency_threshold", frequencyThreshold}};
+            {"cv_threshold", cvThreshold}, {"frequency_threshold", frequencyThreshold}, {"pileup_mix", pileupMix}};
   }
 };
 
@@ -98,6 +100,7 @@ void addMatrixCommand(CLI::App& app, Common& common) {
   cmd->add_option("--bind", opt->bind, std::string("Placement: ") + bindModeNames())->capture_default_str();
   cmd->add_flag("--smt", opt->smt, "A core's second hardware thread before the next core");
   cmd->add_option("--sources", opt->sources, "Event sources: buffered, direct")->capture_default_str();
+  cmd->add_option("--pileup-mix", opt->pileupMix, "Events overlaid per event (comma-separated, e.g. 1,2,4,8: occupancy as a variable)")->capture_default_str();
   cmd->add_option("--instrumentation", opt->instrumentation, "on, off or on,off (event and stage times, counters)")->capture_default_str();
   cmd->add_option("--repetitions,-r", opt->repetitions, "Repetitions of every cell, interleaved")->capture_default_str()->check(CLI::Range(1, 1000));
   cmd->add_option("--events,-e", opt->events, "Events per process and repetition (default as velobench run)")->check(CLI::Range(0.0, 1e8));
@@ -133,7 +136,9 @@ void addMatrixCommand(CLI::App& app, Common& common) {
       if (!parseBackend(b)) throwInputError("--backends", "unknown backend '" + b + "' (" + backendNameList() + ")");
     }
     const auto threads = parseIntList("--threads", o.threads), ns = parseIntList("--candidates", o.candidates),
-               procs = parseIntList("--processes", o.processes);
+               procs = parseIntList("--processes", o.processes), mixes = parseIntList("--pileup-mix", o.pileupMix);
+    for (int k : mixes)
+      if (k < 1 || k > 64) throwInputError("--pileup-mix", std::to_string(k) + " is not between 1 and 64");
     for (int n : ns)
       if (!isCompiledCandidateCount(n)) throwInputError("--candidates", "N = " + std::to_string(n) + " is not compiled in (" + candidateCountList() + ")");
     const auto sources = splitList(o.sources), instr = splitList(o.instrumentation), trackers = splitList(o.tracker);
@@ -153,10 +158,11 @@ void addMatrixCommand(CLI::App& app, Common& common) {
         for (int n : ns)
           for (int p : procs)
             for (const auto& s : sources)
-              for (const auto& i : instr) {
+              for (const auto& i : instr)
+              for (int k : mixes) {
                 if (tracker != "simd" && (b != backends.front() || n != ns.front())) continue;
                 const std::string backend = tracker == "simd" ? b : "scalar";
-                CellSpec c{tracker, backend, t, n, p, s, i == "on"};
+                CellSpec c{tracker, backend, t, n, p, s, i == "on", k};
                 nlohmann::json cell = {{"id", c.id()},
                                        {"config",
                                         {{"backend", backend},
@@ -168,7 +174,8 @@ void addMatrixCommand(CLI::App& app, Common& common) {
                                          {"source", s},
                                          {"instrumentation", c.instrumentation},
                                          {"preset", o.preset},
-                                         {"tracker", tracker}}},
+                                         {"tracker", tracker},
+                                         {"pileup_mix", k}}},
                                        {"status", "pending"},
                                        {"repetitions", nlohmann::json::array()}};
                 if (!cpuSupports(*parseBackend(backend))) {
@@ -299,7 +306,7 @@ void addMatrixCommand(CLI::App& app, Common& common) {
                                        "--backend",   c.backend,    "--threads",         std::to_string(c.threads), "--candidates", std::to_string(c.candidates),
                                        "--processes", std::to_string(c.processes), "--bind", o.bind, "--source", c.source,
                                        "--preset",    o.preset,     "--gec",             o.gec,         "--repetitions", "1",
-                                       "--tracker",   c.tracker,
+                                       "--tracker",   c.tracker,     "--pileup-mix", std::to_string(c.pileupMix),
                                        "--round",     std::to_string(t.round), "--cv-threshold", std::to_string(o.cvThreshold),
                                        "--frequency-threshold", std::to_string(o.frequencyThreshold), "--json", json};
       if (o.smt) args.push_back("--smt");
@@ -322,7 +329,7 @@ void addMatrixCommand(CLI::App& app, Common& common) {
         cell["repetitions"].push_back(rep);
         std::sort(cell["repetitions"].begin(), cell["repetitions"].end(),
                   [](const nlohmann::json& a, const nlohmann::json& b) { return a["round"] < b["round"]; });
-        for (const char* key : {"physics", "tracks"})
+        for (const char* key : {"physics", "tracks", "occupancy"})
           if (measured.contains(key) && !cell.contains(key)) cell[key] = measured[key];
         cell["config"]["backend_flags"] = backendCompileFlags(*parseBackend(c.backend));
         cell["status"] = cell["repetitions"].size() == static_cast<std::size_t>(o.repetitions) ? "ok" : "partial";

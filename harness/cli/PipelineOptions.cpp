@@ -35,6 +35,9 @@ void PipelineOptions::add(CLI::App* cmd, const char* defaultGec, bool withTruthT
   }
   cmd->add_option("--gec", gec, "Global event cut: a fraction of the largest events to drop, or 'off'")->capture_default_str();
   cmd->add_option("--gec-max-sps", gecMaxSps, "Global event cut: drop events with more SPs than this")->check(CLI::Range(0.0, 1e12));
+  cmd->add_option("--pileup-mix", pileupMix, "Overlay each event with the next K-1 of the input (banks and truth merged): occupancy x K")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 64));
   cmd->add_option("--hits", hits, "raw: cluster the raw banks; mc: track the MC clusters directly")
       ->capture_default_str()
       ->check(CLI::IsMember({"raw", "mc"}));
@@ -106,6 +109,7 @@ nlohmann::json PipelineOptions::parametersJson() const {
   nlohmann::json j;
   for (const auto& info : trackingParameterList()) std::visit([&](auto m) { j[info.key] = p.*m; }, info.member);
   j["hits"] = hits;
+  j["pileup_mix"] = pileupMix;
   j["preset"] = preset;
   j["tracker"] = tracker;
   return j;

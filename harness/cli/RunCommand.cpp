@@ -121,7 +121,7 @@ void addRunCommand(CLI::App& app, Common& common) {
     const BackendChoice choice = o.pipeline.chooseBackend();
     if (!choice.note.empty() && o.processIndex < 0) std::fprintf(stderr, "velobench: %s\n", choice.note.c_str());
     const GecConfig gecConfig = o.pipeline.gecConfig();
-    const EventSource source(o.input, common.geometryPath, gecConfig);
+    const EventSource source(o.input, common.geometryPath, gecConfig, o.pipeline.pileupMix);
     if (o.pipeline.hits == "mc" && !source.allHaveTruth()) throwInputError(o.input, "--hits mc needs events with MC clusters");
     const PipelineConfig config = o.pipeline.pipelineConfig(choice.selected, o.pipeline.candidates);
     const std::size_t total = o.events ? o.events : std::max<std::size_t>(2000, 20 * source.size());
@@ -157,15 +157,24 @@ void addRunCommand(CLI::App& app, Common& common) {
     // The physics once (it does not depend on repetition or placement).
     {
       Reconstruction reco(source.geometry(), config);
-      std::uint64_t tracks = 0;
+      std::uint64_t tracks = 0, hits = 0, superPixels = 0, mcClusters = 0;
       Validator validator;
       const bool physics = o.physics && source.allHaveTruth();
       for (std::size_t i = 0; i < source.size(); ++i) {
         reco.run(source[i]);
         tracks += reco.tracks().size();
+        hits += reco.hits().size();
+        superPixels += source[i].banks.superPixelCount();
+        mcClusters += source[i].truth.clusters.size();
         if (physics) validator.addEvent(source[i].truth, reco.trackMcClusters(source[i].truth));
       }
       cell["tracks"] = tracks;
+      // What the cost is measured against (issue of occupancy): per event of the run's events.
+      const double n = static_cast<double>(source.size());
+      cell["occupancy"] = {{"pileup_mix", source.pileupMix()},
+                           {"super_pixels_per_event", superPixels / n},
+                           {"hits_per_event", hits / n},
+                           {"mc_clusters_per_event", source.allHaveTruth() ? nlohmann::json(mcClusters / n) : nlohmann::json()}};
       if (physics) cell["physics"] = toJson(validator.result());
     }
 

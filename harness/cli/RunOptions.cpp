@@ -58,6 +58,7 @@ std::string RunOptions::cellId(Backend selected) const {
   const std::string prefix = pipeline.tracker == "simd" ? "" : pipeline.tracker + "/";
   std::string id = prefix + std::string(backendName(selected)) + "/t" + std::to_string(threads) + "/N" + std::to_string(pipeline.candidates) + "/p" +
                    std::to_string(processes) + "/" + bind + (smtFirst ? "+smt" : "") + "/" + source;
+  if (pipeline.pileupMix > 1) id += "/mix" + std::to_string(pipeline.pileupMix);
   if (!instrumentation) id += "/uninstrumented";
   return id;
 }
@@ -76,7 +77,8 @@ nlohmann::json RunOptions::configJson(const BackendChoice& choice) const {
           {"events_per_process", events},
           {"preset", pipeline.preset},
           {"hits", pipeline.hits},
-          {"tracker", pipeline.tracker}};
+          {"tracker", pipeline.tracker},
+          {"pileup_mix", pipeline.pileupMix}};
 }
 
 }  // namespace velobench::cli

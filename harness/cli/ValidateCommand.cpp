@@ -5,6 +5,7 @@
 
 #include "events/Error.h"
 #include "events/EventFile.h"
+#include "events/PileupMix.h"
 #include "validation/LossBreakdown.h"
 #include "validation/Validation.h"
 #include "harness/cli/Commands.h"
@@ -68,6 +69,7 @@ void addValidateCommand(CLI::App& app, Common& common) {
     if (!note.empty()) std::fprintf(stderr, "velobench: note: %s\n", note.c_str());
     for (const auto& ev : events)
       if (!ev.hasTruth) throwInputError(opt->input, "event " + std::to_string(ev.number) + " has no Monte-Carlo truth to validate against");
+    events = mixPileupChecked(std::move(events), opt->pipeline.pileupMix, opt->input);
     std::vector<std::uint64_t> sps;
     for (const auto& ev : events) sps.push_back(ev.banks.superPixelCount());
     const GecConfig gec = opt->pipeline.gecConfig();
@@ -132,6 +134,7 @@ void addValidateCommand(CLI::App& app, Common& common) {
       j["input"] = opt->input;
       j["gec"] = gec.describe();
       j["events_input"] = events.size();
+      j["pileup_mix"] = opt->pipeline.pileupMix;
       if (opt->pipeline.tracker != "truth") {
         j["backend"] = backendName(choice.selected);
         j["backend_requested"] = backendName(choice.requested);

@@ -64,4 +64,35 @@ check("a VM speed change shared by a round cancels in the within-round ratios", 
 check("capacity: 30 MHz at 10 kHz per server with every event kept is 3000 servers", abs(model.capacity(1e4) - 3000) < 1e-9)
 check("capacity: the GEC's rejected events cost nothing", abs(model.capacity(1e4, 0.93) - 2790) < 1e-6)
 check("every published frequency table cites a source", all(v["source"] for v in model.PUBLISHED_FREQUENCIES.values()))
+
+# Occupancy (analysis/occupancy.py): stages built with known exponents against the hits are found
+# back; cells of another mix or another file join the same curve; the figure and the report's
+# grouping keep the mixes apart from the sample's own cells.
+import occupancy  # noqa: E402
+
+EXPONENTS = {"preparation": 1.0, "seeding": 2.0, "extending": 1.5, "merging": 1.8, "fit": 1.0}
+
+
+def occupancy_cell(k, hits):
+    c = cell("avx512")
+    c["id"] = f"avx512/mix{k}"
+    c["config"]["pileup_mix"] = k
+    c["occupancy"] = {"pileup_mix": k, "super_pixels_per_event": hits / 2, "hits_per_event": hits, "mc_clusters_per_event": None}
+    for r in c["repetitions"]:
+        r["processes"] = [{"events": 100, "stage_seconds": {s: 100 * 1e-6 * 10 * (hits / 1000.0) ** e for s, e in EXPONENTS.items()}}]
+    return c
+
+
+mixes = {"schema": "velobench-results", "schema_version": 1, "kind": "matrix", "input": {"file": "minbias.vpev"},
+         "cells": [occupancy_cell(k, 1800 * k) for k in (1, 2, 4)]}
+upgrade2 = {"schema": "velobench-results", "schema_version": 1, "kind": "matrix", "input": {"file": "upgrade2.vpev"},
+            "cells": [occupancy_cell(1, 13100)]}
+curves = occupancy.curves([mixes, upgrade2])
+check("occupancy: one curve of four points from two files", len(curves) == 1 and len(next(iter(curves.values()))["points"]) == 4)
+exps = next(iter(curves.values()))["exponents"]
+check("occupancy: every stage's exponent found back", all(abs(exps[s][0] - e) < 1e-9 for s, e in EXPONENTS.items()))
+check("occupancy: the total's exponent lies between its stages'", 1.0 < exps["total"][0] < 2.0)
+check("occupancy: a single occupancy gives no curve", occupancy.curves([upgrade2]) == {})
+check("occupancy: exponent of a line through two points", abs(occupancy.exponent([1, 10], [2, 200])[0] - 2) < 1e-12)
+check("the model groups cells of other mixes apart", len(model.groups(mixes)) == 3)
 sys.exit(1 if failures else 0)

@@ -196,6 +196,8 @@ def run(vb, src, tmp):
     c.case("VELOBENCH_BACKEND=avx9000 with --backend avx2", run_ + ["--events", "10", "--backend", "avx2"], 2, "not a backend", "avx9000",
            env={"VELOBENCH_BACKEND": "avx9000"})
     c.case("a flag given a value beyond 64 bits", run_ + ["--no-physics=99999999999999999999"], 2, "out of range or malformed", "command line")
+    c.case("--pileup-mix beyond the events", ["validate", "--input", str(data / "bsphiphi.vpev"), "--max-events", "3", "--pileup-mix", "4"], 2,
+           "needs at least 4 events", "--pileup-mix")
     c.case("--threads 0", run_ + ["--threads", "0"], 2, "--threads", "--threads")
     c.case("more threads than the machine has", run_ + ["--bind", "core", "--threads", "4096"], 2, "exceed its hardware threads", "--bind")
 

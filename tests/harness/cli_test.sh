@@ -18,7 +18,7 @@ check "truth tracker: 100% efficiency, no fakes" "$py -c 'import json; j=json.lo
 check "validate simd exits 0" "[ $? -eq 0 ]"
 check "validate JSON keys" "$py -c 'import json; j=json.load(open(\"$tmp/simd.json\")); c=j[\"categories\"][\"velo\"]; assert all(k in c for k in (\"reconstructible\",\"reconstructed\",\"efficiency\",\"clones\",\"clone_rate\",\"hit_efficiency\",\"first3_hit_efficiency\",\"last_hit_efficiency\")); assert \"categories_all\" in j and 0<=j[\"fake_rate\"]<=1'"
 "$vb" parameters --json >"$tmp/parameters.json"
-check "validate JSON parameters: every row of velobench parameters, the hits and the preset" "$py -c 'import json; p=json.load(open(\"$tmp/simd.json\"))[\"parameters\"]; rows=json.load(open(\"$tmp/parameters.json\")); assert len(rows)>=18; assert set(p)=={r[\"key\"] for r in rows}|{\"hits\",\"preset\",\"tracker\"}, sorted(p); assert p[\"preset\"]==\"default\" and p[\"tracker\"]==\"simd\"'"
+check "validate JSON parameters: every row of velobench parameters, the hits and the preset" "$py -c 'import json; p=json.load(open(\"$tmp/simd.json\"))[\"parameters\"]; rows=json.load(open(\"$tmp/parameters.json\")); assert len(rows)>=18; assert set(p)=={r[\"key\"] for r in rows}|{\"hits\",\"preset\",\"tracker\",\"pileup_mix\"}, sorted(p); assert p[\"preset\"]==\"default\" and p[\"tracker\"]==\"simd\"'"
 "$vb" validate --input "$src/data/bsphiphi.vpev" --max-events 3 --preset paper --max-scatter-3hits 0.015 --json "$tmp/paper.json" >/dev/null
 check "--preset paper, an option over it" "$py -c 'import json; p=json.load(open(\"$tmp/paper.json\"))[\"parameters\"]; assert p[\"preset\"]==\"paper\" and p[\"seeding_rounds\"]==1 and not p[\"merge_segments\"] and abs(p[\"max_scatter_seeding\"]-0.1)<1e-6 and abs(p[\"max_scatter_3hits\"]-0.015)<1e-6'"
 sed -n '/<!-- parameters:begin -->/,/<!-- parameters:end -->/p' "$src/README.md" | sed '1d;$d' >"$tmp/readme-table.md"
@@ -41,6 +41,11 @@ check "run JSON keys" "$py -c 'import json; j=json.load(open(\"$tmp/run.json\"))
 check "validate --tracker sbp-fast: the configuration's values recorded" "$py -c 'import json; j=json.load(open(\"$tmp/sbp.json\")); p=j[\"parameters\"]; assert j[\"tracker\"]==\"sbp-fast\" and p[\"tracker\"]==\"sbp-fast\" and abs(p[\"sbp_phi_window\"]-3)<1e-6 and p[\"sbp_max_r2_beam\"]>0 and j[\"tracks\"]>0'"
 "$vb" validate --input "$src/data/bsphiphi.vpev" --max-events 10 --tracker sbp-best --sbp-phi-window 10 --json "$tmp/sbp.json" >/dev/null
 check "validate --tracker sbp-best with an option over it" "$py -c 'import json; p=json.load(open(\"$tmp/sbp.json\"))[\"parameters\"]; assert abs(p[\"sbp_phi_window\"]-10)<1e-6 and p[\"sbp_max_r2_beam\"]==0'"
+
+# Pile-up mixing: the truth tracker finds every particle of the mix, and there are twice as many.
+"$vb" validate --input "$src/data/bsphiphi.vpev" --max-events 10 --gec off --tracker truth --json "$tmp/mix1.json" >/dev/null
+"$vb" validate --input "$src/data/bsphiphi.vpev" --max-events 10 --gec off --tracker truth --pileup-mix 2 --json "$tmp/mix2.json" >/dev/null
+check "validate --pileup-mix 2: twice the reconstructible particles, all found by the truth tracker" "$py -c 'import json; a=json.load(open(\"$tmp/mix1.json\")); b=json.load(open(\"$tmp/mix2.json\")); assert b[\"pileup_mix\"]==2; assert b[\"categories\"][\"velo\"][\"reconstructible\"]==2*a[\"categories\"][\"velo\"][\"reconstructible\"]; assert b[\"categories\"][\"velo\"][\"efficiency\"]==1.0 and b[\"fakes\"]==0'"
 
 "$vb" import --format mdf -o "$tmp/mdf.vpev" "$src/data/minbias_2018_10events.mdf" >/dev/null
 check "import mdf" "[ $? -eq 0 ] && [ -s $tmp/mdf.vpev ]"

@@ -1,0 +1,96 @@
+"""Cost against occupancy: each stage's time per event against the reconstructed hits per event,
+on log-log axes, from the cells that carry `occupancy` (velobench run or matrix --pileup-mix K,
+and other samples such as the Upgrade 2 events, in one or several results files). The exponent
+of a stage is the slope of the least-squares line through log(time) against log(hits): 1 is a
+cost linear in the hits, 2 one that tests every pair.
+
+    /usr/bin/python3 analysis/occupancy.py RESULTS.json...   prints the points and exponents
+"""
+import math
+import statistics
+import sys
+
+import model
+import results
+
+STAGES_AND_TOTAL = tuple(model.STAGES) + ("total",)
+
+
+def curve_key(cell):
+    """Cells on one curve differ only in their occupancy (the mix or the sample)."""
+    c = cell["config"]
+    return (c.get("tracker", "simd"), c["backend"], c["threads"], c["candidates"], c["processes"], c["source"])
+
+
+def points(datas):
+    """{curve key: [point]} with point = {hits_per_event, pileup_mix, sample, us: {stage: median
+    us per event over the repetitions}}, sorted by hits."""
+    out = {}
+    for data in datas:
+        sample = data.get("input", {}).get("file", "?")
+        for cell in results.ok_cells(data):
+            occ = cell.get("occupancy")
+            reps = model.stage_times(cell) if occ else None
+            if not reps:
+                continue
+            us = {s: 1e6 * statistics.median(r[s] for r in reps) for s in model.STAGES}
+            us["total"] = sum(us[s] for s in model.STAGES)
+            out.setdefault(curve_key(cell), []).append(
+                {"hits_per_event": occ["hits_per_event"], "pileup_mix": occ["pileup_mix"], "sample": sample, "us": us})
+    for pts in out.values():
+        pts.sort(key=lambda p: p["hits_per_event"])
+    return out
+
+
+def exponent(xs, ys):
+    """Least-squares slope of log(y) against log(x), with its standard error (None with fewer
+    than three points)."""
+    lx, ly = [math.log(x) for x in xs], [math.log(y) for y in ys]
+    n = len(lx)
+    mx, my = sum(lx) / n, sum(ly) / n
+    sxx = sum((x - mx) ** 2 for x in lx)
+    if n < 2 or sxx == 0:
+        return None, None
+    slope = sum((x - mx) * (y - my) for x, y in zip(lx, ly)) / sxx
+    if n < 3:
+        return slope, None
+    residual = sum((y - my - slope * (x - mx)) ** 2 for x, y in zip(lx, ly))
+    return slope, math.sqrt(residual / (n - 2) / sxx)
+
+
+def curves(datas):
+    """{curve key: {"points": [...], "exponents": {stage: (slope, error)}}} for the curves with two
+    or more distinct occupancies."""
+    out = {}
+    for key, pts in points(datas).items():
+        if len({round(p["hits_per_event"]) for p in pts}) < 2:
+            continue
+        xs = [p["hits_per_event"] for p in pts]
+        exps = {}
+        for s in STAGES_AND_TOTAL:
+            if all(p["us"][s] > 0 for p in pts):
+                exps[s] = exponent(xs, [p["us"][s] for p in pts])
+        out[key] = {"points": pts, "exponents": exps}
+    return out
+
+
+def label(key):
+    tracker, backend, threads, n, processes, source = key
+    return f"{'' if tracker == 'simd' else tracker + '/'}{backend}/t{threads}/N{n}/p{processes}/{source}"
+
+
+def main(paths):
+    found = curves([results.load(p) for p in paths])
+    if not found:
+        print("no curve: give cells at two or more occupancies (velobench matrix --pileup-mix 1,2,4,8, or several samples)")
+        return 1
+    for key, c in found.items():
+        print(label(key))
+        for p in c["points"]:
+            print(f"  K={p['pileup_mix']:<2} {p['hits_per_event']:8.0f} hits/event  " + "  ".join(f"{s} {p['us'][s]:8.1f}" for s in STAGES_AND_TOTAL) + "  (us)")
+        print("  exponents: " + ", ".join(f"{s} {e[0]:.2f}" + (f" +- {e[1]:.2f}" if e[1] is not None else "") for s, e in c["exponents"].items() if e[0] is not None))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
