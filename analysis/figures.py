@@ -293,7 +293,8 @@ def occupancy(datas):
     found = occ.curves(datas)
     if not found:
         return None
-    keys = sorted(found, key=lambda k: (k[2], k[1] != "avx512", k[1]))[:4]
+    prefer = ("avx512", "avx2", "sse", "scalar", "avx256", "avx128")
+    keys = sorted(found, key=lambda k: (k[2], prefer.index(k[1]) if k[1] in prefer else len(prefer), k))[:4]
     fig, axes = plt.subplots(1, len(keys), figsize=(4.6 * len(keys), 4.2), squeeze=False)
     for ax, key in zip(axes[0], keys):
         c = found[key]
