@@ -83,7 +83,8 @@ TEST(PileupMix, IsolationFlagsFollowTheMix) {
   // The same address in both: one SP, the masks ORed.
   wb[5] = {encodeSuperPixel({0x10, 10, 20, true})};
   b.banks = makeRawBanks(wb);
-  const auto same = overlayEvents({&a, &b}).banks.bank(5);
+  const Event merged = overlayEvents({&a, &b});
+  const auto same = merged.banks.bank(5);
   ASSERT_EQ(same[0], 1u);
   EXPECT_EQ(spMask(same[1]), 0x11);
   EXPECT_TRUE(spIsolated(same[1]));
