@@ -17,8 +17,15 @@ set(CMAKE_EXE_LINKER_FLAGS_ASAN "-fsanitize=address,undefined")
 set(CMAKE_SHARED_LINKER_FLAGS_ASAN "-fsanitize=address,undefined")
 # Fuzz (clang only, with VELOBENCH_FUZZ=ON; scripts/fuzz): the libraries instrumented for libFuzzer,
 # AddressSanitizer and UBSan with float-cast-overflow (which GCC's UBSan cannot check).
-set(CMAKE_CXX_FLAGS_FUZZ "-O1 -g -fno-omit-frame-pointer -fsanitize=fuzzer-no-link,address,undefined,float-cast-overflow -fno-sanitize-recover=all")
-set(CMAKE_EXE_LINKER_FLAGS_FUZZ "-fsanitize=address,undefined,float-cast-overflow")
+# With VELOBENCH_FUZZ_COVERAGE, source-based coverage instead of the sanitizers (scripts/fuzz-coverage).
+option(VELOBENCH_FUZZ_COVERAGE "Fuzz build with clang's source-based coverage instead of the sanitizers" OFF)
+if(VELOBENCH_FUZZ_COVERAGE)
+  set(CMAKE_CXX_FLAGS_FUZZ "-O1 -g -fsanitize=fuzzer-no-link -fprofile-instr-generate -fcoverage-mapping")
+  set(CMAKE_EXE_LINKER_FLAGS_FUZZ "-fprofile-instr-generate")
+else()
+  set(CMAKE_CXX_FLAGS_FUZZ "-O1 -g -fno-omit-frame-pointer -fsanitize=fuzzer-no-link,address,undefined,float-cast-overflow -fno-sanitize-recover=all")
+  set(CMAKE_EXE_LINKER_FLAGS_FUZZ "-fsanitize=address,undefined,float-cast-overflow")
+endif()
 # Tsan: ThreadSanitizer, for the multi-threaded run and matrix (scripts/test).
 set(CMAKE_CXX_FLAGS_TSAN "-O1 -g -fno-omit-frame-pointer -fsanitize=thread")
 set(CMAKE_EXE_LINKER_FLAGS_TSAN "-fsanitize=thread")
