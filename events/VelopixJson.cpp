@@ -35,8 +35,13 @@ T checkedNumber(const json& v, const std::string& file, const std::string& what)
         throwInputError(file, what + " " + v.dump() + " is out of range");
       return static_cast<T>(v.get<std::int64_t>());
     }
+    // 2^digits is the first value past T's max and exact in a double, unlike double(max), which
+    // rounds 2^63 - 1 up to 2^63 and let 9223372036854775896.0 through (found by
+    // fuzz/VelopixJsonFuzz.cpp under float-cast-overflow). For a signed T its min is refused too.
     const double d = v.get<double>();
-    if (!std::isfinite(d) || d != std::floor(d) || d <= double(std::numeric_limits<T>::min()) || d > double(std::numeric_limits<T>::max()))
+    const double limit = std::ldexp(1.0, std::numeric_limits<T>::digits);
+    const double low = std::is_signed_v<T> ? -limit : -1.0;
+    if (!std::isfinite(d) || d != std::floor(d) || d <= low || d >= limit)
       throwInputError(file, what + " " + v.dump() + " is not an integer in range");
     return static_cast<T>(d);
   } else {

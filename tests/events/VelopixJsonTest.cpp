@@ -50,6 +50,11 @@ TEST(VelopixJson, RefusesNonFiniteAndOutOfRangeNumbers) {
   refused(event("1.0", "-2147483648", "3.0", "1"), "pid");          // std::abs would overflow
   refused(event("1.0", "211.5", "3.0", "1"), "pid");                // not an integer
   refused(event("1.0", "211", "3.0", "1e30"), "module_prefix_sum"); // a float where an index goes
+  // Just past 2^63 - 1 as a double (2^63): refused as out of range, not converted (fuzz finding).
+  refused(event("1.0", "211", "3.0", "9223372036854775896.08"), "is not an integer in range");
+  refused(event("1.0", "211", "3.0", "9223372036854775808.0"), "is not an integer in range");
+  refused(event("1.0", "2147483648.0", "3.0", "1"), "is not an integer in range");  // 2^31 as a pid
+  EXPECT_NO_THROW(parseVelopixJson(event("1.0", "211.0", "3.0", "1.0"), "integral.json"));  // integral floats are read
 }
 
 TEST(VelopixJson, ParticleLayoutComesFromTheDescription) {
