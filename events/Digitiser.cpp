@@ -196,7 +196,12 @@ void Digitiser::digitise(Event& ev, DigitiserStats* stats) const {
   }
 
   SuperPixelMasks sps;
-  for (const auto& [id, owner] : pixelOwner) sps.addPixel(channelSensor(id), channelColumn(id), channelRow(id));
+  // Each pixel carries its MC cluster's time where the sample has times.
+  const bool timed = !c.t.empty();
+  for (const auto& [id, owner] : pixelOwner) {
+    if (timed) sps.addPixel(channelSensor(id), channelColumn(id), channelRow(id), c.t[owner]);
+    else sps.addPixel(channelSensor(id), channelColumn(id), channelRow(id));
+  }
   local.superPixels = sps.size();
   ev.banks = sps.toBanks(&local.isolatedSuperPixels);
   ev.truth.pixelLinks.clear();

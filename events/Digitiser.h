@@ -7,7 +7,9 @@
 // sums (mod n). Among the candidates the one real clusters make most likely is taken (the size
 // distribution of real VELO clusters, with diagonal-only shapes rare), so that a 2x2 cluster at a
 // half-pixel position comes back as four pixels, not as a diagonal pair. Pixels are packed into
-// SPs with the isolation flag, and every pixel keeps a truth link to its MC cluster.
+// SPs with the isolation flag, and every pixel keeps a truth link to its MC cluster. Where the
+// clusters have times (the Upgrade 2 sample), each pixel takes its cluster's and each SP the
+// earliest of its pixels' (RawBanks::spTime).
 // The importer (importVelopixEvents) digitises twice: the Upgrade 1 JSON positions sit off this
 // geometry's grid by up to 2 um per sensor, so the second pass runs on the geometry moved by that
 // offset (VeloGeometry::withSensorOffsets), fitted on the first pass's round trip

@@ -23,6 +23,7 @@ constexpr std::uint32_t kRecordMagic = 0x56455645;  // "EVEV"
 constexpr std::size_t kFileHeaderSize = 40;
 constexpr std::size_t kOldFileHeaderSize = 32;
 constexpr std::uint32_t kRecordTruthFlag = 1u;
+constexpr std::uint32_t kRecordSpTimesFlag = 2u;  // version 4: an SP time per bank word follows the words
 constexpr std::size_t kRecordHeaderSize = 24;
 constexpr std::size_t kIndexEntrySize = 24;
 constexpr std::uint32_t kSensorOffsetsMagic = 0x46464f53;  // "SOFF"
@@ -70,6 +71,7 @@ std::vector<std::uint8_t> encodeEventPayload(const Event& ev) {
   for (auto v : ev.banks.version) w.put<std::uint8_t>(v);
   w.pad4();
   w.putArray(ev.banks.words);
+  if (ev.banks.hasTimes()) w.putArray(ev.banks.spTime);
   if (ev.hasTruth) {
     const auto& c = ev.truth.clusters;
     w.put<std::uint32_t>(static_cast<std::uint32_t>(c.size()));
@@ -99,7 +101,7 @@ std::vector<std::uint8_t> encodeEventPayload(const Event& ev) {
 
 namespace {
 // The inverse of encodeEventPayload; `base` is the payload's offset in the file, for errors.
-Event decodeEventPayload(std::span<const std::uint8_t> payload, const std::string& name, bool hasTruth, std::size_t base) {
+Event decodeEventPayload(std::span<const std::uint8_t> payload, const std::string& name, bool hasTruth, bool hasSpTimes, std::size_t base) {
   ByteReader in(payload, name, base);
   Event ev;
   ev.number = in.read<std::uint64_t>("event number");
@@ -111,6 +113,14 @@ Event decodeEventPayload(std::span<const std::uint8_t> payload, const std::strin
   for (int s = 0; s < kNumSensors; ++s)
     if (ev.banks.offset[s] > ev.banks.offset[s + 1]) in.fail("bank offsets are not increasing");
   if (ev.banks.offset[0] != 0 || ev.banks.offset[kNumSensors] != nWords) in.fail("bank offsets do not cover the bank words");
+  if (hasSpTimes) {
+    in.readArray(ev.banks.spTime, nWords, "SP times");
+    // A bank's count word has no time (NaN); each SP word has a finite one.
+    for (int s = 0; s < kNumSensors; ++s)
+      for (auto k = ev.banks.offset[s]; k < ev.banks.offset[s + 1]; ++k)
+        if ((k == ev.banks.offset[s]) != std::isnan(ev.banks.spTime[k]) || std::isinf(ev.banks.spTime[k]))
+          in.fail("SP time of bank word " + std::to_string(k) + (k == ev.banks.offset[s] ? " (a count word) is not NaN" : " is not finite"));
+  }
   ev.hasTruth = hasTruth;
   if (hasTruth) {
     auto& c = ev.truth.clusters;
@@ -163,7 +173,8 @@ Event decodeEventPayload(std::span<const std::uint8_t> payload, const std::strin
 void EventFileWriter::add(const Event& ev) {
   if (m_bytes.empty()) m_bytes.assign(kFileHeaderSize, 0);
   const auto payload = encodeEventPayload(ev);
-  EventIndexEntry e{m_bytes.size(), payload.size(), crc32(payload), ev.hasTruth ? 1u : 0u};
+  EventIndexEntry e{m_bytes.size(), payload.size(), crc32(payload),
+                    (ev.hasTruth ? kRecordTruthFlag : 0u) | (ev.banks.hasTimes() ? kRecordSpTimesFlag : 0u)};
   ByteWriter w(m_bytes);
   w.put<std::uint32_t>(kRecordMagic);
   w.put<std::uint32_t>(e.flags);
@@ -224,6 +235,7 @@ EventFileReader::EventFileReader(std::string path) : m_path(std::move(path)), m_
   if (version < 1 || version > kEventFileVersion)
     throwInputError(m_path, "unsupported .vpev version " + std::to_string(version) + " (this velobench reads 1 to " +
                                 std::to_string(kEventFileVersion) + ")");
+  m_version = version;
   m_headerSize = version >= 3 ? kFileHeaderSize : kOldFileHeaderSize;
   if (m_fileSize < m_headerSize)
     throwInputError(m_path, "truncated: " + std::to_string(m_fileSize) + " bytes is smaller than the " + std::to_string(m_headerSize) +
@@ -280,7 +292,7 @@ EventFileReader::EventFileReader(std::string path) : m_path(std::move(path)), m_
     if (e.offset < m_headerSize || e.offset > eventsEnd || eventsEnd - e.offset < kRecordHeaderSize ||
         e.size > eventsEnd - e.offset - kRecordHeaderSize)
       throwInputError(m_path, "corrupted index entry for event " + std::to_string(&e - m_index.data()));
-    if (e.flags & ~kRecordTruthFlag)
+    if (e.flags & ~(m_version >= 4 ? kRecordTruthFlag | kRecordSpTimesFlag : kRecordTruthFlag))
       throwInputError(m_path, "unknown record flags " + std::to_string(e.flags) + " in the index entry of event " + std::to_string(&e - m_index.data()));
     if (e.offset != expectedOffset)
       throwInputError(m_path, "index entry for event " + std::to_string(&e - m_index.data()) + " points to byte offset " + std::to_string(e.offset) +
@@ -314,7 +326,7 @@ Event EventFileReader::read(std::size_t i) {
   const auto payload = std::span(record).subspan(kRecordHeaderSize);
   if (crc32(payload) != e.crc32)
     throwInputError(name, "checksum mismatch (corrupted payload) at byte offset " + std::to_string(e.offset + kRecordHeaderSize));
-  return decodeEventPayload(payload, name, (flags & kRecordTruthFlag) != 0, e.offset + kRecordHeaderSize);
+  return decodeEventPayload(payload, name, (flags & kRecordTruthFlag) != 0, (flags & kRecordSpTimesFlag) != 0, e.offset + kRecordHeaderSize);
 }
 
 std::vector<Event> EventFileReader::readAll() {

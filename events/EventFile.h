@@ -12,7 +12,7 @@
 namespace velobench {
 
 inline constexpr char kEventFileMagic[8] = {'V', 'P', 'E', 'V', 'E', 'N', 'T', '\0'};
-inline constexpr std::uint32_t kEventFileVersion = 3;  // 1 and 2 are read too (EventFile.md)
+inline constexpr std::uint32_t kEventFileVersion = 4;  // 1 to 3 are read too (EventFile.md)
 
 struct EventIndexEntry {
   std::uint64_t offset;  // of the event record header, from the start of the file
@@ -58,6 +58,7 @@ private:
   std::ifstream m_in;
   std::uint64_t m_fileSize = 0;
   std::uint64_t m_headerSize = 0;  // 40 bytes from version 3, 32 before
+  std::uint32_t m_version = 0;
   std::vector<EventIndexEntry> m_index;
 };
 

@@ -19,6 +19,15 @@ struct RawBanks {
   std::array<std::uint32_t, kNumSensors + 1> offset{};  // bank s = words[offset[s], offset[s+1])
   std::array<std::uint8_t, kNumSensors> version{};      // bank version as read (2 expected)
   std::vector<std::uint32_t> words;
+  // The time of each SP word in ns (the earliest of its pixels), as a timing front end would give
+  // it; the count words hold NaN. Empty when the banks carry no times: LHCb's VP banks have no
+  // room for them, so only digitised events with MC times (the Upgrade 2 sample) have them.
+  std::vector<float> spTime;
+  bool hasTimes() const { return !spTime.empty(); }
+  std::span<const float> bankTimes(int sensor) const {
+    if (spTime.empty()) return {};
+    return {spTime.data() + offset[sensor], spTime.data() + offset[sensor + 1]};
+  }
 
   std::span<const std::uint32_t> bank(int sensor) const {
     return {words.data() + offset[sensor], words.data() + offset[sensor + 1]};
@@ -35,10 +44,13 @@ struct RawBanks {
     offset.fill(0);
     version.fill(kVpBankVersion);
     words.clear();
+    spTime.clear();
   }
 };
 
-// Builds RawBanks from per-sensor SP word lists (count words are added here).
-RawBanks makeRawBanks(const std::array<std::vector<std::uint32_t>, kNumSensors>& spWordsPerSensor);
+// Builds RawBanks from per-sensor SP word lists (count words are added here), with the SP times
+// when `spTimesPerSensor` is given (one per word).
+RawBanks makeRawBanks(const std::array<std::vector<std::uint32_t>, kNumSensors>& spWordsPerSensor,
+                      const std::array<std::vector<float>, kNumSensors>* spTimesPerSensor = nullptr);
 
 }  // namespace velobench

@@ -1,6 +1,7 @@
 #include "reco/Clustering.h"
 
 #include <algorithm>
+#include <limits>
 
 #include "events/SuperPixel.h"
 #include "kernels/SpTables.h"
@@ -18,8 +19,9 @@ std::int32_t findRoot(std::vector<std::int32_t>& parent, std::int32_t i) {
 }  // namespace
 
 void clusterSensor(int sensor, std::span<const std::uint32_t> bank, std::uint8_t version, const VeloGeometry& geometry,
-                   ClusteringWorkspace& ws, EventHits& hits, BankErrors& errors) {
+                   ClusteringWorkspace& ws, EventHits& hits, BankErrors& errors, std::span<const float> times) {
   if (bank.empty()) return;
+  const bool timed = times.size() == bank.size();
   if (version != kVpBankVersion) {
     ++errors.unknownVersion;
     return;
@@ -32,11 +34,12 @@ void clusterSensor(int sensor, std::span<const std::uint32_t> bank, std::uint8_t
   }
   if (ws.grid.size() != std::size_t(kSpColumns) * kSpRows) ws.grid.assign(std::size_t(kSpColumns) * kSpRows, -1);
 
-  auto emit = [&](float sumCol, float sumRow, float n, std::uint32_t minChannel) {
+  auto emit = [&](float sumCol, float sumRow, float n, std::uint32_t minChannel, float time) {
     const float lx = geometry.localXOfColumn(sumCol / n);
     const float ly = VeloGeometry::localYOfRow(sumRow / n);
     const Point3 g = geometry.localToGlobal(sensor, lx, ly);
     hits.push(g.x, g.y, g.z, static_cast<std::int32_t>(minChannel), moduleOfSensor(sensor));
+    if (timed) hits.t.push_back(time);
   };
   auto minChannelOf = [&](int spCol, int spRow, std::uint8_t mask) {
     const int bit = __builtin_ctz(mask);
@@ -45,6 +48,7 @@ void clusterSensor(int sensor, std::span<const std::uint32_t> bank, std::uint8_t
 
   // Pass 1: validate words, resolve isolated SPs, register the others in the grid.
   ws.spWords.clear();
+  ws.spTimes.clear();
   for (std::size_t k = 1; k <= count; ++k) {
     const std::uint32_t w = bank[k];
     if (!spReservedBitsClear(w) || spColumn(w) >= kSpColumns) {
@@ -62,10 +66,14 @@ void clusterSensor(int sensor, std::span<const std::uint32_t> bank, std::uint8_t
     }
     ws.grid[cell] = -2;  // occupied; replaced by a sub-SP index below for non-isolated SPs
     ws.spWords.push_back(w);
+    if (timed) ws.spTimes.push_back(times[k]);
   }
   ws.subMask.clear();
   ws.cellOfSub.clear();
-  for (const std::uint32_t w : ws.spWords) {
+  ws.subTime.clear();
+  for (std::size_t k = 0; k < ws.spWords.size(); ++k) {
+    const std::uint32_t w = ws.spWords[k];
+    const float time = timed ? ws.spTimes[k] : 0.f;
     const int c = spColumn(w), r = spRow(w);
     const std::uint8_t mask = spMask(w);
     const SpPatternInfo& p = t.pattern[mask];
@@ -73,7 +81,7 @@ void clusterSensor(int sensor, std::span<const std::uint32_t> bank, std::uint8_t
       for (int k = 0; k < p.components; ++k) {
         const SpMoments& m = t.moments[p.componentMask[k]];
         emit(float(2 * c * m.pixels + m.sumCol), float(4 * r * m.pixels + m.sumRow), float(m.pixels),
-             minChannelOf(c, r, p.componentMask[k]));
+             minChannelOf(c, r, p.componentMask[k]), time);
       }
       continue;
     }
@@ -82,6 +90,7 @@ void clusterSensor(int sensor, std::span<const std::uint32_t> bank, std::uint8_t
     for (int k = 0; k < p.components; ++k) {
       ws.subMask.push_back(p.componentMask[k]);
       ws.cellOfSub.push_back(static_cast<std::uint32_t>(cell));
+      if (timed) ws.subTime.push_back(time);
     }
   }
 
@@ -110,6 +119,7 @@ void clusterSensor(int sensor, std::span<const std::uint32_t> bank, std::uint8_t
   ws.sumRow.assign(nSub, 0);
   ws.count.assign(nSub, 0);
   ws.minChannel.assign(nSub, 0xFFFFFFFFu);
+  if (timed) ws.minTime.assign(nSub, std::numeric_limits<float>::infinity());
   for (std::size_t i = 0; i < nSub; ++i) {
     const auto root = findRoot(ws.parent, std::int32_t(i));
     const std::uint32_t cell = ws.cellOfSub[i];
@@ -119,9 +129,11 @@ void clusterSensor(int sensor, std::span<const std::uint32_t> bank, std::uint8_t
     ws.sumRow[root] += std::uint32_t(4 * r * m.pixels + m.sumRow);
     ws.count[root] += m.pixels;
     ws.minChannel[root] = std::min(ws.minChannel[root], minChannelOf(c, r, ws.subMask[i]));
+    if (timed) ws.minTime[root] = std::min(ws.minTime[root], ws.subTime[i]);
   }
   for (std::size_t i = 0; i < nSub; ++i)
-    if (ws.parent[i] == std::int32_t(i)) emit(float(ws.sumCol[i]), float(ws.sumRow[i]), float(ws.count[i]), ws.minChannel[i]);
+    if (ws.parent[i] == std::int32_t(i))
+      emit(float(ws.sumCol[i]), float(ws.sumRow[i]), float(ws.count[i]), ws.minChannel[i], timed ? ws.minTime[i] : 0.f);
 
   // Leave the grid empty for the next sensor, touching only the cells used.
   for (const std::uint32_t w : ws.spWords) ws.grid[std::size_t(spColumn(w)) * kSpRows + spRow(w)] = -1;
@@ -133,7 +145,7 @@ ClusteringSummary clusterEvent(const RawBanks& banks, const VeloGeometry& geomet
   for (int sensor = 0; sensor < kNumSensors; ++sensor) {
     const int plane = planeOfModule(moduleOfSensor(sensor));
     if (sensor % (2 * kSensorsPerModule) == 0) hits.planePrefix[plane] = static_cast<std::uint32_t>(hits.size());
-    clusterSensor(sensor, banks.bank(sensor), banks.version[sensor], geometry, ws, hits, s.errors);
+    clusterSensor(sensor, banks.bank(sensor), banks.version[sensor], geometry, ws, hits, s.errors, banks.bankTimes(sensor));
   }
   hits.planePrefix[kNumPlanes] = static_cast<std::uint32_t>(hits.size());
   hits.phi.resize(hits.size());

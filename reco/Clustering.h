@@ -35,6 +35,7 @@ struct BankErrors {
 struct ClusteringWorkspace {
   std::vector<std::int32_t> grid;  // 384 x 64 SP cells of one sensor, -1 when empty
   std::vector<std::uint32_t> spWords, cellOfSub;
+  std::vector<float> spTimes, subTime, minTime;  // used when the banks carry SP times
   std::vector<std::uint8_t> subMask;
   std::vector<std::int32_t> parent;
   std::vector<std::uint32_t> sumCol, sumRow, count, minChannel;
@@ -45,11 +46,13 @@ struct ClusteringSummary {
   BankErrors errors;
 };
 
-// Appends the clusters of sensor s to `hits` (id = smallest channel id of the cluster).
+// Appends the clusters of sensor s to `hits` (id = smallest channel id of the cluster). With SP
+// times (`times`, one per bank word, or empty) each cluster's time is its earliest SP's.
 void clusterSensor(int sensor, std::span<const std::uint32_t> bank, std::uint8_t version, const VeloGeometry& geometry,
-                   ClusteringWorkspace& ws, EventHits& hits, BankErrors& errors);
+                   ClusteringWorkspace& ws, EventHits& hits, BankErrors& errors, std::span<const float> times = {});
 
-// Clusters every sensor; fills hits.planePrefix (phi is left to the tracking backend).
+// Clusters every sensor; fills hits.planePrefix (phi is left to the tracking backend), and
+// hits.t when the banks carry SP times.
 ClusteringSummary clusterEvent(const RawBanks& banks, const VeloGeometry& geometry, ClusteringWorkspace& ws, EventHits& hits);
 // Same, counting only (for `velobench info`).
 ClusteringSummary clusterEvent(const RawBanks& banks, const VeloGeometry& geometry, ClusteringWorkspace& ws);

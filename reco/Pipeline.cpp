@@ -14,7 +14,10 @@ void hitsFromTruth(const Truth& truth, EventHits& hits) {
   const auto& c = truth.clusters;
   for (int m = 0; m < kNumModules; ++m) {
     if (m % 2 == 0) hits.planePrefix[planeOfModule(m)] = static_cast<std::uint32_t>(hits.size());
-    for (auto i = c.modulePrefix[m]; i < c.modulePrefix[m + 1]; ++i) hits.push(c.x[i], c.y[i], c.z[i], static_cast<std::int32_t>(i), m);
+    for (auto i = c.modulePrefix[m]; i < c.modulePrefix[m + 1]; ++i) {
+      hits.push(c.x[i], c.y[i], c.z[i], static_cast<std::int32_t>(i), m);
+      if (!c.t.empty()) hits.t.push_back(c.t[i]);
+    }
   }
   hits.planePrefix[kNumPlanes] = static_cast<std::uint32_t>(hits.size());
 }

@@ -9,6 +9,7 @@
 #include "events/Crc32.h"
 #include "events/EventFile.h"
 #include "events/Digitiser.h"
+#include "events/SuperPixel.h"
 #include "tests/TestData.h"
 
 using namespace velobench;
@@ -95,7 +96,7 @@ void resealHeader(std::vector<std::uint8_t>& b) { putU32(b, 36, crc32(std::span(
 
 TEST(EventFile, ReadsOlderVersions) {
   // Files written by velobench before version 3 (committed as written; tests/events/data), read
-  // alike by the version-3 reader: the same banks and truth as a version-3 copy.
+  // alike by today's reader: the same banks and truth as a copy in today's version.
   for (const char* name : {"mdf-6banks-v2.vpev", "minbias-120clusters-v2.vpev"}) {
     const auto bytes = readWholeFile(olderFile(name));
     ASSERT_EQ(bytes[8], 2) << name;
@@ -108,7 +109,7 @@ TEST(EventFile, ReadsOlderVersions) {
     if (bytes[12] & 1) w.setSensorOffsets(old.sensorOffsets());
     w.finish();
     const auto v3 = readWholeFile(again);
-    EXPECT_EQ(v3[8], 3);
+    EXPECT_EQ(v3[8], kEventFileVersion);
     EXPECT_EQ(v3.size(), bytes.size() + 8);  // the two new header words
     EventFileReader r(again);
     const Event back = r.read(0);
@@ -127,9 +128,9 @@ TEST(EventFile, ReadsOlderVersions) {
   v1[12] = 1;
   writeBytes(path, v1);
   EXPECT_NE(errorOf([&] { EventFileReader r(path); }).find("unknown header flags"), std::string::npos);
-  v1[8] = 4;
+  v1[8] = 5;
   writeBytes(path, v1);
-  EXPECT_NE(errorOf([&] { EventFileReader r(path); }).find("unsupported .vpev version 4"), std::string::npos);
+  EXPECT_NE(errorOf([&] { EventFileReader r(path); }).find("unsupported .vpev version 5"), std::string::npos);
 }
 
 TEST(EventFile, HeaderChecksumAndReservedWords) {
@@ -167,10 +168,74 @@ TEST(EventFile, HeaderChecksumAndReservedWords) {
   b = good;
   std::uint64_t indexAt;
   std::memcpy(&indexAt, b.data() + 24, 8);
-  b[indexAt + 20] |= 0x02;
+  b[indexAt + 20] |= 0x04;
   putU32(b, b.size() - 4, crc32(std::span(b).subspan(indexAt, b.size() - 4 - indexAt)));
   writeBytes(path, b);
+  EXPECT_NE(errorOf([&] { EventFileReader r(path); }).find("unknown record flags 5"), std::string::npos);
+  // The SP-times flag is version 4's: a version-3 file with it is refused.
+  b[indexAt + 20] ^= 0x04 | 0x02;
+  putU32(b, b.size() - 4, crc32(std::span(b).subspan(indexAt, b.size() - 4 - indexAt)));
+  b[8] = 3;
+  resealHeader(b);
+  writeBytes(path, b);
   EXPECT_NE(errorOf([&] { EventFileReader r(path); }).find("unknown record flags 3"), std::string::npos);
+}
+
+TEST(EventFile, SuperPixelTimesRoundTrip) {
+  // Clusters with times (as in the Upgrade 2 sample) give every SP the earliest time of its
+  // pixels; the times travel in version 4 and are checked like the rest.
+  auto events = loadEvents(dataPath("bsphiphi.vpev"), dataPath("velo_geometry.bin"), 1);
+  Event ev = events[0];
+  auto& c = ev.truth.clusters;
+  c.t.resize(c.size());
+  for (std::size_t i = 0; i < c.size(); ++i) c.t[i] = 0.001f * static_cast<float>(i % 700);
+  const auto geometry = VeloGeometry::load(dataPath("velo_geometry.bin"));
+  Digitiser(geometry).digitise(ev);
+  ASSERT_TRUE(ev.banks.hasTimes());
+  ASSERT_EQ(ev.banks.spTime.size(), ev.banks.words.size());
+  // Each SP's time is the least of its pixels' clusters' times (pixel links give the owners).
+  std::size_t checked = 0;
+  for (int s = 0; s < kNumSensors && checked < 50; ++s) {
+    const auto bank = ev.banks.bank(s);
+    const auto times = ev.banks.bankTimes(s);
+    if (bank.empty()) continue;
+    EXPECT_TRUE(std::isnan(times[0]));
+    for (std::size_t k = 1; k < bank.size(); ++k, ++checked) {
+      float least = 1e30f;
+      for (const auto& l : ev.truth.pixelLinks)
+        if (channelSensor(l.channel) == s && channelColumn(l.channel) / 2 == int(spColumn(bank[k])) &&
+            channelRow(l.channel) / 4 == int(spRow(bank[k])))
+          least = std::min(least, c.t[l.mcCluster]);
+      EXPECT_EQ(times[k], least) << "sensor " << s << " word " << k;
+    }
+  }
+  EXPECT_GT(checked, 0u);
+  const auto path = test::tempPath("sptimes.vpev");
+  {
+    EventFileWriter w(path);
+    w.add(ev);
+    w.add(events[0]);  // one without times in the same file
+    w.finish();
+  }
+  EventFileReader r(path);
+  const Event back = r.read(0);
+  EXPECT_EQ(back.banks.words, ev.banks.words);
+  ASSERT_EQ(back.banks.spTime.size(), ev.banks.spTime.size());
+  for (std::size_t k = 0; k < back.banks.spTime.size(); ++k)
+    if (!std::isnan(ev.banks.spTime[k])) {
+      EXPECT_EQ(back.banks.spTime[k], ev.banks.spTime[k]);
+    }
+  EXPECT_FALSE(r.read(1).banks.hasTimes());
+  // A count word with a time is refused (the payload's CRC made to match).
+  Event bad = ev;
+  bad.banks.spTime[bad.banks.offset[100]] = 1.f;
+  {
+    EventFileWriter w(path);
+    w.add(bad);
+    w.finish();
+  }
+  const auto msg = errorOf([&] { EventFileReader rr(path); rr.read(0); });
+  EXPECT_NE(msg.find("(a count word) is not NaN"), std::string::npos) << msg;
 }
 
 TEST(EventFile, RefusesImpossibleContent) {

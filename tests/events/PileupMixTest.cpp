@@ -7,6 +7,7 @@
 #include "events/EventFile.h"
 #include "events/PileupMix.h"
 #include "events/SuperPixel.h"
+#include "events/SuperPixelMasks.h"
 #include "tests/TestData.h"
 
 using namespace velobench;
@@ -88,4 +89,30 @@ TEST(PileupMix, IsolationFlagsFollowTheMix) {
   ASSERT_EQ(same[0], 1u);
   EXPECT_EQ(spMask(same[1]), 0x11);
   EXPECT_TRUE(spIsolated(same[1]));
+}
+
+TEST(PileupMix, KeepsTheEarliestTimeOfASharedSuperPixel) {
+  // SP times travel through the overlay: a shared SP takes the earlier of the two (the front end
+  // time-stamps its first hit); a part without times leaves the mix without them.
+  auto withPixel = [](int column, int row, float time) {
+    SuperPixelMasks sps;
+    sps.addPixel(7, column, row, time);
+    Event ev;
+    ev.banks = sps.toBanks();
+    return ev;
+  };
+  const Event a = withPixel(20, 4, 0.5f), b = withPixel(21, 5, 0.25f), c = withPixel(100, 40, -0.125f);  // a, b: one SP
+  const Event m = overlayEvents({&a, &b, &c});
+  ASSERT_TRUE(m.banks.hasTimes());
+  const auto bank = m.banks.bank(7);
+  const auto times = m.banks.bankTimes(7);
+  ASSERT_EQ(bank[0], 2u);
+  EXPECT_EQ(spMask(bank[1]), 0x21u);  // pixel (0, 0) and (1, 1) of SP (10, 1)
+  EXPECT_EQ(times[1], 0.25f);
+  EXPECT_EQ(times[2], -0.125f);
+  Event untimed;
+  SuperPixelMasks plain;
+  plain.addPixel(7, 20, 4);
+  untimed.banks = plain.toBanks();
+  EXPECT_FALSE(overlayEvents({&a, &untimed}).banks.hasTimes());
 }

@@ -9,6 +9,7 @@
 #include "events/MdfReader.h"
 #include "events/ReferenceClustering.h"
 #include "events/SuperPixel.h"
+#include "events/SuperPixelMasks.h"
 #include "reco/Clustering.h"
 #include "tests/TestData.h"
 
@@ -60,4 +61,33 @@ TEST(Clustering, CountsBadBanksInsteadOfCrashing) {
   EXPECT_EQ(r.errors.duplicatedSps, 1u);
   banks.version[0] = 3;
   EXPECT_EQ(clusterEvent(banks, g, ws, hits).errors.unknownVersion, 1u);
+}
+
+TEST(Clustering, ClusterTimeIsItsEarliestSuperPixels) {
+  // A cluster spanning two neighbouring SPs takes the earlier SP time (a front end time-stamps
+  // the first hit); an isolated SP keeps its own; banks without times give hits without times.
+  const VeloGeometry g = VeloGeometry::load(dataPath("velo_geometry.bin"));
+  SuperPixelMasks sps;
+  sps.addPixel(3, 10, 7, 0.25f);   // SP (5, 1), bottom row of the SP ...
+  sps.addPixel(3, 10, 8, 0.125f);  // ... and the pixel above it, in SP (5, 2): one cluster
+  sps.addPixel(3, 10, 9, 0.5f);    // same SP (5, 2): its time stays the earlier 0.125
+  sps.addPixel(3, 200, 100, -0.75f);  // isolated
+  const RawBanks banks = sps.toBanks();
+  ASSERT_TRUE(banks.hasTimes());
+  ClusteringWorkspace ws;
+  EventHits hits;
+  clusterEvent(banks, g, ws, hits);
+  ASSERT_EQ(hits.size(), 2u);
+  ASSERT_EQ(hits.t.size(), 2u);
+  std::vector<float> times(hits.t.begin(), hits.t.end());
+  std::sort(times.begin(), times.end());
+  EXPECT_EQ(times, (std::vector<float>{-0.75f, 0.125f}));
+
+  SuperPixelMasks untimed;
+  untimed.addPixel(3, 10, 7);
+  untimed.addPixel(3, 10, 8, 0.5f);  // one pixel without a time: the banks carry none
+  EXPECT_FALSE(untimed.hasTimes());
+  clusterEvent(untimed.toBanks(), g, ws, hits);
+  EXPECT_EQ(hits.size(), 1u);
+  EXPECT_TRUE(hits.t.empty());
 }
