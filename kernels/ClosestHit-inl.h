@@ -2,6 +2,8 @@
 // KernelSet::closestHit): the search of the track-end extension and of the overlap seeds.
 #include <cstdint>
 
+#include "kernels/KernelSet.h"
+
 #include "kernels/simd/TargetRegion.h"
 #include "kernels/simd/Wrappers.h"
 
@@ -20,16 +22,23 @@ VELOBENCH_BEGIN_TARGET(VELOBENCH_TARGET)
 namespace velobench::VELOBENCH_TARGET_NS {
 namespace s = ::velobench::simd::VELOBENCH_TARGET;
 
-inline int closestHit(const float* x, const float* y, const float* z, const std::int32_t* available, int n, float fromX, float fromY,
-                      float fromZ, float tx, float ty, float maxScatter) {
+template <bool Gated>
+inline void closestHitScan(const float* x, const float* y, const float* z, const std::int32_t* available, int n, float fromX, float fromY,
+                           float fromZ, float tx, float ty, const TimeGate* gate, s::Vf& best, s::Vi& bestJ) {
   const s::Vf ax = s::setF(fromX), ay = s::setF(fromY), az = s::setF(fromZ), vtx = s::setF(tx), vty = s::setF(ty);
-  s::Vf best = s::setF(maxScatter);
-  s::Vi bestJ = s::setI(-1);
-  auto step = [&](int j, s::Mask ok, s::Vf hx, s::Vf hy, s::Vf hz) {
+  [[maybe_unused]] s::Vf gTime = s::setF(0.f), gZ = s::setF(0.f), gFlight = s::setF(0.f), gWindow = s::setF(0.f);
+  if constexpr (Gated) {
+    gTime = s::setF(gate->time);
+    gZ = s::setF(gate->zBeam);
+    gFlight = s::setF(gate->flightPerZ);
+    gWindow = s::setF(gate->window);
+  }
+  auto step = [&](int j, s::Mask ok, s::Vf hx, s::Vf hy, s::Vf hz, s::Vf ht) {
     const s::Vf dz = hz - az;
     const s::Vf dx = s::fmadd(vtx, dz, ax - hx), dy = s::fmadd(vty, dz, ay - hy);
     const s::Vf scatter = s::fmadd(dx, dx, dy * dy);
-    const s::Mask better = ok & (scatter < best);
+    s::Mask better = ok & (scatter < best);
+    if constexpr (Gated) better = better & (s::absF(ht - s::fmadd(s::absF(hz - gZ), gFlight, gTime)) < gWindow);
     best = s::select(better, scatter, best);
     bestJ = s::select(better, s::iota() + s::setI(j), bestJ);
   };
@@ -38,13 +47,23 @@ inline int closestHit(const float* x, const float* y, const float* z, const std:
   int j = 0;
   for (; j + s::kLanes <= n; j += s::kLanes) {
     const s::Mask ok = s::loadI(available + j) == s::setI(1);
-    if (s::any(ok)) step(j, ok, s::loadF(x + j), s::loadF(y + j), s::loadF(z + j));
+    if (s::any(ok)) step(j, ok, s::loadF(x + j), s::loadF(y + j), s::loadF(z + j), Gated ? s::loadF(gate->t + j) : s::setF(0.f));
   }
   if (j < n) {
     const s::Mask tail = s::firstN(n - j);
     const s::Mask ok = tail & (s::loadI(available + j, tail, s::setI(0)) == s::setI(1));
-    if (s::any(ok)) step(j, ok, s::loadF(x + j, tail, s::setF(0.f)), s::loadF(y + j, tail, s::setF(0.f)), s::loadF(z + j, tail, s::setF(0.f)));
+    if (s::any(ok))
+      step(j, ok, s::loadF(x + j, tail, s::setF(0.f)), s::loadF(y + j, tail, s::setF(0.f)), s::loadF(z + j, tail, s::setF(0.f)),
+           Gated ? s::loadF(gate->t + j, tail, s::setF(0.f)) : s::setF(0.f));
   }
+}
+
+inline int closestHit(const float* x, const float* y, const float* z, const std::int32_t* available, int n, float fromX, float fromY,
+                      float fromZ, float tx, float ty, float maxScatter, const TimeGate* gate) {
+  s::Vf best = s::setF(maxScatter);
+  s::Vi bestJ = s::setI(-1);
+  if (gate) closestHitScan<true>(x, y, z, available, n, fromX, fromY, fromZ, tx, ty, gate, best, bestJ);
+  else closestHitScan<false>(x, y, z, available, n, fromX, fromY, fromZ, tx, ty, gate, best, bestJ);
   const float m = s::hmin(best);
   if (!(m < maxScatter)) return -1;
   int index = -1;

@@ -22,6 +22,14 @@ struct ConstHitColumns {
   const std::int32_t *hit, *module;
 };
 
+// A time requirement on the closest-hit search (4D tracking, reco/TrackTime.h): hit j qualifies
+// only when |t[j] - (time + |z[j] - zBeam| * flightPerZ)| < window, its time against the one a
+// particle of the line's beam time would have there.
+struct TimeGate {
+  const float* t;  // ns, one per hit
+  float time, zBeam, flightPerZ, window;  // ns, mm, ns/mm, ns
+};
+
 struct KernelSet {
   Backend backend;
   int lanes;             // the SIMD wrapper's kLanes, as compiled
@@ -40,9 +48,10 @@ struct KernelSet {
   // Index in [0, n) of the hit flagged available (1) closest to the straight line through
   // (fromX, fromY, fromZ) with slopes (tx, ty), if its squared distance is under maxScatter; -1
   // otherwise. Ties go to the lowest index on every backend. The end extension of tracks
-  // (reco/TrackMerging.cpp) and the overlap seeds (reco/OverlapSeeding.cpp) call it.
+  // (reco/TrackMerging.cpp) and the overlap seeds (reco/OverlapSeeding.cpp) call it. With a
+  // gate (nullptr for none) only the hits it lets through count.
   int (*closestHit)(const float* x, const float* y, const float* z, const std::int32_t* available, int n, float fromX,
-                    float fromY, float fromZ, float tx, float ty, float maxScatter);
+                    float fromY, float fromZ, float tx, float ty, float maxScatter, const TimeGate* gate);
 };
 
 const KernelSet& kernelSet(Backend b);

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "reco/TrackTime.h"
+
 namespace velobench {
 
 int seedOverlapPairs(const KernelSet& kernels, const EventHits& hits, const TrackingParameters& params, FreeHits& free,
@@ -11,6 +13,7 @@ int seedOverlapPairs(const KernelSet& kernels, const EventHits& hits, const Trac
   auto& available = free.available;
   const auto& f = free.byPlane;
   const float window = params.overlapSeedWindow;
+  const bool timed = usesTimes(hits, params);
   for (int plane = 0; plane < kNumPlanes; ++plane) {
     const std::int32_t begin = f.planeStart[plane], end = f.planeStart[plane + 1];
     // Free hits keep the module order: the plane's first module, then its second.
@@ -24,15 +27,24 @@ int seedOverlapPairs(const KernelSet& kernels, const EventHits& hits, const Trac
         const std::int32_t a = f.hit[ia], b = f.hit[ib];
         const std::int32_t down = dz > 0 ? b : a, up = dz > 0 ? a : b;  // larger z, smaller z
         const float tx = (f.x[ib] - f.x[ia]) / dz, ty = (f.y[ib] - f.y[ia]) / dz;
+        // With times: the pair's beam times agree, and the third hit's with their mean.
+        TimeGate gate{};
+        if (timed) {
+          const std::int32_t pair[2] = {a, b};
+          const TrackTime tt = trackTimeOf(hits, a, b, pair, 2);
+          if (!(std::abs(tt.beamTime(hits.z[a], hits.t[a]) - tt.beamTime(hits.z[b], hits.t[b])) < params.timeWindow)) continue;
+          gate = {nullptr, tt.t, tt.zBeam, tt.flightPerZ, params.timeWindow};
+        }
         // The third hit in the next plane on either side, from the pair's nearer hit.
         for (const int step : {+1, -1}) {
           const int other = plane + step;
           if (other < 0 || other >= kNumPlanes) continue;
           const std::int32_t from = step > 0 ? down : up;
           const std::int32_t ob = f.planeStart[other];
+          gate.t = timed ? f.t.data() + ob : nullptr;
           const int j = kernels.closestHit(f.x.data() + ob, f.y.data() + ob, f.z.data() + ob, f.available.data() + ob,
                                         f.planeStart[other + 1] - ob, hits.x[from], hits.y[from], hits.z[from], tx, ty,
-                                        params.maxScatterOverlapSeed);
+                                        params.maxScatterOverlapSeed, timed ? &gate : nullptr);
           if (j < 0) continue;
           const std::int32_t c = f.hit[ob + j];
           const float ex = hits.x[from] + tx * (hits.z[c] - hits.z[from]) - hits.x[c];

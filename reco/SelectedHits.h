@@ -14,6 +14,7 @@ namespace velobench {
 
 struct SelectedHits {
   std::vector<float> x, y, z;
+  std::vector<float> t;                 // ns, only when the hits have times
   std::vector<std::int32_t> hit;        // index into EventHits
   std::vector<std::int32_t> available;  // 1 until taken (KernelSet::closestHit's flags)
   std::array<std::int32_t, kNumPlanes + 1> planeStart{};
@@ -22,6 +23,7 @@ struct SelectedHits {
   template <typename Keep>
   void select(const EventHits& hits, Keep keep) {
     for (auto* v : {&x, &y, &z}) v->resize(hits.size());
+    t.resize(hits.hasTimes() ? hits.size() : 0);
     hit.resize(hits.size());
     std::int32_t n = 0;
     for (int plane = 0; plane < kNumPlanes; ++plane) {
@@ -30,6 +32,7 @@ struct SelectedHits {
         x[n] = hits.x[h];
         y[n] = hits.y[h];
         z[n] = hits.z[h];
+        if (!t.empty()) t[n] = hits.t[h];
         hit[n] = static_cast<std::int32_t>(h);
         n += keep(static_cast<std::int32_t>(h)) ? 1 : 0;
       }

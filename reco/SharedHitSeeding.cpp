@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "events/Geometry.h"
+#include "reco/TrackTime.h"
 
 namespace velobench {
 
@@ -29,6 +30,7 @@ int seedFromTrackFirstHits(const EventHits& hits, const TrackingParameters& para
   const auto& f = free.byPlane;  // may hold hits taken since: the take below checks them
   ws.triplets.clear();
   const float maxSlope = params.sharedHitSeedMaxSlope, cut = params.maxScatterSharedHitSeed;
+  const bool timed = usesTimes(hits, params);
   // From the shared hit c (plane p-2) and a free hit b (p-1) out to the free hits a of plane p:
   // there are fewer first hits than free ones. With the offsets u = a - b, v = c - b in (x, y)
   // and da, dc in z, c's offset from the line ab is (v da - u dc) / da: tested before dividing.
@@ -65,7 +67,9 @@ int seedFromTrackFirstHits(const EventHits& hits, const TrackingParameters& para
           const float ex = vx * da - ux * dc, ey = vy * da - uy * dc;
           const float r = maxSlope * std::abs(da);
           if (ex * ex + ey * ey >= cut * da * da || std::abs(ux) > r || std::abs(uy) > r) continue;
-          ws.triplets.push_back({(ex * ex + ey * ey) / (da * da), {f.hit[aBegin + i], f.hit[bBegin + j], c}});
+          const std::int32_t triplet[3] = {f.hit[aBegin + i], f.hit[bBegin + j], c};
+          if (timed && !timesAgree(hits, triplet, params.timeWindow)) continue;
+          ws.triplets.push_back({(ex * ex + ey * ey) / (da * da), {triplet[0], triplet[1], triplet[2]}});
         }
       }
     }

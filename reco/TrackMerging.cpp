@@ -37,6 +37,8 @@ int mergeSplitTracks(const EventHits& hits, const TrackingParameters& params, Me
   ws.next.assign(nTracks, -1);
   ws.prev.assign(nTracks, -1);
   ws.planeStart.assign(kNumPlanes + 1, 0);
+  const bool timed = usesTimes(hits, params);
+  ws.times.resize(timed ? nTracks : 0);
   for (int t = 0; t < nTracks; ++t) {
     const std::int32_t* h = tracks.hits.data() + tracks.offset[t];
     const int n = static_cast<int>(tracks.offset[t + 1] - tracks.offset[t]);
@@ -45,6 +47,7 @@ int mergeSplitTracks(const EventHits& hits, const TrackingParameters& params, Me
     ws.tail[t] = fitEnd(hits, h + n - k, k);
     ws.firstPlane[t] = planeOfModule(hits.module[h[0]]);
     ws.lastPlane[t] = planeOfModule(hits.module[h[n - 1]]);
+    if (timed) ws.times[t] = trackTimeOf(hits, h, n);
     ++ws.planeStart[ws.firstPlane[t] + 1];
   }
   // Tracks bucketed by the plane they start at (counting sort).
@@ -68,6 +71,7 @@ int mergeSplitTracks(const EventHits& hits, const TrackingParameters& params, Me
         const float dx = (ea.x + ea.tx * (zm - ea.z)) - (eb.x + eb.tx * (zm - eb.z));
         const float dy = (ea.y + ea.ty * (zm - ea.z)) - (eb.y + eb.ty * (zm - eb.z));
         const float d2 = dx * dx + dy * dy;
+        if (timed && !(std::abs(ws.times[a].t - ws.times[b].t) < params.timeWindow)) continue;
         if (d2 < maxDist2) ws.pairs.push_back({d2, a, b});
       }
     }
@@ -114,6 +118,13 @@ int growEnd(const KernelSet& kernels, const EventHits& hits, const TrackingParam
     if (std::abs(hits.z[c] - hits.z[a]) > 1.f) b = c;
   }
   if (b < 0) return 0;
+  // With times, the hits must agree with the track's time (its hits' beam times on its line).
+  TimeGate gate{};
+  const bool timed = usesTimes(hits, params);
+  if (timed) {
+    const TrackTime tt = trackTimeOf(hits, h, n);
+    gate = {nullptr, tt.t, tt.zBeam, tt.flightPerZ, params.timeWindow};
+  }
   int count = 0;
   for (int plane = planeOfModule(hits.module[a]) + step, skipped = 0; plane >= 0 && plane < kNumPlanes && skipped <= params.maxSkippedPlanes;
        plane += step) {
@@ -121,8 +132,10 @@ int growEnd(const KernelSet& kernels, const EventHits& hits, const TrackingParam
     // The search runs over the plane's hits that may be taken (compacted once per event).
     auto& c = ws.takeable;
     const std::int32_t begin = c.planeStart[plane];
+    gate.t = timed ? c.t.data() + begin : nullptr;
     const int j = kernels.closestHit(c.x.data() + begin, c.y.data() + begin, c.z.data() + begin, c.available.data() + begin,
-                                  c.planeStart[plane + 1] - begin, hits.x[a], hits.y[a], hits.z[a], tx, ty, params.maxScatterExtending);
+                                  c.planeStart[plane + 1] - begin, hits.x[a], hits.y[a], hits.z[a], tx, ty, params.maxScatterExtending,
+                                  timed ? &gate : nullptr);
     if (j < 0) {
       ++skipped;
       continue;

@@ -8,7 +8,8 @@
 // starts at plane k-1 ... k-1-maxPlaneGap when their straight lines meet: at the middle z of
 // the gap the two ends' positions differ by less than maxDistance and their slopes by less
 // than maxSlopeDifference. Pairs are taken best first, each track joined at most once at each
-// end; chains of three or more segments form as well.
+// end; chains of three or more segments form as well. With hit times, two segments join only
+// when their times agree within the time window.
 #include <cstdint>
 #include <vector>
 
@@ -16,6 +17,7 @@
 #include "reco/EventHits.h"
 #include "reco/SelectedHits.h"
 #include "reco/Tracking.h"
+#include "reco/TrackTime.h"
 
 namespace velobench {
 
@@ -28,6 +30,7 @@ struct MergeWorkspace {
     std::int32_t upstream, downstream;  // traversal order: `upstream` ends where `downstream` starts
   };
   std::vector<End> head, tail;  // head: the first hits in traversal order (largest z), tail: the last
+  std::vector<TrackTime> times;  // with hit times (reco/TrackTime.h)
   std::vector<std::int32_t> firstPlane, lastPlane, next, prev, byFirstPlane;
   std::vector<std::int32_t> planeStart;
   std::vector<Pair> pairs;
@@ -50,7 +53,8 @@ int mergeSplitTracks(const EventHits& hits, const TrackingParameters& params, Me
 // of them; the same happens at the other end where the extension gave up. Longest tracks first,
 // each end is extrapolated along its two outermost hits into the planes beyond it, allowing
 // maxSkippedPlanes planes without a hit, and takes the closest hit under maxScatterExtending
-// that is free or on a 3-hit track (which is then dissolved, its other hits freed).
+// that is free or on a 3-hit track (which is then dissolved, its other hits freed); with hit
+// times, one within the time window of the track's time.
 // The closest-hit search runs on the backend `impl`. Returns the number of hits added.
 int extendTrackEnds(const KernelSet& kernels, const EventHits& hits, const TrackingParameters& params, MergeWorkspace& ws, TrackList& tracks);
 

@@ -21,6 +21,7 @@
 #include "reco/ExtensionHitSharing.h"
 #include "reco/SeedAcceptance.h"
 #include "reco/Tracking.h"
+#include "reco/TrackTime.h"
 
 #if defined(VELOBENCH_TRACKING_INL_H_) != defined(VELOBENCH_TARGET_TOGGLE)
 #ifdef VELOBENCH_TRACKING_INL_H_
@@ -40,11 +41,32 @@ inline void computePhi(EventHits& hits) {
 }
 
 // Removes the hits flagged in p.used (and clears the flags): the compress-store kernel
-// (kernels/CompressStore-inl.h), in place.
+// (kernels/CompressStore-inl.h), in place; with times, their column goes the same way.
+template <bool Timed>
 inline void removeUsedHits(PlaneHits& p) {
+  if constexpr (Timed) {
+    for (int i = 0, k = 0; i < p.n; i += s::kLanes) {
+      const s::Mask tail = s::firstN(p.n - i);
+      const s::Mask keep = tail & (s::loadI(p.used.get() + i, tail, s::setI(1)) == s::setI(0));
+      k += s::compressStore(p.t.get() + k, keep, s::loadF(p.t.get() + i, tail, s::setF(0.f)));
+    }
+  }
   const int k = compressHitsWith<CompressMethod::Default>(std::as_const(p).columns(), p.used.get(), p.n, p.columns());
   for (int i = 0; i < p.n; ++i) p.used[i] = 0;
   p.n = k;
+}
+
+// The lanes' line through (x, y, z) with slopes (tx, ty): its beam point and flight time per mm
+// of z, as reco/TrackTime.h computes them.
+struct LaneTimeFrame {
+  s::Vf zBeam, flightPerZ;
+  s::Vf beamTime(s::Vf z, s::Vf t) const { return t - s::absF(z - zBeam) * flightPerZ; }
+  s::Vf timeAt(s::Vf z, s::Vf beamT) const { return s::fmadd(s::absF(z - zBeam), flightPerZ, beamT); }
+};
+inline LaneTimeFrame laneTimeFrame(s::Vf x, s::Vf y, s::Vf z, s::Vf tx, s::Vf ty) {
+  const s::Vf t2 = s::fmadd(tx, tx, ty * ty);
+  const s::Vf zb = z - s::fmadd(x, tx, y * ty) / s::maxF(t2, s::setF(1e-12f));
+  return {s::minF(s::maxF(zb, s::setF(-kMaxBeamZ)), s::setF(kMaxBeamZ)), s::sqrtF(t2 + s::setF(1.f)) * s::setF(1.f / kSpeedOfLight)};
 }
 
 inline void appendHit(TrackPool& pool, int row, int nHits, std::int32_t hit) {
@@ -53,9 +75,12 @@ inline void appendHit(TrackPool& pool, int row, int nHits, std::int32_t hit) {
 
 // Seeding core, one round: every hit of p1 with its N nearest p0 hits in phi as pair
 // candidates, the triplet of least scatter over all p2 hits, kept under maxScatterSeeding.
-template <int N>
+// Timed: a pair's beam times agree within the time window, and the third hit's with the pair's
+// mean, on the pair's line (a few more operations and one mask per candidate).
+template <int N, bool Timed>
 void bestTriplets(const PlaneHits& p0, const PlaneHits& p1, const PlaneHits& p2, const TrackingParameters& params, SeedChoices& sc) {
   const s::Vf maxScatter = s::setF(params.maxScatterSeeding);
+  const s::Vf window = s::setF(params.timeWindow);
   for (int i = 0; i < p1.n; i += s::kLanes) {
     const s::Mask tail = s::firstN(p1.n - i);
     const s::Vf x1 = s::loadF(p1.x.get() + i, tail, s::setF(0.f));
@@ -64,6 +89,9 @@ void bestTriplets(const PlaneHits& p0, const PlaneHits& p1, const PlaneHits& p2,
     const auto cand = nearestInPhi<N>(s::loadF(p1.phi.get() + i, tail, s::setF(0.f)), p0.phi.get(), p0.n);
     s::Vf tx[N], ty[N];
     s::Mask valid[N];
+    [[maybe_unused]] s::Vf t1 = s::setF(0.f), tPair[N];
+    [[maybe_unused]] LaneTimeFrame frame[N];
+    if constexpr (Timed) t1 = s::loadF(p1.t.get() + i, tail, s::setF(0.f));
     for (int k = 0; k < N; ++k) {
       valid[k] = tail & (cand.index[k] > s::setI(-1));
       const s::Vi idx = s::select(valid[k], cand.index[k], s::setI(0));
@@ -72,16 +100,28 @@ void bestTriplets(const PlaneHits& p0, const PlaneHits& p1, const PlaneHits& p2,
       const s::Vf inv = s::setF(1.f) / s::select(valid[k], dz, s::setF(1.f));
       tx[k] = (x1 - x0) * inv;
       ty[k] = (y1 - y0) * inv;
+      if constexpr (Timed) {
+        frame[k] = laneTimeFrame(x1, y1, z1, tx[k], ty[k]);
+        const s::Vf b0 = frame[k].beamTime(z0, s::gatherF(p0.t.get(), idx)), b1 = frame[k].beamTime(z1, t1);
+        valid[k] = valid[k] & (s::absF(b1 - b0) < window);
+        tPair[k] = (b0 + b1) * s::setF(0.5f);
+      }
     }
     s::Vf best = s::setF(1e30f);
     s::Vi bestJ = s::setI(0), bestI0 = s::setI(0);
     for (int j = 0; j < p2.n; ++j) {
       const s::Vf x2 = s::setF(p2.x[j]), y2 = s::setF(p2.y[j]), dz2 = s::setF(p2.z[j]) - z1;
       const s::Vf ex = x1 - x2, ey = y1 - y2;
+      [[maybe_unused]] s::Vf t2 = s::setF(0.f), z2 = s::setF(0.f);
+      if constexpr (Timed) {
+        t2 = s::setF(p2.t[j]);
+        z2 = s::setF(p2.z[j]);
+      }
       for (int k = 0; k < N; ++k) {
         const s::Vf dx = s::fmadd(tx[k], dz2, ex), dy = s::fmadd(ty[k], dz2, ey);
         const s::Vf scatter = s::fmadd(dx, dx, dy * dy);
-        const s::Mask better = valid[k] & (scatter < best);
+        s::Mask better = valid[k] & (scatter < best);
+        if constexpr (Timed) better = better & (s::absF(t2 - frame[k].timeAt(z2, tPair[k])) < window);
         best = s::select(better, scatter, best);
         bestJ = s::select(better, s::setI(j), bestJ);
         bestI0 = s::select(better, cand.index[k], bestI0);
@@ -95,8 +135,9 @@ void bestTriplets(const PlaneHits& p0, const PlaneHits& p1, const PlaneHits& p2,
 }
 
 // The accepted seeds of a round become candidates, appended to `out` with the compress-store;
-// they take (p1 hit, p2 hit) as their last two hits.
-inline void emitSeeds(const PlaneHits& p0, const PlaneHits& p1, const PlaneHits& p2, const SeedChoices& sc, TrackingWorkspace& ws,
+// they take (p1 hit, p2 hit) as their last two hits, and with times the mean of the three.
+template <bool Timed>
+void emitSeeds(const PlaneHits& p0, const PlaneHits& p1, const PlaneHits& p2, const SeedChoices& sc, TrackingWorkspace& ws,
                       Candidates& out) {
   for (int i = 0; i < p1.n; i += s::kLanes) {
     const s::Mask tail = s::firstN(p1.n - i);
@@ -112,6 +153,21 @@ inline void emitSeeds(const PlaneHits& p0, const PlaneHits& p1, const PlaneHits&
     s::compressStore(out.z1.get() + at, accept, s::gatherF(p2.z.get(), j));
     s::compressStore(out.scatter.get() + at, accept, s::loadF(sc.scatter.get() + i, tail, s::setF(0.f)));
     s::compressStore(out.nHits.get() + at, accept, s::setI(3));
+    if constexpr (Timed) {
+      // The frame of the pair's line, as bestTriplets made it.
+      const s::Vf x1 = s::loadF(p1.x.get() + i, tail, s::setF(0.f)), y1 = s::loadF(p1.y.get() + i, tail, s::setF(0.f));
+      const s::Vf z1 = s::loadF(p1.z.get() + i, tail, s::setF(0.f));
+      const s::Vf z0 = s::gatherF(p0.z.get(), i0), inv = s::setF(1.f) / s::select(accept, z1 - z0, s::setF(1.f));
+      const LaneTimeFrame f =
+          laneTimeFrame(x1, y1, z1, (x1 - s::gatherF(p0.x.get(), i0)) * inv, (y1 - s::gatherF(p0.y.get(), i0)) * inv);
+      const s::Vf t = (f.beamTime(z0, s::gatherF(p0.t.get(), i0)) + f.beamTime(z1, s::loadF(p1.t.get() + i, tail, s::setF(0.f))) +
+                       f.beamTime(s::gatherF(p2.z.get(), j), s::gatherF(p2.t.get(), j))) *
+                      s::setF(1.f / 3.f);
+      s::compressStore(out.t.get() + at, accept, t);
+      s::compressStore(out.tHits.get() + at, accept, s::setF(3.f));
+      s::compressStore(out.zBeam.get() + at, accept, f.zBeam);
+      s::compressStore(out.flightPerZ.get() + at, accept, f.flightPerZ);
+    }
     out.n += s::compressStore(out.skipped.get() + at, accept, s::setI(0));
     std::uint32_t bits = s::bits(accept);
     int slot = at;
@@ -134,20 +190,20 @@ inline void emitSeeds(const PlaneHits& p0, const PlaneHits& p1, const PlaneHits&
 // seedingRounds) among the hits left: a P1 hit whose triplet lost a hit to a better seed tries
 // again, and one whose N nearest P0 hits gave no triplet now has other nearest hits (the paper:
 // excluding used clusters lets more distant ones be tested, which finds displaced tracks).
-template <int N>
+template <int N, bool Timed>
 void seedTriplets(PlaneHits& p0, PlaneHits& p1, PlaneHits& p2, const TrackingParameters& params, TrackingWorkspace& ws,
                   Candidates& out) {
   for (int round = 0; round < params.seedingRounds; ++round) {
     if (p0.n == 0 || p1.n == 0 || p2.n == 0) return;
     out.reserve(static_cast<std::size_t>(out.n + p1.n));
     ws.seeds.reserve(static_cast<std::size_t>(p1.n));
-    bestTriplets<N>(p0, p1, p2, params, ws.seeds);
+    bestTriplets<N, Timed>(p0, p1, p2, params, ws.seeds);
     acceptSeedsBestFirst(p0, p1, p2, ws.seeds);
     const int before = out.n;
-    emitSeeds(p0, p1, p2, ws.seeds, ws, out);
-    removeUsedHits(p0);
-    removeUsedHits(p1);
-    removeUsedHits(p2);
+    emitSeeds<Timed>(p0, p1, p2, ws.seeds, ws, out);
+    removeUsedHits<Timed>(p0);
+    removeUsedHits<Timed>(p1);
+    removeUsedHits<Timed>(p2);
     if (out.n == before) return;
   }
 }
@@ -170,15 +226,20 @@ struct BestHit {
   s::Vi index;
 };
 
-// The hit of [begin, end) closest to each lane's straight-line extrapolation.
-inline BestHit bestHitIn(const PlaneHits& plane, int begin, int end, s::Vf x1, s::Vf y1, s::Vf z1, s::Vf tx, s::Vf ty) {
+// The hit of [begin, end) closest to each lane's straight-line extrapolation; timed, among the
+// hits within the time window of the lane's track time.
+template <bool Timed>
+BestHit bestHitIn(const PlaneHits& plane, int begin, int end, s::Vf x1, s::Vf y1, s::Vf z1, s::Vf tx, s::Vf ty,
+                  const LaneTimeFrame& frame, s::Vf time, s::Vf window) {
   BestHit b{s::setF(1e30f), s::setI(0)};
   for (int j = begin; j < end; ++j) {
-    const s::Vf dz = s::setF(plane.z[j]) - z1;
+    const s::Vf zj = s::setF(plane.z[j]);
+    const s::Vf dz = zj - z1;
     const s::Vf dx = s::fmadd(tx, dz, x1 - s::setF(plane.x[j]));
     const s::Vf dy = s::fmadd(ty, dz, y1 - s::setF(plane.y[j]));
     const s::Vf scatter = s::fmadd(dx, dx, dy * dy);
-    const s::Mask better = scatter < b.scatter;
+    s::Mask better = scatter < b.scatter;
+    if constexpr (Timed) better = better & (s::absF(s::setF(plane.t[j]) - frame.timeAt(zj, time)) < window);
     b.scatter = s::select(better, scatter, b.scatter);
     b.index = s::select(better, s::setI(j), b.index);
   }
@@ -190,8 +251,8 @@ inline BestHit bestHitIn(const PlaneHits& plane, int begin, int end, s::Vf x1, s
 // (shareExtensionHits). Candidates that found no hit are kept while they have skipped at most
 // maxSkippedPlanes planes; beyond that they are finished (more than three hits, or three under
 // maxScatter3Hits) or dropped.
-inline void extendCandidates(Candidates& in, PlaneHits& plane, const TrackingParameters& params, TrackingWorkspace& ws,
-                             Candidates& next) {
+template <bool Timed>
+void extendCandidates(Candidates& in, PlaneHits& plane, const TrackingParameters& params, TrackingWorkspace& ws, Candidates& next) {
   next.n = 0;
   next.reserve(static_cast<std::size_t>(in.n));
   ws.finished.reserve(static_cast<std::size_t>(ws.finished.n + in.n));
@@ -200,6 +261,7 @@ inline void extendCandidates(Candidates& in, PlaneHits& plane, const TrackingPar
   const s::Vf maxScatter = s::setF(params.maxScatterExtending);
   const s::Vf max3 = s::setF(params.maxScatter3Hits);
   const s::Vi maxSkipped = s::setI(params.maxSkippedPlanes);
+  const s::Vf window = s::setF(params.timeWindow);
   // Pass 1: every candidate's closest hit of each module of the plane: the better one extends
   // it, the other is attached too when close (a particle crossing where the halves overlap).
   const int split = firstOfSecondModule(plane);
@@ -211,8 +273,14 @@ inline void extendCandidates(Candidates& in, PlaneHits& plane, const TrackingPar
     const s::Vf z1 = s::loadF(in.z1.get() + i, tail, s::setF(1.f));
     const s::Vf inv = s::setF(1.f) / (z1 - z0);
     const s::Vf tx = (x1 - x0) * inv, ty = (y1 - y0) * inv;
-    const BestHit a = bestHitIn(plane, 0, split, x1, y1, z1, tx, ty);
-    const BestHit b = bestHitIn(plane, split, plane.n, x1, y1, z1, tx, ty);
+    [[maybe_unused]] s::Vf time = s::setF(0.f);
+    LaneTimeFrame frame{s::setF(0.f), s::setF(0.f)};
+    if constexpr (Timed) {
+      time = s::loadF(in.t.get() + i, tail, s::setF(0.f));
+      frame = {s::loadF(in.zBeam.get() + i, tail, s::setF(0.f)), s::loadF(in.flightPerZ.get() + i, tail, s::setF(0.f))};
+    }
+    const BestHit a = bestHitIn<Timed>(plane, 0, split, x1, y1, z1, tx, ty, frame, time, window);
+    const BestHit b = bestHitIn<Timed>(plane, split, plane.n, x1, y1, z1, tx, ty, frame, time, window);
     const s::Mask aFirst = a.scatter <= b.scatter;
     const s::Mask found = tail & (s::select(aFirst, a.scatter, b.scatter) < maxScatter);
     s::storeF(choice.best.get() + i, s::select(found, s::select(aFirst, a.scatter, b.scatter), s::setF(kNoHitScatter)));
@@ -231,6 +299,13 @@ inline void extendCandidates(Candidates& in, PlaneHits& plane, const TrackingPar
     s::Vf scatterSum = s::loadF(in.scatter.get() + i, tail, s::setF(0.f));
     s::Vi nHits = s::loadI(in.nHits.get() + i, tail, s::setI(0));
     s::Vi skipped = s::loadI(in.skipped.get() + i, tail, s::setI(0));
+    [[maybe_unused]] s::Vf time = s::setF(0.f), tHits = s::setF(0.f);
+    [[maybe_unused]] LaneTimeFrame frame{s::setF(0.f), s::setF(0.f)};
+    if constexpr (Timed) {
+      time = s::loadF(in.t.get() + i, tail, s::setF(0.f));
+      tHits = s::loadF(in.tHits.get() + i, tail, s::setF(1.f));
+      frame = {s::loadF(in.zBeam.get() + i, tail, s::setF(0.f)), s::loadF(in.flightPerZ.get() + i, tail, s::setF(0.f))};
+    }
     const s::Vi track = s::loadI(in.track.get() + i, tail, s::setI(0));
     const s::Vf best = s::loadF(choice.best.get() + i, tail, s::setF(kNoHitScatter));
     const s::Vi bestJ = s::loadI(choice.bestJ.get() + i, tail, s::setI(0));
@@ -256,6 +331,11 @@ inline void extendCandidates(Candidates& in, PlaneHits& plane, const TrackingPar
       y1 = s::select(found, s::gatherF(plane.y.get(), at), y1);
       z1 = s::select(found, s::gatherF(plane.z.get(), at), z1);
       scatterSum = s::select(found, scatterSum + best, scatterSum);
+      if constexpr (Timed) {
+        const s::Vf tHit = frame.beamTime(s::gatherF(plane.z.get(), at), s::gatherF(plane.t.get(), at)), grown = tHits + s::setF(1.f);
+        time = s::select(found, time + (tHit - time) / grown, time);
+        tHits = s::select(found, grown, tHits);
+      }
       nHits = s::select(found, nHits + s::setI(1), nHits);
       nHits = s::select(overlap, nHits + s::setI(1), nHits);
     }
@@ -270,6 +350,12 @@ inline void extendCandidates(Candidates& in, PlaneHits& plane, const TrackingPar
     s::compressStore(next.y1.get() + at, keep, y1);
     s::compressStore(next.z1.get() + at, keep, z1);
     s::compressStore(next.scatter.get() + at, keep, scatterSum);
+    if constexpr (Timed) {
+      s::compressStore(next.t.get() + at, keep, time);
+      s::compressStore(next.tHits.get() + at, keep, tHits);
+      s::compressStore(next.zBeam.get() + at, keep, frame.zBeam);
+      s::compressStore(next.flightPerZ.get() + at, keep, frame.flightPerZ);
+    }
     s::compressStore(next.nHits.get() + at, keep, nHits);
     s::compressStore(next.skipped.get() + at, keep, skipped);
     next.n += s::compressStore(next.track.get() + at, keep, track);
@@ -278,7 +364,7 @@ inline void extendCandidates(Candidates& in, PlaneHits& plane, const TrackingPar
     s::compressStore(fin.scatter.get() + fin.n, done, scatterSum);
     fin.n += s::compressStore(fin.nHits.get() + fin.n, done, nHits);
   }
-  removeUsedHits(plane);
+  removeUsedHits<Timed>(plane);
 }
 
 // Candidates left when the traversal ends are finished by the same rule.
@@ -297,7 +383,7 @@ inline void finishCandidates(Candidates& in, const TrackingParameters& params, T
   in.n = 0;
 }
 
-template <int N>
+template <int N, bool Timed>
 void findTracksWith(const EventHits& hits, const TrackingParameters& params, TrackingWorkspace& ws, TrackList& out) {
   ws.pool.rows = 0;
   ws.finished.n = 0;
@@ -312,10 +398,10 @@ void findTracksWith(const EventHits& hits, const TrackingParameters& params, Tra
   loadPlane(hits, kNumPlanes - 2, *p1);
   for (int plane = kNumPlanes - 3; plane >= 0; --plane) {
     loadPlane(hits, plane, *p2);
-    extendCandidates(*cur, *p2, params, ws, *nxt);
+    extendCandidates<Timed>(*cur, *p2, params, ws, *nxt);
     std::swap(cur, nxt);
     const std::uint64_t t1 = __rdtsc();
-    seedTriplets<N>(*p0, *p1, *p2, params, ws, *cur);
+    seedTriplets<N, Timed>(*p0, *p1, *p2, params, ws, *cur);
     ws.seedingTicks += __rdtsc() - t1;
     // Pointer rotation: the plane that leaves the window is refilled next.
     PlaneHits* freed = p0;
@@ -329,12 +415,16 @@ void findTracksWith(const EventHits& hits, const TrackingParameters& params, Tra
 
 inline void findTracks(int candidates, const EventHits& hits, const TrackingParameters& params, TrackingWorkspace& ws,
                        TrackList& out) {
-  withCandidateCount(candidates, [&](auto N) { findTracksWith<decltype(N)::value>(hits, params, ws, out); });
+  // Times are used where the hits have them and the window is on (reco/EventHits.h).
+  if (usesTimes(hits, params))
+    withCandidateCount(candidates, [&](auto N) { findTracksWith<decltype(N)::value, true>(hits, params, ws, out); });
+  else
+    withCandidateCount(candidates, [&](auto N) { findTracksWith<decltype(N)::value, false>(hits, params, ws, out); });
 }
 
 inline void seedCore(int candidates, PlaneHits& p0, PlaneHits& p1, PlaneHits& p2, const TrackingParameters& params,
                      TrackingWorkspace& ws, Candidates& out) {
-  withCandidateCount(candidates, [&](auto N) { seedTriplets<decltype(N)::value>(p0, p1, p2, params, ws, out); });
+  withCandidateCount(candidates, [&](auto N) { seedTriplets<decltype(N)::value, false>(p0, p1, p2, params, ws, out); });
 }
 
 }  // namespace velobench::VELOBENCH_TARGET_NS

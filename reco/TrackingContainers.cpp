@@ -12,13 +12,14 @@ void PlaneHits::reserve(std::size_t cap) {
   y.reserve(cap);
   z.reserve(cap);
   phi.reserve(cap);
+  t.reserve(cap);
   hit.reserve(cap);
   module.reserve(cap);
   if (used.data.size() < cap + kSlack) used.data.resize(cap + kSlack, 0);
 }
 
 void Candidates::reserve(std::size_t cap) {
-  for (auto* a : {&x0, &y0, &z0, &x1, &y1, &z1, &scatter}) a->reserve(cap);
+  for (auto* a : {&x0, &y0, &z0, &x1, &y1, &z1, &scatter, &t, &tHits, &zBeam, &flightPerZ}) a->reserve(cap);
   for (auto* a : {&nHits, &skipped, &track}) a->reserve(cap);
 }
 
@@ -69,6 +70,8 @@ void loadPlane(const EventHits& h, int plane, PlaneHits& p) {
     p.hit[i] = begin + i;
     p.module[i] = h.module[begin + i];
   }
+  if (h.hasTimes())
+    for (int i = 0; i < n; ++i) p.t[i] = h.t[begin + i];
   p.n = n;
 }
 

@@ -15,6 +15,7 @@ inline constexpr int kMaxTrackHits = 32;    // 26 planes, a few overlap hits; lo
 // The hits of one plane still free to use; used hits are compressed away, not flagged.
 struct PlaneHits {
   PaddedArray<float> x, y, z, phi;
+  PaddedArray<float> t;           // ns (EventHits::t), loaded only when the tracking uses times
   PaddedArray<std::int32_t> hit;  // index into EventHits
   PaddedArray<std::int32_t> module;  // hits are ordered by module: the plane's first module, then its second
   PaddedArray<std::int32_t> used; // scratch flags of the step in progress, 0 outside it
@@ -25,8 +26,10 @@ struct PlaneHits {
 };
 
 // Track candidates: the last two hits (prev, last) drive the straight-line extrapolation.
+// With times (reco/TrackTime.h): t is the mean beam time of tHits of its hits, zBeam and
+// flightPerZ the seed's beam point and flight time per mm of z.
 struct Candidates {
-  PaddedArray<float> x0, y0, z0, x1, y1, z1, scatter;
+  PaddedArray<float> x0, y0, z0, x1, y1, z1, scatter, t, tHits, zBeam, flightPerZ;
   PaddedArray<std::int32_t> nHits, skipped, track;  // track: row in the TrackPool
   int n = 0;
   void reserve(std::size_t cap);

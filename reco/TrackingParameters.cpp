@@ -48,6 +48,7 @@ TrackingParameters trackingPreset(const std::string& name) {
     p.extendEnds = false;
     p.overlapSeeds = false;
     p.sharedHitSeeds = false;
+    p.timeWindow = 0.f;  // the paper tracks in three dimensions
     return p;
   }
   throw std::invalid_argument("unknown preset '" + name + "' (default, paper)");

@@ -3,6 +3,7 @@ add_executable(velobench_tests
   EveryBackend.cpp
   events/DigitiserTest.cpp
   events/EventFileTest.cpp
+  events/FlightTimeTest.cpp
   events/GeometryTest.cpp
   events/MdfReaderTest.cpp
   events/PileupMixTest.cpp

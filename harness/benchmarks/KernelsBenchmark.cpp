@@ -312,7 +312,7 @@ void closestHitBench(benchmark::State& state, Backend b) {
     for (int f = fromBegin; f < fromEnd; ++f) {
       const float tx = h.x[f] / h.z[f], ty = h.y[f] / h.z[f];  // a line from the origin
       benchmark::DoNotOptimize(kernels.closestHit(h.x.data() + begin, h.y.data() + begin, h.z.data() + begin, available.data(), n,
-                                                  h.x[f], h.y[f], h.z[f], tx, ty, 0.08f));
+                                                  h.x[f], h.y[f], h.z[f], tx, ty, 0.08f, nullptr));
     }
   perItem(state, std::int64_t(fromEnd - fromBegin) * n);
 }

@@ -51,6 +51,7 @@ inline Vf fmadd(Vf a, Vf b, Vf c) { return {_mm256_fmadd_ps(a.v, b.v, c.v)}; }
 inline Vf minF(Vf a, Vf b) { return {_mm256_min_ps(b.v, a.v)}; }
 inline Vf maxF(Vf a, Vf b) { return {_mm256_max_ps(b.v, a.v)}; }
 inline Vf absF(Vf a) { return {_mm256_andnot_ps(_mm256_set1_ps(-0.0f), a.v)}; }
+inline Vf sqrtF(Vf a) { return {_mm256_sqrt_ps(a.v)}; }
 inline Vi operator+(Vi a, Vi b) { return {_mm256_add_epi32(a.v, b.v)}; }
 
 inline Mask operator<(Vf a, Vf b) { return {_mm256_cmp_ps(a.v, b.v, _CMP_LT_OQ)}; }

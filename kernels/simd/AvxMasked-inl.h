@@ -50,6 +50,7 @@ inline Vf fmadd(Vf a, Vf b, Vf c) { return {VB_I(_fmadd_ps)(a.v, b.v, c.v)}; }
 inline Vf minF(Vf a, Vf b) { return {VB_I(_min_ps)(b.v, a.v)}; }
 inline Vf maxF(Vf a, Vf b) { return {VB_I(_max_ps)(b.v, a.v)}; }
 inline Vf absF(Vf a) { return {VB_I(_andnot_ps)(VB_I(_set1_ps)(-0.0f), a.v)}; }
+inline Vf sqrtF(Vf a) { return {VB_I(_sqrt_ps)(a.v)}; }
 inline Vi operator+(Vi a, Vi b) { return {VB_I(_add_epi32)(a.v, b.v)}; }
 
 inline Mask operator<(Vf a, Vf b) { return {VB_I(_cmp_ps_mask)(a.v, b.v, _CMP_LT_OQ)}; }

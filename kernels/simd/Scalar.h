@@ -38,6 +38,7 @@ inline Vf fmadd(Vf a, Vf b, Vf c) { return {std::fma(a.v, b.v, c.v)}; }
 inline Vf minF(Vf a, Vf b) { return {b.v < a.v ? b.v : a.v}; }
 inline Vf maxF(Vf a, Vf b) { return {a.v < b.v ? b.v : a.v}; }
 inline Vf absF(Vf a) { return {std::fabs(a.v)}; }
+inline Vf sqrtF(Vf a) { return {std::sqrt(a.v)}; }
 inline Vi operator+(Vi a, Vi b) { return {a.v + b.v}; }
 
 inline Mask operator<(Vf a, Vf b) { return {a.v < b.v}; }

@@ -78,6 +78,7 @@ inline Vf fmadd(Vf a, Vf b, Vf c) { return {_mm_add_ps(_mm_mul_ps(a.v, b.v), c.v
 inline Vf minF(Vf a, Vf b) { return {_mm_min_ps(b.v, a.v)}; }
 inline Vf maxF(Vf a, Vf b) { return {_mm_max_ps(b.v, a.v)}; }
 inline Vf absF(Vf a) { return {_mm_andnot_ps(_mm_set1_ps(-0.0f), a.v)}; }
+inline Vf sqrtF(Vf a) { return {_mm_sqrt_ps(a.v)}; }
 inline Vi operator+(Vi a, Vi b) { return {_mm_add_epi32(a.v, b.v)}; }
 
 inline Mask operator<(Vf a, Vf b) { return {_mm_cmplt_ps(a.v, b.v)}; }

@@ -11,6 +11,6 @@ const TrackingBackend VELOBENCH_CAT(kTracking_, VELOBENCH_TARGET) = {
     &VELOBENCH_TARGET_NS::computePhi,
     &VELOBENCH_TARGET_NS::findTracks,
     &VELOBENCH_TARGET_NS::seedCore,
-    &VELOBENCH_TARGET_NS::extendCandidates,
+    &VELOBENCH_TARGET_NS::extendCandidates<false>,
 };
 }  // namespace velobench

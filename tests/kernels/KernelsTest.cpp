@@ -131,3 +131,20 @@ TEST_P(EveryBackend, FastAtan2MaximumErrorOverTheFullRange) {
   RecordProperty("max_error_rad", std::to_string(maxErr));
   EXPECT_LT(maxErr, 2e-5);
 }
+
+TEST_P(EveryBackend, ClosestHitSkipsTheHitsItsTimeGateRefuses) {
+  // Hits at z = 100 mm on the line x = 0.01 * index from the origin; the closest is the one at
+  // x = 0, out of time; the gate lets through only hits near the time a particle leaving the beam
+  // point at t = 0 has at z = 100 (100 mm / c = 0.334 ns), within 50 ps.
+  for (int n : {3, 40}) {
+    std::vector<float> x(n), y(n, 0.f), z(n, 100.f), t(n, 0.334f);
+    std::vector<std::int32_t> available(n, 1);
+    for (int i = 0; i < n; ++i) x[i] = 0.01f * float(i);
+    t[0] = 1.f;
+    const TimeGate gate{t.data(), 0.f, 0.f, 1.f / 299.792458f, 0.05f};
+    EXPECT_EQ(kernels().closestHit(x.data(), y.data(), z.data(), available.data(), n, 0.f, 0.f, 0.f, 0.f, 0.f, 1.f, nullptr), 0);
+    EXPECT_EQ(kernels().closestHit(x.data(), y.data(), z.data(), available.data(), n, 0.f, 0.f, 0.f, 0.f, 0.f, 1.f, &gate), 1) << n;
+    std::fill(t.begin(), t.end(), 0.5f);  // every hit out of time
+    EXPECT_EQ(kernels().closestHit(x.data(), y.data(), z.data(), available.data(), n, 0.f, 0.f, 0.f, 0.f, 0.f, 1.f, &gate), -1);
+  }
+}
