@@ -26,6 +26,7 @@ add_executable(velobench_tests
   reco/PipelineTest.cpp
   reco/SearchByPairTest.cpp
   reco/SharedHitSeedingTest.cpp
+  reco/TrackTimeTest.cpp
   reco/TrackingTest.cpp
   reco/TrackMergingTest.cpp
   topology/BindingTest.cpp

@@ -3,6 +3,9 @@
 #include "validation/TruthMatching.h"
 
 #include <algorithm>
+#include <vector>
+
+#include "events/FlightTime.h"
 #include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
@@ -17,8 +20,13 @@ void BinnedEfficiency::fill(double v, bool found) {
   reconstructed[bin] += found;
 }
 
-double docaz(const McParticle& p, const ClusterList& c) {
-  // Least squares x = x0 + tx z, y = y0 + ty z.
+namespace {
+struct Line {
+  double x0 = 0, y0 = 0, tx = 0, ty = 0;
+  bool valid = false;
+};
+// Least squares x = x0 + tx z, y = y0 + ty z through the particle's clusters.
+Line fitLine(const McParticle& p, const ClusterList& c) {
   double s = 0, sz = 0, szz = 0, sx = 0, sxz = 0, sy = 0, syz = 0;
   for (auto i : p.clusters) {
     const double z = c.z[i];
@@ -31,12 +39,34 @@ double docaz(const McParticle& p, const ClusterList& c) {
     syz += c.y[i] * z;
   }
   const double det = s * szz - sz * sz;
-  if (s < 2 || std::abs(det) < 1e-9) return 0.0;
-  const double tx = (s * sxz - sz * sx) / det, x0 = (sx - tx * sz) / s;
-  const double ty = (s * syz - sz * sy) / det, y0 = (sy - ty * sz) / s;
-  const double t2 = tx * tx + ty * ty;
-  if (t2 < 1e-18) return std::hypot(x0, y0);
-  return std::abs(x0 * ty - y0 * tx) / std::sqrt(t2);
+  if (s < 2 || std::abs(det) < 1e-9) return {};
+  Line l;
+  l.tx = (s * sxz - sz * sx) / det;
+  l.x0 = (sx - l.tx * sz) / s;
+  l.ty = (s * syz - sz * sy) / det;
+  l.y0 = (sy - l.ty * sz) / s;
+  l.valid = true;
+  return l;
+}
+}  // namespace
+
+double docaz(const McParticle& p, const ClusterList& c) {
+  const Line l = fitLine(p, c);
+  if (!l.valid) return 0.0;
+  const double t2 = l.tx * l.tx + l.ty * l.ty;
+  if (t2 < 1e-18) return std::hypot(l.x0, l.y0);
+  return std::abs(l.x0 * l.ty - l.y0 * l.tx) / std::sqrt(t2);
+}
+
+double particleTime(const McParticle& p, const ClusterList& c) {
+  if (c.t.empty() || p.clusters.empty()) return std::nan("");
+  const Line l = fitLine(p, c);
+  TrackTime frame{0.f, 1.f / kSpeedOfLight, 0.f};  // one cluster: the flight from the origin
+  if (l.valid) frame = {beamZ(float(l.x0), float(l.y0), 0.f, float(l.tx), float(l.ty)), flightPerZ(float(l.tx), float(l.ty)), 0.f};
+  std::vector<double> times;
+  for (auto i : p.clusters) times.push_back(frame.beamTime(c.z[i], c.t[i]));
+  std::nth_element(times.begin(), times.begin() + times.size() / 2, times.end());
+  return times[times.size() / 2];
 }
 
 bool isReconstructible(const McParticle& p) { return p.clusters.size() >= 3; }
@@ -64,7 +94,10 @@ void Validator::addEvent(const Truth& truth, std::span<const std::vector<std::in
   for (std::size_t t = 0; t < tracks.size(); ++t) {
     ++m_result.tracks;
     matchTrack(tracks[t], links, m_scratch, m_matches);
-    if (m_matches.empty()) ++m_result.fakes;
+    if (m_matches.empty()) {
+      ++m_result.fakes;
+      m_result.unlistedFakes += std::all_of(tracks[t].begin(), tracks[t].end(), [&](std::int32_t cl) { return links.of(cl).empty(); });
+    }
     for (const auto& m : m_matches) {
       ++matchedTracks[m.particle];
       if (m.correctHits > bestCorrect[m.particle]) {
@@ -74,6 +107,7 @@ void Validator::addEvent(const Truth& truth, std::span<const std::vector<std::in
     }
   }
   const auto& c = truth.clusters;
+  m_result.hasTimes = m_result.hasTimes || !c.t.empty();
   for (std::size_t k = 0; k < nParticles; ++k) {
     const McParticle& p = truth.particles[k];
     if (!isReconstructible(p)) continue;
@@ -111,7 +145,10 @@ void Validator::addEvent(const Truth& truth, std::span<const std::vector<std::in
       }
     }
     if (std::abs(p.pid) != 11) m_result.etaBins.fill(p.eta, found);
-    if (inCategory(p, Category::Velo, true)) m_result.docazBins.fill(docaz(p, c), found);
+    if (inCategory(p, Category::Velo, true)) {
+      m_result.docazBins.fill(docaz(p, c), found);
+      if (!c.t.empty()) m_result.timeBins.fill(particleTime(p, c), found);
+    }
   }
 }
 
@@ -140,12 +177,15 @@ nlohmann::json toJson(const ValidationResult& r) {
   j["tracks"] = r.tracks;
   j["fakes"] = r.fakes;
   j["fake_rate"] = r.fakeRate();
+  j["fakes_of_unlisted_clusters"] = r.unlistedFakes;
+  j["fake_rate_listed"] = r.listedFakeRate();
   for (int c = 0; c < kNumCategories; ++c) {
     j["categories"][kCategoryKeys[c]] = tallyJson(r.cut[c]);
     j["categories_all"][kCategoryKeys[c]] = tallyJson(r.all[c]);
   }
   j["efficiency_vs_eta"] = binsJson(r.etaBins);
   j["efficiency_vs_docaz"] = binsJson(r.docazBins);
+  if (r.hasTimes) j["efficiency_vs_time"] = binsJson(r.timeBins);
   return j;
 }
 
@@ -184,12 +224,30 @@ std::string toText(const ValidationResult& r) {
     row("hit efficiency, first 3 (%)", [](const CategoryTally& x) { return x.first3HitEfficiency(); });
     row("hit efficiency, last (%)", [](const CategoryTally& x) { return x.lastHitEfficiency(); });
   };
-  std::snprintf(line, sizeof line, "events %llu, tracks %llu, fakes %llu, fake rate %.2f%%\n\n", (unsigned long long)r.events,
+  std::snprintf(line, sizeof line, "events %llu, tracks %llu, fakes %llu, fake rate %.2f%%\n", (unsigned long long)r.events,
                 (unsigned long long)r.tracks, (unsigned long long)r.fakes, 100.0 * r.fakeRate());
   out += line;
+  if (r.unlistedFakes > 0) {
+    std::snprintf(line, sizeof line, "  of them %llu made only of clusters of no listed particle; without those, fake rate %.2f%%\n",
+                  (unsigned long long)r.unlistedFakes, 100.0 * r.listedFakeRate());
+    out += line;
+  }
+  out += "\n";
   table("2 < eta < 5, not electrons (paper tables 2-4)", r.cut);
   out += "\n";
   table("all reconstructible particles, no cuts", r.all);
+  if (r.hasTimes) {
+    out += "\nVelo efficiency (2 < eta < 5, not electrons) against the particle's time at the beam line (ns)\n ";
+    const auto& b = r.timeBins;
+    for (std::size_t i = 0; i < b.reconstructible.size(); ++i) {
+      std::snprintf(line, sizeof line, " [%+.1f,%+.1f) %5.1f%% of %llu;", b.edges[i], b.edges[i + 1],
+                    b.reconstructible[i] ? 100.0 * double(b.reconstructed[i]) / double(b.reconstructible[i]) : 0.0,
+                    (unsigned long long)b.reconstructible[i]);
+      out += line;
+      if (i % 4 == 3) out += "\n ";
+    }
+    out += "\n";
+  }
   return out;
 }
 

@@ -9,7 +9,11 @@
 //  - hit efficiency of a reconstructed particle: its clusters on its best track / its clusters,
 //    for all its clusters, its first three and its last (in the order it flies);
 //  - efficiency of velo particles in bins of eta and of docaz (closest approach of the straight
-//    line fitted to the particle's clusters to the z axis, mm).
+//    line fitted to the particle's clusters to the z axis, mm), and where the clusters have
+//    times, of the particle's time (particleTime);
+//  - fakes made only of clusters of no listed particle are counted apart: a sample may list only
+//    particles of several hits (the Upgrade 2 one lists those of at least 4 hits and modules), so
+//    that the 3-hit track of a real particle it leaves out is a fake against its truth.
 #include <array>
 #include <cstdint>
 #include <span>
@@ -48,14 +52,26 @@ struct BinnedEfficiency {
 
 struct ValidationResult {
   std::uint64_t events = 0, tracks = 0, fakes = 0;
+  std::uint64_t unlistedFakes = 0;  // fakes all of whose clusters belong to no listed particle
+  bool hasTimes = false;            // the events' clusters have times (timeBins is filled)
   std::array<CategoryTally, kNumCategories> cut{}, all{};
   BinnedEfficiency etaBins{{-5.0, -4.0, -3.0, -2.5, -2.0, -1.5, -1.0, 0.0, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 4.5, 5.0, 6.0, 7.0}};
   BinnedEfficiency docazBins{{0.0, 0.05, 0.1, 0.2, 0.5, 1.0, 2.0, 5.0, 10.0, 20.0, 50.0}};
+  // ns; the Upgrade 2 particles spread over about +-0.4 ns (5% to 95%).
+  BinnedEfficiency timeBins{{-1.0, -0.5, -0.3, -0.2, -0.1, 0.0, 0.1, 0.2, 0.3, 0.5, 1.0}};
   double fakeRate() const { return tracks ? double(fakes) / double(tracks) : 0.0; }
+  // The fake rate without the tracks made only of unlisted clusters.
+  double listedFakeRate() const {
+    return tracks > unlistedFakes ? double(fakes - unlistedFakes) / double(tracks - unlistedFakes) : 0.0;
+  }
 };
 
 // Straight-line fit to the particle's clusters: distance of closest approach to the z axis, mm.
 double docaz(const McParticle& p, const ClusterList& clusters);
+// The particle's time at the beam line, ns: the median over its clusters of their time less the
+// flight time from the closest approach of that line to the z axis (reco/TrackTime.h). NaN when
+// the clusters have no times.
+double particleTime(const McParticle& p, const ClusterList& clusters);
 
 bool isReconstructible(const McParticle& p);
 // Whether the particle is in the category, with or without the 2 < eta < 5, non-electron cut.

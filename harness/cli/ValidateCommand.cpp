@@ -33,6 +33,25 @@ std::vector<std::vector<std::int32_t>> truthTracks(const Truth& truth) {
   return tracks;
 }
 
+// Time windows in ns: 0 (none) or positive, finite.
+std::vector<float> parseWindowList(const std::string& s) {
+  std::vector<float> out;
+  for (const auto& item : splitList(s)) {
+    std::size_t used = 0;
+    float v = 0;
+    try {
+      v = std::stof(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != item.size()) throw InputError("--scan-time-window: '" + item + "' is not a number");
+    if (!(v >= 0.f && v < 1e6f)) throw InputError("--scan-time-window: " + item + " ns is not a window (0 for none, or positive)");
+    out.push_back(v);
+  }
+  if (out.empty()) throw InputError("--scan-time-window: empty list");
+  return out;
+}
+
 std::vector<int> parseList(const std::string& s) {
   std::vector<int> out = parseIntList("--scan-candidates", s);
   for (int n : out)
@@ -44,7 +63,7 @@ std::vector<int> parseList(const std::string& s) {
 
 void addValidateCommand(CLI::App& app, Common& common) {
   struct Options {
-    std::string input, json, dump, scan;
+    std::string input, json, dump, scan, scanTime;
     std::size_t maxEvents = 0;
     bool explain = false;
     PipelineOptions pipeline;
@@ -55,12 +74,18 @@ void addValidateCommand(CLI::App& app, Common& common) {
   cmd->add_option("--json", opt->json, "Write the figures as JSON to this file");
   cmd->add_option("--dump-tracks", opt->dump, "Write every event's tracks as lists of input cluster indices (JSON)");
   cmd->add_option("--scan-candidates", opt->scan, "Comma-separated N values: efficiencies and fake rate against N");
+  cmd->add_option("--scan-time-window", opt->scanTime,
+                  "Comma-separated time windows (ns, 0: none): efficiencies and fake rates against the window (events with hit times)");
   cmd->add_flag("--explain", opt->explain, "Also sort the clones, missed particles, lost last hits and fakes by cause");
   cmd->add_option("--max-events", opt->maxEvents, "Validate at most this many events (0: all)")->check(CLI::Range(0.0, 1e9));
   opt->pipeline.add(cmd, "", true);
   cmd->callback([opt, &common] {
-    if (!opt->scan.empty() && (!opt->json.empty() || !opt->dump.empty()))
-      throwInputError("--scan-candidates", "prints a table and writes no JSON: drop --json and --dump-tracks, or the scan");
+    for (const auto& [name, value] : {std::pair<const char*, const std::string*>{"--scan-candidates", &opt->scan}, {"--scan-time-window", &opt->scanTime}})
+      if (!value->empty() && (!opt->json.empty() || !opt->dump.empty()))
+        throwInputError(name, "prints a table and writes no JSON: drop --json and --dump-tracks, or the scan");
+    if (!opt->scan.empty() && !opt->scanTime.empty()) throwInputError("--scan-time-window", "one scan at a time: drop --scan-candidates");
+    const std::vector<float> windows = opt->scanTime.empty() ? std::vector<float>{} : parseWindowList(opt->scanTime);
+    if (!windows.empty() && opt->pipeline.tracker != "simd") throwInputError("--scan-time-window", "scans the SIMD tracker's time window; --tracker is " + opt->pipeline.tracker);
     if (opt->pipeline.tracker == "truth" && opt->explain) throwInputError("--explain", "explains the losses of a tracker; the truth tracker has none");
     if (opt->json == "-" || opt->dump == "-") reserveStdoutForData();
     SensorOffsetMap offsets;  // the frame the events were made in (EventFile.h)
@@ -84,9 +109,11 @@ void addValidateCommand(CLI::App& app, Common& common) {
     const BackendChoice choice = opt->pipeline.chooseBackend();
 
     LossAnalyser losses;
-    auto validateWith = [&](int n, nlohmann::json* dump) {
+    auto validateWith = [&](int n, nlohmann::json* dump, float timeWindow = -1.f) {
       Validator validator;
-      Reconstruction reco(geometry, opt->pipeline.pipelineConfig(choice.selected, n));
+      PipelineConfig config = opt->pipeline.pipelineConfig(choice.selected, n);
+      if (timeWindow >= 0) config.params.timeWindow = timeWindow;
+      Reconstruction reco(geometry, config);
       for (auto i : kept.kept) {
         const Event& ev = events[i];
         if (opt->pipeline.tracker == "truth") {
@@ -104,6 +131,21 @@ void addValidateCommand(CLI::App& app, Common& common) {
       return std::make_pair(validator.result(), reco.bankErrors().total());
     };
 
+    if (!windows.empty()) {
+      bool timed = false;
+      for (const auto& ev : events) timed = timed || !ev.truth.clusters.t.empty();
+      if (!timed) throwInputError(opt->input, "--scan-time-window: its events have no hit times (the Upgrade 2 sample has them)");
+      std::printf("%8s %8s %8s %8s %8s %8s %8s %8s\n", "window", "Velo", "Long", "From B", "From D", "Strange", "fakes", "listed");
+      for (float w : windows) {
+        const auto [r, errs] = validateWith(opt->pipeline.candidates, nullptr, w);
+        std::printf("%8.3f", w);
+        for (int c = 0; c < kNumCategories; ++c) std::printf(" %8.2f", 100.0 * r.cut[c].efficiency());
+        std::printf(" %8.2f %8.2f\n", 100.0 * r.fakeRate(), 100.0 * r.listedFakeRate());
+      }
+      std::printf("(window in ns; efficiencies 2 < eta < 5, not electrons; fakes: all tracks; listed: without the fakes made only of "
+                  "clusters of no listed particle)\n");
+      return;
+    }
     if (!opt->scan.empty()) {
       std::printf("%4s %8s %8s %8s %8s %8s %8s\n", "N", "Velo", "Long", "From B", "From D", "Strange", "fakes");
       for (int n : parseList(opt->scan)) {

@@ -198,6 +198,10 @@ def run(vb, src, tmp):
     c.case("a flag given a value beyond 64 bits", run_ + ["--no-physics=99999999999999999999"], 2, "out of range or malformed", "command line")
     c.case("--pileup-mix beyond the events", ["validate", "--input", str(data / "bsphiphi.vpev"), "--max-events", "3", "--pileup-mix", "4"], 2,
            "needs at least 4 events", "--pileup-mix")
+    c.case("--scan-time-window on events without times", ["validate", "--input", str(data / "bsphiphi.vpev"), "--max-events", "2",
+                                                          "--scan-time-window", "0,0.1"], 2, "have no hit times", "--scan-time-window")
+    c.case("--scan-time-window of a negative window", ["validate", "--input", str(data / "bsphiphi.vpev"), "--scan-time-window", "0.1,-1"],
+           2, "is not a window", "--scan-time-window")
     c.case("--threads 0", run_ + ["--threads", "0"], 2, "--threads", "--threads")
     c.case("more threads than the machine has", run_ + ["--bind", "core", "--threads", "4096"], 2, "exceed its hardware threads", "--bind")
 

@@ -93,3 +93,47 @@ TEST(Validation, NonFiniteValuesFallOutsideEveryBin) {
   b.fill(0.5, true);
   EXPECT_EQ(b.reconstructible[0] + b.reconstructible[1], 1u);
 }
+
+TEST(Validation, FakesOfUnlistedClustersAreCountedApart) {
+  // Clusters 40..42 belong to no listed particle (a sample listing only particles of 4 hits or
+  // more leaves a 3-hit particle out): their track is a fake, counted apart as well.
+  Truth t = handMadeTruth();
+  for (int i = 40; i < 43; ++i) {
+    t.clusters.x.push_back(float(i));
+    t.clusters.y.push_back(0.f);
+    t.clusters.z.push_back(float(i));
+  }
+  std::fill(t.clusters.modulePrefix.begin() + 1, t.clusters.modulePrefix.end(), 43u);
+  const std::vector<std::vector<std::int32_t>> tracks = {
+      {0, 1, 2, 3, 4, 5, 6, 7, 8, 9},  // particle 0
+      {40, 41, 42},                    // unlisted clusters only
+      {40, 41, 10},                    // a fake with a listed cluster: not counted apart
+  };
+  Validator v;
+  v.addEvent(t, tracks);
+  EXPECT_EQ(v.result().fakes, 2u);
+  EXPECT_EQ(v.result().unlistedFakes, 1u);
+  EXPECT_DOUBLE_EQ(v.result().fakeRate(), 2.0 / 3.0);
+  EXPECT_DOUBLE_EQ(v.result().listedFakeRate(), 1.0 / 2.0);
+  EXPECT_FALSE(v.result().hasTimes);
+}
+
+TEST(Validation, ParticleTimeRemovesTheFlightFromTheBeamLine) {
+  // A particle from (0, 0, 50 mm) at t = 0.2 ns with slopes (0.1, 0): each cluster's time is its
+  // flight from there. The one cluster with a time off by 1 ns does not move the median.
+  Truth t;
+  const double c = 299.792458, L = std::sqrt(1.0 + 0.01);
+  for (double z : {-30.0, 0.0, 30.0, 60.0, 100.0}) {
+    // A backward particle for z < 50, a forward one for z > 50: the same beam time either way.
+    t.clusters.x.push_back(float(0.1 * (z - 50.0)));
+    t.clusters.y.push_back(0.f);
+    t.clusters.z.push_back(float(z));
+    t.clusters.t.push_back(float(0.2 + std::abs(z - 50.0) * L / c));
+  }
+  t.clusters.t[4] += 1.f;
+  McParticle p;
+  p.clusters = {0, 1, 2, 3, 4};
+  EXPECT_NEAR(particleTime(p, t.clusters), 0.2, 1e-5);
+  t.clusters.t.clear();
+  EXPECT_TRUE(std::isnan(particleTime(p, t.clusters)));
+}

@@ -1,0 +1,151 @@
+// 4D tracking (reco/TrackTime.h, the timed paths of reco/Tracking-inl.h and of the merging stage)
+// on the bundled Bs->phi phi events given hit times: each particle a time, each of its clusters
+// that time plus its flight from the particle's beam point, then digitised again so that the SPs
+// carry them (--hits raw). The window must keep what consistent times allow and refuse what
+// random ones give, and every backend must agree.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+#include <set>
+
+#include "events/Digitiser.h"
+#include "events/EventFile.h"
+#include "reco/Pipeline.h"
+#include "reco/TrackTime.h"
+#include "tests/EveryBackend.h"
+#include "tests/TestData.h"
+#include "validation/Validation.h"
+
+using namespace velobench;
+using velobench::test::dataPath;
+
+namespace {
+enum class Times { None, Consistent, Random };
+
+struct Sample {
+  std::vector<Event> events;
+  VeloGeometry geometry;
+};
+
+// The bundled events with times: Consistent (per particle, the Upgrade 2 events' spread of about
+// +-0.35 ns, clusters of no particle at random), Random (every cluster at random), or None.
+const Sample& sample(Times mode) {
+  static std::map<Times, Sample> cache;
+  if (auto it = cache.find(mode); it != cache.end()) return it->second;
+  SensorOffsetMap offsets;
+  auto events = loadEvents(dataPath("bsphiphi.vpev"), dataPath("velo_geometry.bin"), 40, &offsets);
+  const auto geometry = VeloGeometry::load(dataPath("velo_geometry.bin")).withSensorOffsets(offsets);
+  std::mt19937 rng(12345);
+  std::uniform_real_distribution<float> spread(-0.35f, 0.35f);
+  const Digitiser digitiser(geometry);
+  for (auto& ev : events) {
+    auto& c = ev.truth.clusters;
+    c.t.assign(c.size(), 0.f);
+    std::vector<bool> set(c.size(), false);
+    if (mode == Times::Consistent) {
+      for (const auto& p : ev.truth.particles) {
+        if (p.clusters.size() < 2) continue;
+        auto [lo, hi] = std::minmax_element(p.clusters.begin(), p.clusters.end(), [&](auto a, auto b) { return c.z[a] < c.z[b]; });
+        const float dz = c.z[*hi] - c.z[*lo];
+        if (dz < 1.f) continue;
+        const float tx = (c.x[*hi] - c.x[*lo]) / dz, ty = (c.y[*hi] - c.y[*lo]) / dz;
+        const TrackTime tt{beamZ(c.x[*lo], c.y[*lo], c.z[*lo], tx, ty), flightPerZ(tx, ty), spread(rng)};
+        for (auto k : p.clusters)
+          if (!set[k]) {
+            c.t[k] = tt.t + std::abs(c.z[k] - tt.zBeam) * tt.flightPerZ;
+            set[k] = true;
+          }
+      }
+    }
+    for (std::size_t k = 0; k < c.size(); ++k)
+      if (!set[k]) c.t[k] = spread(rng);
+    if (mode == Times::None) c.t.clear();
+    digitiser.digitise(ev);
+  }
+  return cache.emplace(mode, Sample{std::move(events), geometry}).first->second;
+}
+
+struct Outcome {
+  ValidationResult physics;
+  std::vector<std::set<std::vector<std::int32_t>>> tracks;  // per event, each track's hit ids sorted
+};
+Outcome reconstruct(Times mode, Backend b, HitSource hits, float window) {
+  const Sample& s = sample(mode);
+  PipelineConfig config;
+  config.backend = b;
+  config.hits = hits;
+  config.params.timeWindow = window;
+  Reconstruction reco(s.geometry, config);
+  Validator v;
+  Outcome out;
+  for (const auto& ev : s.events) {
+    reco.run(ev);
+    v.addEvent(ev.truth, reco.trackMcClusters(ev.truth));
+    auto& set = out.tracks.emplace_back();
+    const auto& t = reco.tracks();
+    for (std::size_t k = 0; k < t.size(); ++k) {
+      std::vector<std::int32_t> ids;
+      for (auto h = t.offset[k]; h < t.offset[k + 1]; ++h) ids.push_back(reco.hits().id[t.hits[h]]);
+      std::sort(ids.begin(), ids.end());
+      set.insert(ids);
+    }
+  }
+  out.physics = v.result();
+  return out;
+}
+double velo(const ValidationResult& r) { return 100 * r.cut[int(Category::Velo)].efficiency(); }
+}  // namespace
+
+TEST(TrackTime, TheSuperPixelsCarryTheClustersTimes) {
+  const auto& s = sample(Times::Consistent);
+  EXPECT_TRUE(s.events[0].banks.hasTimes());
+  EXPECT_FALSE(sample(Times::None).events[0].banks.hasTimes());
+}
+
+TEST(TrackTime, AWindowOfZeroIsTheTrackingWithoutTimes) {
+  const Backend b = defaultBackend().selected;
+  for (HitSource hits : {HitSource::Raw, HitSource::Mc}) {
+    const auto off = reconstruct(Times::Consistent, b, hits, 0.f);
+    const auto untimed = reconstruct(Times::None, b, hits, 0.1f);  // no times: the window is not used
+    EXPECT_EQ(off.tracks, untimed.tracks);
+  }
+}
+
+TEST(TrackTime, ConsistentTimesKeepTheTracksAndRandomOnesAreRefused) {
+  // With the particles' own times the window loses almost nothing and takes no more fakes; with
+  // every cluster at a random time over 0.7 ns, three hits rarely agree within 0.1 ns.
+  const Backend b = defaultBackend().selected;
+  for (HitSource hits : {HitSource::Raw, HitSource::Mc}) {
+    const auto untimed = reconstruct(Times::None, b, hits, 0.1f).physics;
+    const auto timed = reconstruct(Times::Consistent, b, hits, 0.1f).physics;
+    const auto random = reconstruct(Times::Random, b, hits, 0.1f).physics;
+    EXPECT_GE(velo(timed), velo(untimed) - 0.3);
+    EXPECT_LE(timed.fakeRate(), untimed.fakeRate());
+    EXPECT_LT(velo(random), 50.0);
+    EXPECT_TRUE(timed.hasTimes);
+    // Efficiency against the particles' times: every bin the sample's times fill is near the total.
+    const auto& bins = timed.timeBins;
+    std::uint64_t filled = 0;
+    for (std::size_t i = 0; i < bins.reconstructible.size(); ++i) {
+      filled += bins.reconstructible[i];
+      if (bins.reconstructible[i] > 100) {
+        EXPECT_GT(double(bins.reconstructed[i]) / double(bins.reconstructible[i]), 0.95) << "bin " << i;
+      }
+    }
+    EXPECT_EQ(filled, timed.cut[int(Category::Velo)].reconstructible);
+  }
+}
+
+TEST_P(EveryBackend, TimedTracksMatchTheScalarBackend) {
+  static const auto scalar = reconstruct(Times::Consistent, Backend::Scalar, HitSource::Raw, 0.1f).tracks;
+  const auto mine = reconstruct(Times::Consistent, GetParam(), HitSource::Raw, 0.1f).tracks;
+  std::size_t differing = 0;
+  for (std::size_t e = 0; e < mine.size(); ++e) {
+    std::vector<std::vector<std::int32_t>> onlyMine;
+    std::set_symmetric_difference(mine[e].begin(), mine[e].end(), scalar[e].begin(), scalar[e].end(), std::back_inserter(onlyMine));
+    differing += onlyMine.size();
+  }
+  // SSE has no FMA (tests/reco/BackendAgreementTest.cpp): a few tracks may differ.
+  EXPECT_LE(differing, GetParam() == Backend::Sse ? 6u : 0u);
+}
