@@ -1,10 +1,14 @@
 #include "reco/ExtensionHitSharing.h"
 
 #include <algorithm>
+#include <cmath>
+
+#include "events/FlightTime.h"
 
 namespace velobench {
 
-void shareExtensionHits(const Candidates& in, PlaneHits& plane, float maxScatter, float maxScatterOverlap, ExtensionChoices& c) {
+void shareExtensionHits(const Candidates& in, PlaneHits& plane, float maxScatter, float maxScatterOverlap, ExtensionChoices& c,
+                        float timeWindow) {
   // Each hit goes to the closest of the candidates whose closest hit it is; plane.used holds
   // that candidate + 1 until the step ends (removeUsedHits only asks for non-zero).
   c.order.clear();  // the candidates that lost their hit
@@ -29,8 +33,10 @@ void shareExtensionHits(const Candidates& in, PlaneHits& plane, float maxScatter
     const float tx = (in.x1[i] - in.x0[i]) / (in.z1[i] - in.z0[i]), ty = (in.y1[i] - in.y0[i]) / (in.z1[i] - in.z0[i]);
     float best = maxScatter;
     std::int32_t bestJ = -1;
+    const TrackTime time{in.zBeam[i], in.flightPerZ[i], in.t[i]};
     for (int j = 0; j < plane.n; ++j) {
       if (plane.used[j]) continue;
+      if (timeWindow > 0 && !(std::abs(time.beamTime(plane.z[j], plane.t[j]) - time.t) < timeWindow)) continue;
       const float dz = plane.z[j] - in.z1[i];
       const float dx = tx * dz + (in.x1[i] - plane.x[j]), dy = ty * dz + (in.y1[i] - plane.y[j]);
       const float scatter = dx * dx + dy * dy;

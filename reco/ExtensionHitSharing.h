@@ -10,7 +10,9 @@ namespace velobench {
 // Gives every hit of the plane to one candidate at most: a hit goes to the closest of the
 // candidates whose closest hit it is; the others, closest first, take the closest hit still free
 // under maxScatter instead, or none. Overlap hits are given out after, only when still free. Marks
-// the hits given in plane.used (non-zero); rewrites best, bestJ, other.
-void shareExtensionHits(const Candidates& in, PlaneHits& plane, float maxScatter, float maxScatterOverlap, ExtensionChoices& c);
+// the hits given in plane.used (non-zero); rewrites best, bestJ, other. With a time window (> 0;
+// in.t, in.zBeam, in.flightPerZ and plane.t filled) the hit taken instead must be in time too.
+void shareExtensionHits(const Candidates& in, PlaneHits& plane, float maxScatter, float maxScatterOverlap, ExtensionChoices& c,
+                        float timeWindow = 0.f);
 
 }  // namespace velobench

@@ -288,7 +288,8 @@ void extendCandidates(Candidates& in, PlaneHits& plane, const TrackingParameters
     s::storeF(choice.other.get() + i, s::select(aFirst, b.scatter, a.scatter));
     s::storeI(choice.otherJ.get() + i, s::select(aFirst, b.index, a.index));
   }
-  shareExtensionHits(in, plane, params.maxScatterExtending, params.overlapHits ? params.maxScatterOverlap : 0.f, choice);
+  shareExtensionHits(in, plane, params.maxScatterExtending, params.overlapHits ? params.maxScatterOverlap : 0.f, choice,
+                     Timed ? params.timeWindow : 0.f);
   // Pass 2: candidates grow by the hits they were given, then are kept, finished or dropped.
   for (int i = 0; i < in.n; i += s::kLanes) {
     const s::Mask tail = s::firstN(in.n - i);
