@@ -20,7 +20,8 @@ VELOBENCH_BEGIN_TARGET(VELOBENCH_TARGET)
 namespace velobench::VELOBENCH_TARGET_NS {
 namespace s = ::velobench::simd::VELOBENCH_TARGET;
 
-inline s::Vf fastAtan2(s::Vf y, s::Vf x) {
+// Always inlined: GCC 12 warns of _mm512_undefined_ps in an outlined copy (a false positive).
+[[gnu::always_inline]] inline s::Vf fastAtan2(s::Vf y, s::Vf x) {
   const s::Vf ax = s::absF(x), ay = s::absF(y);
   const s::Vf mx = s::maxF(ax, ay), mn = s::minF(ax, ay);
   const s::Vf a = mn / s::maxF(mx, s::setF(1e-30f));

@@ -37,14 +37,10 @@ struct PhiCandidates {
   s::Vi index[N];
 };
 
+// Folds the P0 hits [begin, end) into the candidates (indices are positions in phi0).
 template <int N>
-inline PhiCandidates<N> nearestInPhi(s::Vf phi1, const float* phi0, int n0) {
-  PhiCandidates<N> c;
-  for (int k = 0; k < N; ++k) {
-    c.distance[k] = s::setF(1e30f);
-    c.index[k] = s::setI(-1);
-  }
-  for (int j = 0; j < n0; ++j) {
+inline void nearestInPhiOver(PhiCandidates<N>& c, s::Vf phi1, const float* phi0, int begin, int end) {
+  for (int j = begin; j < end; ++j) {
     s::Vf d = phiDistance(phi1, s::setF(phi0[j]));
     s::Vi idx = s::setI(j);
     for (int k = 0; k < N; ++k) {
@@ -57,6 +53,22 @@ inline PhiCandidates<N> nearestInPhi(s::Vf phi1, const float* phi0, int n0) {
       idx = iOut;
     }
   }
+}
+
+template <int N>
+inline PhiCandidates<N> noPhiCandidates() {
+  PhiCandidates<N> c;
+  for (int k = 0; k < N; ++k) {
+    c.distance[k] = s::setF(1e30f);
+    c.index[k] = s::setI(-1);
+  }
+  return c;
+}
+
+template <int N>
+inline PhiCandidates<N> nearestInPhi(s::Vf phi1, const float* phi0, int n0) {
+  PhiCandidates<N> c = noPhiCandidates<N>();
+  nearestInPhiOver(c, phi1, phi0, 0, n0);
   return c;
 }
 

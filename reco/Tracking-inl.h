@@ -4,6 +4,8 @@
 // Hot loops allocate nothing: every container is reused.
 #include <x86intrin.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <utility>
 
@@ -69,6 +71,80 @@ inline LaneTimeFrame laneTimeFrame(s::Vf x, s::Vf y, s::Vf z, s::Vf tx, s::Vf ty
   return {s::minF(s::maxF(zb, s::setF(-kMaxBeamZ)), s::setF(kMaxBeamZ)), s::sqrtF(t2 + s::setF(1.f)) * s::setF(1.f / kSpeedOfLight)};
 }
 
+// Index of the first hit of the plane's second module (hits stay ordered by module).
+inline int firstOfSecondModule(const PlaneHits& p) {
+  if (p.n == 0) return 0;
+  const int first = p.module[0];
+  int lo = 0, hi = p.n;
+  while (lo < hi) {
+    const int mid = (lo + hi) / 2;
+    if (p.module[mid] == first) lo = mid + 1;
+    else hi = mid;
+  }
+  return lo;
+}
+
+// --- the window search (--search window): each module's hits sorted by phi ----------------
+// Index ranges [begin, end) of a plane holding the phis in [lo, hi] among the hits [from, to)
+// (one module, sorted by phi), appended to r: two where the window crosses +-pi, the whole
+// module where it is 2 pi wide (or not a number).
+struct PhiRanges {
+  int begin[4] = {0, 0, 0, 0}, end[4] = {0, 0, 0, 0};
+  int count = 0;
+  void add(int b, int e) {
+    if (b >= e) return;
+    begin[count] = b;
+    end[count] = e;
+    ++count;
+  }
+};
+inline void addPhiRanges(PhiRanges& r, const PlaneHits& p, int from, int to, float lo, float hi) {
+  constexpr float kPi = 3.14159265f, kTwoPi = 6.28318531f;
+  const float* phi = p.phi.get();
+  auto lower = [&](float v) { return static_cast<int>(std::lower_bound(phi + from, phi + to, v) - phi); };
+  auto upper = [&](float v) { return static_cast<int>(std::upper_bound(phi + from, phi + to, v) - phi); };
+  if (!(hi - lo < kTwoPi)) {
+    r.add(from, to);
+  } else if (lo < -kPi) {
+    r.add(from, upper(hi));
+    r.add(lower(lo + kTwoPi), to);
+  } else if (hi > kPi) {
+    r.add(from, upper(hi - kTwoPi));
+    r.add(lower(lo), to);
+  } else {
+    r.add(lower(lo), upper(hi));
+  }
+}
+
+// Below this many hits a plane is searched whole even with --search window: a scan of a small
+// plane costs less than working out the windows (measured at minimum bias, README).
+inline constexpr int kWindowMinHits = 128;
+
+// The union over a vector's lanes of the phis a hit may have: lo > hi while no lane is in.
+struct PhiWindow {
+  float lo = 1e30f, hi = -1e30f;
+  void add(s::Mask valid, s::Vf low, s::Vf high) {
+    lo = std::min(lo, s::hmin(s::select(valid, low, s::setF(1e30f))));
+    hi = std::max(hi, -s::hmin(s::select(valid, s::setF(0.f) - high, s::setF(1e30f))));
+  }
+};
+
+// Widens w by every phi a hit within `reach` (mm) of each valid lane's line can have at a z in
+// [zMin, zMax]: the angle under which a circle holding the line's segment there and the reach is
+// seen from the beam axis, around the segment's middle, with a margin for the fast atan2. A hit
+// outside cannot pass a scatter cut of reach^2, so a search over the window is exact.
+[[gnu::always_inline]] inline void widenByReach(PhiWindow& w, s::Mask valid, s::Vf x1, s::Vf y1, s::Vf z1, s::Vf tx, s::Vf ty, float zMin,
+                                                float zMax, float reach) {
+  const s::Vf dz = s::setF(0.5f * (zMin + zMax)) - z1;
+  const s::Vf xm = s::fmadd(tx, dz, x1), ym = s::fmadd(ty, dz, y1);
+  const s::Vf radius = s::sqrtF(s::fmadd(tx, tx, ty * ty)) * s::setF(0.5f * (zMax - zMin)) + s::setF(reach * 1.001f + 1e-4f);
+  const s::Vf r2 = s::fmadd(xm, xm, ym * ym), radius2 = radius * radius;
+  const s::Vf centre = fastAtan2(ym, xm);
+  const s::Vf half = s::select(r2 > radius2, fastAtan2(radius, s::sqrtF(s::maxF(r2 - radius2, s::setF(0.f)))) + s::setF(1e-3f),
+                               s::setF(10.f));  // the beam axis within reach: every phi
+  w.add(valid, centre - half, centre + half);
+}
+
 inline void appendHit(TrackPool& pool, int row, int nHits, std::int32_t hit) {
   if (nHits < kMaxTrackHits) pool.row(row)[nHits] = hit;
 }
@@ -77,7 +153,10 @@ inline void appendHit(TrackPool& pool, int row, int nHits, std::int32_t hit) {
 // candidates, the triplet of least scatter over all p2 hits, kept under maxScatterSeeding.
 // Timed: a pair's beam times agree within the time window, and the third hit's with the pair's
 // mean, on the pair's line (a few more operations and one mask per candidate).
-template <int N, bool Timed>
+// Windowed (planes of kWindowMinHits or more, each module sorted by phi): the pair candidates come from the P0 hits within
+// search_pair_phi_window of the vector's P1 hits, the third hits from the P2 hits that can pass the
+// scatter cut (widenByReach: the same triplets as the whole plane gives).
+template <int N, bool Timed, bool Windowed>
 void bestTriplets(const PlaneHits& p0, const PlaneHits& p1, const PlaneHits& p2, const TrackingParameters& params, SeedChoices& sc) {
   const s::Vf maxScatter = s::setF(params.maxScatterSeeding);
   const s::Vf window = s::setF(params.timeWindow);
@@ -86,7 +165,21 @@ void bestTriplets(const PlaneHits& p0, const PlaneHits& p1, const PlaneHits& p2,
     const s::Vf x1 = s::loadF(p1.x.get() + i, tail, s::setF(0.f));
     const s::Vf y1 = s::loadF(p1.y.get() + i, tail, s::setF(0.f));
     const s::Vf z1 = s::loadF(p1.z.get() + i, tail, s::setF(0.f));
-    const auto cand = nearestInPhi<N>(s::loadF(p1.phi.get() + i, tail, s::setF(0.f)), p0.phi.get(), p0.n);
+    const s::Vf phi1 = s::loadF(p1.phi.get() + i, tail, s::setF(0.f));
+    PhiCandidates<N> cand;
+    if (Windowed && p0.n >= kWindowMinHits) {
+      cand = noPhiCandidates<N>();
+      PhiWindow w;
+      const s::Vf pairWindow = s::setF(params.searchPairPhiWindow);
+      w.add(tail, phi1 - pairWindow, phi1 + pairWindow);
+      const int split0 = firstOfSecondModule(p0);
+      PhiRanges r;
+      addPhiRanges(r, p0, 0, split0, w.lo, w.hi);
+      addPhiRanges(r, p0, split0, p0.n, w.lo, w.hi);
+      for (int q = 0; q < r.count; ++q) nearestInPhiOver(cand, phi1, p0.phi.get(), r.begin[q], r.end[q]);
+    } else {
+      cand = nearestInPhi<N>(phi1, p0.phi.get(), p0.n);
+    }
     s::Vf tx[N], ty[N];
     s::Mask valid[N];
     [[maybe_unused]] s::Vf t1 = s::setF(0.f), tPair[N];
@@ -109,7 +202,20 @@ void bestTriplets(const PlaneHits& p0, const PlaneHits& p1, const PlaneHits& p2,
     }
     s::Vf best = s::setF(1e30f);
     s::Vi bestJ = s::setI(0), bestI0 = s::setI(0);
-    for (int j = 0; j < p2.n; ++j) {
+    PhiRanges thirds;
+    if (Windowed && p2.n >= kWindowMinHits) {
+      const int split2 = firstOfSecondModule(p2);
+      for (int m = 0; m < 2; ++m) {
+        PhiWindow w;
+        for (int k = 0; k < N; ++k)
+          widenByReach(w, valid[k], x1, y1, z1, tx[k], ty[k], p2.zMin[m], p2.zMax[m], std::sqrt(params.maxScatterSeeding));
+        addPhiRanges(thirds, p2, m ? split2 : 0, m ? p2.n : split2, w.lo, w.hi);
+      }
+    } else {
+      thirds.add(0, p2.n);
+    }
+    for (int q = 0; q < thirds.count; ++q)
+    for (int j = thirds.begin[q]; j < thirds.end[q]; ++j) {
       const s::Vf x2 = s::setF(p2.x[j]), y2 = s::setF(p2.y[j]), dz2 = s::setF(p2.z[j]) - z1;
       const s::Vf ex = x1 - x2, ey = y1 - y2;
       [[maybe_unused]] s::Vf t2 = s::setF(0.f), z2 = s::setF(0.f);
@@ -190,14 +296,14 @@ void emitSeeds(const PlaneHits& p0, const PlaneHits& p1, const PlaneHits& p2, co
 // seedingRounds) among the hits left: a P1 hit whose triplet lost a hit to a better seed tries
 // again, and one whose N nearest P0 hits gave no triplet now has other nearest hits (the paper:
 // excluding used clusters lets more distant ones be tested, which finds displaced tracks).
-template <int N, bool Timed>
+template <int N, bool Timed, bool Windowed>
 void seedTriplets(PlaneHits& p0, PlaneHits& p1, PlaneHits& p2, const TrackingParameters& params, TrackingWorkspace& ws,
                   Candidates& out) {
   for (int round = 0; round < params.seedingRounds; ++round) {
     if (p0.n == 0 || p1.n == 0 || p2.n == 0) return;
     out.reserve(static_cast<std::size_t>(out.n + p1.n));
     ws.seeds.reserve(static_cast<std::size_t>(p1.n));
-    bestTriplets<N, Timed>(p0, p1, p2, params, ws.seeds);
+    bestTriplets<N, Timed, Windowed>(p0, p1, p2, params, ws.seeds);
     acceptSeedsBestFirst(p0, p1, p2, ws.seeds);
     const int before = out.n;
     emitSeeds<Timed>(p0, p1, p2, ws.seeds, ws, out);
@@ -208,19 +314,6 @@ void seedTriplets(PlaneHits& p0, PlaneHits& p1, PlaneHits& p2, const TrackingPar
   }
 }
 
-// Index of the first hit of the plane's second module (hits stay ordered by module).
-inline int firstOfSecondModule(const PlaneHits& p) {
-  if (p.n == 0) return 0;
-  const int first = p.module[0];
-  int lo = 0, hi = p.n;
-  while (lo < hi) {
-    const int mid = (lo + hi) / 2;
-    if (p.module[mid] == first) lo = mid + 1;
-    else hi = mid;
-  }
-  return lo;
-}
-
 struct BestHit {
   s::Vf scatter;
   s::Vi index;
@@ -229,9 +322,8 @@ struct BestHit {
 // The hit of [begin, end) closest to each lane's straight-line extrapolation; timed, among the
 // hits within the time window of the lane's track time.
 template <bool Timed>
-BestHit bestHitIn(const PlaneHits& plane, int begin, int end, s::Vf x1, s::Vf y1, s::Vf z1, s::Vf tx, s::Vf ty,
-                  const LaneTimeFrame& frame, s::Vf time, s::Vf window) {
-  BestHit b{s::setF(1e30f), s::setI(0)};
+void bestHitIn(const PlaneHits& plane, int begin, int end, s::Vf x1, s::Vf y1, s::Vf z1, s::Vf tx, s::Vf ty, const LaneTimeFrame& frame,
+               s::Vf time, s::Vf window, BestHit& b) {
   for (int j = begin; j < end; ++j) {
     const s::Vf zj = s::setF(plane.z[j]);
     const s::Vf dz = zj - z1;
@@ -243,7 +335,6 @@ BestHit bestHitIn(const PlaneHits& plane, int begin, int end, s::Vf x1, s::Vf y1
     b.scatter = s::select(better, scatter, b.scatter);
     b.index = s::select(better, s::setI(j), b.index);
   }
-  return b;
 }
 
 // Extension core: each candidate is extrapolated to every hit of the plane; the least
@@ -279,8 +370,9 @@ void extendCandidates(Candidates& in, PlaneHits& plane, const TrackingParameters
       time = s::loadF(in.t.get() + i, tail, s::setF(0.f));
       frame = {s::loadF(in.zBeam.get() + i, tail, s::setF(0.f)), s::loadF(in.flightPerZ.get() + i, tail, s::setF(0.f))};
     }
-    const BestHit a = bestHitIn<Timed>(plane, 0, split, x1, y1, z1, tx, ty, frame, time, window);
-    const BestHit b = bestHitIn<Timed>(plane, split, plane.n, x1, y1, z1, tx, ty, frame, time, window);
+    BestHit a{s::setF(1e30f), s::setI(0)}, b{s::setF(1e30f), s::setI(0)};
+    bestHitIn<Timed>(plane, 0, split, x1, y1, z1, tx, ty, frame, time, window, a);
+    bestHitIn<Timed>(plane, split, plane.n, x1, y1, z1, tx, ty, frame, time, window, b);
     const s::Mask aFirst = a.scatter <= b.scatter;
     const s::Mask found = tail & (s::select(aFirst, a.scatter, b.scatter) < maxScatter);
     s::storeF(choice.best.get() + i, s::select(found, s::select(aFirst, a.scatter, b.scatter), s::setF(kNoHitScatter)));
@@ -384,11 +476,17 @@ inline void finishCandidates(Candidates& in, const TrackingParameters& params, T
   in.n = 0;
 }
 
-template <int N, bool Timed>
+template <int N, bool Timed, bool Windowed>
 void findTracksWith(const EventHits& hits, const TrackingParameters& params, TrackingWorkspace& ws, TrackList& out) {
   ws.pool.rows = 0;
   ws.finished.n = 0;
-  loadPlane(hits, kNumPlanes - 1, ws.planes[0]);
+  auto load = [&](int plane, PlaneHits& p) {
+    // A plane too small for the windows is loaded as it is (it never grows, so none of the
+    // windowed paths, which need the phi order, meets it).
+    if (Windowed && int(hits.planePrefix[plane + 1] - hits.planePrefix[plane]) >= kWindowMinHits) loadPlaneByPhi(hits, plane, p, ws.planeOrder, ws.phiSort);
+    else loadPlane(hits, plane, p);
+  };
+  load(kNumPlanes - 1, ws.planes[0]);
   PlaneHits* p0 = &ws.planes[0];
   PlaneHits* p1 = &ws.planes[1];
   PlaneHits* p2 = &ws.planes[2];
@@ -396,13 +494,13 @@ void findTracksWith(const EventHits& hits, const TrackingParameters& params, Tra
   Candidates* nxt = &ws.candidates[1];
   cur->n = 0;
   // Traversal order: the last plane (largest z) first.
-  loadPlane(hits, kNumPlanes - 2, *p1);
+  load(kNumPlanes - 2, *p1);
   for (int plane = kNumPlanes - 3; plane >= 0; --plane) {
-    loadPlane(hits, plane, *p2);
+    load(plane, *p2);
     extendCandidates<Timed>(*cur, *p2, params, ws, *nxt);
     std::swap(cur, nxt);
     const std::uint64_t t1 = __rdtsc();
-    seedTriplets<N, Timed>(*p0, *p1, *p2, params, ws, *cur);
+    seedTriplets<N, Timed, Windowed>(*p0, *p1, *p2, params, ws, *cur);
     ws.seedingTicks += __rdtsc() - t1;
     // Pointer rotation: the plane that leaves the window is refilled next.
     PlaneHits* freed = p0;
@@ -416,16 +514,20 @@ void findTracksWith(const EventHits& hits, const TrackingParameters& params, Tra
 
 inline void findTracks(int candidates, const EventHits& hits, const TrackingParameters& params, TrackingWorkspace& ws,
                        TrackList& out) {
-  // Times are used where the hits have them and the window is on (reco/EventHits.h).
-  if (usesTimes(hits, params))
-    withCandidateCount(candidates, [&](auto N) { findTracksWith<decltype(N)::value, true>(hits, params, ws, out); });
-  else
-    withCandidateCount(candidates, [&](auto N) { findTracksWith<decltype(N)::value, false>(hits, params, ws, out); });
+  // Times are used where the hits have them and the window is on (reco/TrackTime.h).
+  const bool timed = usesTimes(hits, params), windowed = params.search == Search::Window;
+  withCandidateCount(candidates, [&](auto N) {
+    constexpr int n = decltype(N)::value;
+    if (timed && windowed) findTracksWith<n, true, true>(hits, params, ws, out);
+    else if (timed) findTracksWith<n, true, false>(hits, params, ws, out);
+    else if (windowed) findTracksWith<n, false, true>(hits, params, ws, out);
+    else findTracksWith<n, false, false>(hits, params, ws, out);
+  });
 }
 
 inline void seedCore(int candidates, PlaneHits& p0, PlaneHits& p1, PlaneHits& p2, const TrackingParameters& params,
                      TrackingWorkspace& ws, Candidates& out) {
-  withCandidateCount(candidates, [&](auto N) { seedTriplets<decltype(N)::value, false>(p0, p1, p2, params, ws, out); });
+  withCandidateCount(candidates, [&](auto N) { seedTriplets<decltype(N)::value, false, false>(p0, p1, p2, params, ws, out); });
 }
 
 }  // namespace velobench::VELOBENCH_TARGET_NS

@@ -35,6 +35,8 @@ struct TrackingWorkspace {
   FinishedTracks finished;
   SeedChoices seeds;
   ExtensionChoices extension;
+  std::vector<PhiKey> planeOrder;        // scratch of loadPlaneByPhi
+  PhiSortBuffers phiSort;                // scratch of loadPlaneByPhi
   // Time stamp counter ticks spent seeding, accumulated until reset by the caller (the rest of
   // the traversal is the extension's).
   std::uint64_t seedingTicks = 0;
@@ -48,6 +50,9 @@ struct EventHits;
 void collectFinishedTracks(TrackingWorkspace& ws, TrackList& out);
 void reservePhi(EventHits& hits);
 void trimPhi(EventHits& hits);
-// Fills the container with the hits of one plane (the tracking and the kernel benchmarks).
+// Fills the container with the hits of one plane (the tracking and the kernel benchmarks), in
+// hit order (by module), or sorted by phi for the window search (`order`: scratch).
 void loadPlane(const EventHits& hits, int plane, PlaneHits& p);
+void loadPlaneByPhi(const EventHits& hits, int plane, PlaneHits& p, std::vector<PhiKey>& order, PhiSortBuffers& sort);
+void setZRange(PlaneHits& p);
 }  // namespace velobench

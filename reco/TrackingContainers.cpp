@@ -73,6 +73,72 @@ void loadPlane(const EventHits& h, int plane, PlaneHits& p) {
   if (h.hasTimes())
     for (int i = 0; i < n; ++i) p.t[i] = h.t[begin + i];
   p.n = n;
+  setZRange(p);
+}
+
+void setZRange(PlaneHits& p) {
+  int split = 0;
+  while (split < p.n && p.module[split] == p.module[0]) ++split;
+  for (int m = 0; m < 2; ++m) {
+    const int begin = m ? split : 0, end = m ? p.n : split;
+    p.zMin[m] = p.zMax[m] = begin < end ? p.z[begin] : 0.f;
+    for (int i = begin; i < end; ++i) {
+      p.zMin[m] = std::min(p.zMin[m], p.z[i]);
+      p.zMax[m] = std::max(p.zMax[m], p.z[i]);
+    }
+  }
+}
+
+void sortPhiKeys(std::vector<PhiKey>& keys, std::size_t begin, std::size_t end, float keyMin, float keyMax, PhiSortBuffers& b) {
+  const std::size_t n = end - begin;
+  if (n < 2) return;
+  const std::size_t buckets = std::max<std::size_t>(1, n / 4);
+  const float scale = static_cast<float>(buckets) / (keyMax - keyMin);
+  auto bucketOf = [&](float key) {
+    const float f = (key - keyMin) * scale;
+    return f <= 0.f ? std::size_t(0) : std::min(buckets - 1, static_cast<std::size_t>(f));  // NaN goes first
+  };
+  b.bucketStart.assign(buckets + 1, 0);
+  for (std::size_t i = begin; i < end; ++i) ++b.bucketStart[bucketOf(keys[i].phi) + 1];
+  for (std::size_t k = 0; k < buckets; ++k) b.bucketStart[k + 1] += b.bucketStart[k];
+  b.sorted.resize(n);
+  for (std::size_t i = begin; i < end; ++i) b.sorted[static_cast<std::size_t>(b.bucketStart[bucketOf(keys[i].phi)]++)] = keys[i];
+  // The buckets keep the input order (stable), the insertion sort finishes each by (phi, hit).
+  auto less = [](const PhiKey& l, const PhiKey& r) { return l.phi != r.phi ? l.phi < r.phi : l.hit < r.hit; };
+  for (std::size_t i = 1; i < n; ++i) {
+    const PhiKey v = b.sorted[i];
+    std::size_t j = i;
+    for (; j > 0 && less(v, b.sorted[j - 1]); --j) b.sorted[j] = b.sorted[j - 1];
+    b.sorted[j] = v;
+  }
+  std::copy(b.sorted.begin(), b.sorted.end(), keys.begin() + static_cast<std::ptrdiff_t>(begin));
+}
+
+void loadPlaneByPhi(const EventHits& h, int plane, PlaneHits& p, std::vector<PhiKey>& order, PhiSortBuffers& sort) {
+  const int begin = static_cast<int>(h.planePrefix[plane]), n = static_cast<int>(h.planePrefix[plane + 1]) - begin;
+  order.resize(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) order[i] = {h.phi[begin + i], begin + i};
+  // The hits are in module order: each module's block sorted by phi, ties in hit order, so that
+  // every backend loads the same.
+  int split = 0;
+  while (split < n && h.module[begin + split] == h.module[begin]) ++split;
+  constexpr float kPi = 3.14159275f;  // the fast atan2 reaches +-3.14159274
+  sortPhiKeys(order, 0, static_cast<std::size_t>(split), -kPi, kPi, sort);
+  sortPhiKeys(order, static_cast<std::size_t>(split), static_cast<std::size_t>(n), -kPi, kPi, sort);
+  p.reserve(static_cast<std::size_t>(n));
+  const bool timed = h.hasTimes();
+  for (int i = 0; i < n; ++i) {
+    const std::int32_t k = order[i].hit;
+    p.x[i] = h.x[k];
+    p.y[i] = h.y[k];
+    p.z[i] = h.z[k];
+    p.phi[i] = h.phi[k];
+    p.hit[i] = k;
+    p.module[i] = h.module[k];
+    if (timed) p.t[i] = h.t[k];
+  }
+  p.n = n;
+  setZRange(p);
 }
 
 void reservePhi(EventHits& hits) { hits.phi.resize(hits.size() + kSlack); }

@@ -2,6 +2,7 @@
 // SoA containers of the tracking: the hits of one plane, the track candidates, the hit lists of
 // the tracks, and the choices of a seeding round and of an extension step before they are given
 // out. Every array keeps kSlack elements past its capacity (kernels/PaddedArray.h).
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -12,7 +13,9 @@ namespace velobench {
 
 inline constexpr int kMaxTrackHits = 32;    // 26 planes, a few overlap hits; longer tracks stop growing
 
-// The hits of one plane still free to use; used hits are compressed away, not flagged.
+// The hits of one plane still free to use; used hits are compressed away, not flagged. Ordered
+// by module (the plane's first, then its second), within a module in hit order, or by phi for
+// the window search.
 struct PlaneHits {
   PaddedArray<float> x, y, z, phi;
   PaddedArray<float> t;           // ns (EventHits::t), loaded only when the tracking uses times
@@ -20,6 +23,7 @@ struct PlaneHits {
   PaddedArray<std::int32_t> module;  // hits are ordered by module: the plane's first module, then its second
   PaddedArray<std::int32_t> used; // scratch flags of the step in progress, 0 outside it
   int n = 0;
+  float zMin[2] = {0, 0}, zMax[2] = {0, 0};  // z range of each module's hits as loaded (the window search)
   void reserve(std::size_t cap);
   HitColumns columns() { return {x.get(), y.get(), z.get(), phi.get(), hit.get(), module.get()}; }
   ConstHitColumns columns() const { return {x.get(), y.get(), z.get(), phi.get(), hit.get(), module.get()}; }
@@ -34,6 +38,19 @@ struct Candidates {
   int n = 0;
   void reserve(std::size_t cap);
 };
+
+struct PhiKey {
+  float phi;
+  std::int32_t hit;
+};
+// Sorts keys[begin, end) by (phi, hit), keys in [keyMin, keyMax): a counting sort into buckets,
+// then an insertion sort within each, linear in the count where the keys spread (std::sort's
+// n log n compares cost more than the windows save on planes of a few hundred hits).
+struct PhiSortBuffers {
+  std::vector<PhiKey> sorted;
+  std::vector<std::int32_t> bucketStart;
+};
+void sortPhiKeys(std::vector<PhiKey>& keys, std::size_t begin, std::size_t end, float keyMin, float keyMax, PhiSortBuffers& b);
 
 // Hit lists of every candidate ever made in the event, kMaxTrackHits per row.
 struct TrackPool {

@@ -58,6 +58,14 @@ TrackingParameters trackingPreset(const std::string& name) {
 
 namespace velobench {
 
+const char* searchName(Search s) { return s == Search::Window ? "window" : "all"; }
+
+Search parseSearch(const std::string& name) {
+  if (name == "all") return Search::All;
+  if (name == "window") return Search::Window;
+  throw std::invalid_argument("unknown search '" + name + "' (all, window)");
+}
+
 const char* trackerName(Tracker t) {
   switch (t) {
     case Tracker::Simd: return "simd";

@@ -28,6 +28,7 @@ add_executable(velobench_tests
   reco/SharedHitSeedingTest.cpp
   reco/TrackTimeTest.cpp
   reco/TrackingTest.cpp
+  reco/TrackingWindowSearchTest.cpp
   reco/TrackMergingTest.cpp
   topology/BindingTest.cpp
   topology/PlacementTest.cpp

@@ -17,6 +17,11 @@ void PipelineOptions::add(CLI::App* cmd, const char* defaultGec, bool withTruthT
                       (withTruthTracker ? "; truth: perfect tracks from the truth" : ""))
       ->capture_default_str()
       ->check(CLI::IsMember(trackers));
+  cmd->add_option("--search", search,
+                  "The SIMD tracker's searches: all (every hit of a plane, the paper) or window (a plane sorted by phi, the hits of a window "
+                  "around each vector of candidates)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"all", "window"}));
   std::vector<std::string> names;
   for (Backend b : kAllBackends) names.push_back(backendName(b));
   cmd->add_option("--backend", backend, backendNameList() + " (default: the best this CPU runs, or VELOBENCH_BACKEND)")
@@ -91,6 +96,7 @@ TrackingParameters PipelineOptions::parameters() const {
         },
         info.member);
   if (p.seedingRounds < 1) throwInputError("--seeding-rounds", "must be at least 1");
+  p.search = parseSearch(search);
   return p;
 }
 
@@ -112,6 +118,7 @@ nlohmann::json PipelineOptions::parametersJson() const {
   j["pileup_mix"] = pileupMix;
   j["preset"] = preset;
   j["tracker"] = tracker;
+  j["search"] = search;
   return j;
 }
 

@@ -19,6 +19,7 @@ struct PipelineOptions {
   std::uint64_t gecMaxSps = 0;
   std::string hits = "raw";
   std::string tracker = "simd";  // simd, sbp-fast, sbp-best (and truth for validate)
+  std::string search = "all";    // the SIMD tracker's searches: all, window
   int pileupMix = 1;             // events overlaid per event (events/PileupMix.h)
 
   // `withTruthTracker`: also offer --tracker truth (validate).

@@ -1,0 +1,77 @@
+// The window search (--search window, reco/Tracking-inl.h): each module's hits sorted by phi and
+// the seeding's searches over the hits of a window. The third-hit window follows from the seeding
+// cut, so with a pair window of the whole circle the tracks are the paper's search's; the default
+// pair window changes the physics by little (README).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <set>
+
+#include "events/EventFile.h"
+#include "reco/Pipeline.h"
+#include "tests/EveryBackend.h"
+#include "tests/TestData.h"
+#include "validation/Validation.h"
+
+using namespace velobench;
+using velobench::test::dataPath;
+
+namespace {
+struct Outcome {
+  ValidationResult physics;
+  std::vector<std::set<std::vector<std::int32_t>>> tracks;  // per event, each track's hit ids sorted
+};
+Outcome reconstruct(Backend b, Search search, float pairWindow = TrackingParameters{}.searchPairPhiWindow) {
+  SensorOffsetMap offsets;
+  static const auto events = loadEvents(dataPath("bsphiphi.vpev"), dataPath("velo_geometry.bin"), 0, &offsets);
+  static const auto geometry = VeloGeometry::load(dataPath("velo_geometry.bin")).withSensorOffsets(offsets);
+  PipelineConfig config;
+  config.backend = b;
+  config.params.search = search;
+  config.params.searchPairPhiWindow = pairWindow;
+  Reconstruction reco(geometry, config);
+  Validator v;
+  Outcome out;
+  for (const auto& ev : events) {
+    reco.run(ev);
+    v.addEvent(ev.truth, reco.trackMcClusters(ev.truth));
+    auto& set = out.tracks.emplace_back();
+    const auto& t = reco.tracks();
+    for (std::size_t k = 0; k < t.size(); ++k) {
+      std::vector<std::int32_t> ids;
+      for (auto h = t.offset[k]; h < t.offset[k + 1]; ++h) ids.push_back(reco.hits().id[t.hits[h]]);
+      std::sort(ids.begin(), ids.end());
+      set.insert(ids);
+    }
+  }
+  out.physics = v.result();
+  return out;
+}
+std::size_t differing(const Outcome& a, const Outcome& b) {
+  std::size_t n = 0;
+  for (std::size_t e = 0; e < a.tracks.size(); ++e) {
+    std::vector<std::vector<std::int32_t>> diff;
+    std::set_symmetric_difference(a.tracks[e].begin(), a.tracks[e].end(), b.tracks[e].begin(), b.tracks[e].end(), std::back_inserter(diff));
+    n += diff.size();
+  }
+  return n;
+}
+}  // namespace
+
+// Only the order of the hits differs, which can break an exact tie of two scatters (raw hits sit
+// on the pixel grid, so equal scatters happen) the other way: measured 8 to 10 of the 29,483
+// tracks; a window that missed hits under the cuts would change hundreds.
+TEST_P(EveryBackend, AWholeCirclePairWindowGivesThePapersSearchsTracks) {
+  const auto all = reconstruct(GetParam(), Search::All);
+  const auto window = reconstruct(GetParam(), Search::Window, 7.f);
+  EXPECT_LE(differing(all, window), 20u);
+  EXPECT_EQ(window.physics.fakes, all.physics.fakes);
+}
+
+TEST(TrackingWindowSearch, TheDefaultPairWindowKeepsThePhysics) {
+  const Backend b = defaultBackend().selected;
+  const auto all = reconstruct(b, Search::All).physics, window = reconstruct(b, Search::Window).physics;
+  for (int c = 0; c < kNumCategories; ++c)
+    EXPECT_NEAR(100 * window.cut[c].efficiency(), 100 * all.cut[c].efficiency(), 0.1) << kCategoryKeys[c];
+  EXPECT_LE(window.fakeRate(), all.fakeRate() + 0.0005);
+}
