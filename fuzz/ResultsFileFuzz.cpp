@@ -15,8 +15,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     nlohmann::json j = parseResults(std::string(reinterpret_cast<const char*>(data), size), "fuzz.json");
     if (j["kind"] == "matrix") {
       const auto& m = j["matrix"];
-      for (const auto& [key, value] : m["options"].items())
-        if (key.empty() && value.is_discarded()) __builtin_trap();
+      // As matrix --resume compares them with the options it runs with (value() and dump()).
+      for (const auto& [key, value] : m["options"].items()) (void)(m["options"].value(key, nlohmann::json()).dump() == value.dump());
       (void)m.value("seed", std::uint64_t(0));
       (void)m.value("binary_checksum", "");
     }

@@ -13,7 +13,7 @@ EventSource::EventSource(const std::string& input, const std::string& geometryPa
   SensorOffsetMap offsets;  // the frame the events were made in (EventFile.h)
   std::string note;
   m_all = loadEvents(input, geometryPath, 0, &offsets, &note);
-  if (!note.empty()) std::fprintf(stderr, "velobench: note: %s\n", note.c_str());
+  printInputNote(note);
   m_geometry = VeloGeometry::load(geometryPath).withSensorOffsets(offsets);
   if (m_all.empty()) throwInputError(input, "no events");
   m_all = mixPileupChecked(std::move(m_all), pileupMix, input);

@@ -66,7 +66,7 @@ void addImportCommand(CLI::App& app, Common& common) {
       SensorOffsetMap offsets;
       std::string note;
       add(importVelopixEvents(opt->inputs, common.geometryPath, opt->maxEvents, offsets, &note));
-      if (!note.empty()) std::fprintf(stderr, "velobench: note: %s\n", note.c_str());
+      printInputNote(note);
       writer.setSensorOffsets(offsets);
     }
     writer.finish();

@@ -34,7 +34,7 @@ void addInfoCommand(CLI::App& app, Common& common) {
     SensorOffsetMap offsets;
     std::string note;
     const auto events = loadEvents(opt->input, common.geometryPath, opt->maxEvents, &offsets, &note);
-    if (!note.empty()) std::fprintf(stderr, "velobench: note: %s\n", note.c_str());
+    printInputNote(note);
     const auto nominal = VeloGeometry::load(common.geometryPath);
     const auto geometry = nominal.withSensorOffsets(offsets);
     std::uint64_t clusters = 0, sps = 0, banks = 0, withTruth = 0, withLinks = 0, particles = 0, refClusters = 0, refPixels = 0;

@@ -91,7 +91,7 @@ void addValidateCommand(CLI::App& app, Common& common) {
     SensorOffsetMap offsets;  // the frame the events were made in (EventFile.h)
     std::string note;
     auto events = loadEvents(opt->input, common.geometryPath, opt->maxEvents, &offsets, &note);
-    if (!note.empty()) std::fprintf(stderr, "velobench: note: %s\n", note.c_str());
+    printInputNote(note);
     for (const auto& ev : events)
       if (!ev.hasTruth) throwInputError(opt->input, "event " + std::to_string(ev.number) + " has no Monte-Carlo truth to validate against");
     events = mixPileupChecked(std::move(events), opt->pipeline.pileupMix, opt->input);
