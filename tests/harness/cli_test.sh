@@ -127,4 +127,15 @@ for bad in "run --events -1" "run --events 1e12" "validate --input $src/data/bsp
   check "refused with exit 2 and one line: velobench $bad" "[ $rc -eq 2 ] && [ \$(wc -l <$tmp/err) -eq 1 ]"
 done
 
+# 4D: a real Upgrade 2 event cut to every 20th particle (tests/events/data), with its hit times.
+u2="$src/tests/events/data/upgrade2-event0-every20th-particle.json"
+"$vb" validate --input "$u2" --scan-time-window 0,0.1 >"$tmp/scan.txt"
+check "validate --scan-time-window: a row per window" "[ \$? -eq 0 ] && [ \$(grep -cE '^ +0\.(000|100) ' $tmp/scan.txt) -eq 2 ]"
+"$vb" import --format velopix-json -o "$tmp/u2.vpev" "$u2" >/dev/null
+check "import of timed events writes .vpev version 4" "$py -c 'b=open(\"$tmp/u2.vpev\",\"rb\").read(); assert b[8]==4'"
+"$vb" validate --input "$tmp/u2.vpev" --json "$tmp/u2.json" >/dev/null
+check "validate on timed events: efficiency against time, the window recorded" "$py -c 'import json; j=json.load(open(\"$tmp/u2.json\")); t=j[\"efficiency_vs_time\"]; assert sum(t[\"reconstructible\"])==j[\"categories\"][\"velo\"][\"reconstructible\"]>0; assert j[\"parameters\"][\"time_window\"]>0 and j[\"categories\"][\"velo\"][\"efficiency\"]>0.9; assert 0<=j[\"fake_rate_listed\"]<=j[\"fake_rate\"]+1e-12'"
+"$vb" validate --input "$src/data/bsphiphi.vpev" --max-events 5 --json "$tmp/untimed.json" >/dev/null
+check "validate on events without times: no efficiency against time" "$py -c 'import json; assert \"efficiency_vs_time\" not in json.load(open(\"$tmp/untimed.json\"))'"
+
 finish cli
