@@ -60,12 +60,6 @@ VeloGeometry VeloGeometry::load(const std::string& path) {
   return g;
 }
 
-float VeloGeometry::localXOfColumn(float meanColumn) const {
-  const int cx = std::clamp(static_cast<int>(meanColumn), 0, kSensorColumns - 1);
-  const float fx = meanColumn - static_cast<float>(cx);
-  return m_localX[cx] + fx * m_xPitch[cx];
-}
-
 float VeloGeometry::columnOfLocalX(float localX) const {
   // The column whose centre is the last one at or below localX, then the fraction of its pitch.
   const auto it = std::upper_bound(m_localX.begin(), m_localX.end(), localX);
@@ -100,13 +94,6 @@ VeloGeometry VeloGeometry::withSensorOffsets(const SensorOffsetMap& offsets) con
     }
   }
   return g;
-}
-
-Point3 VeloGeometry::localToGlobal(int s, float lx, float ly) const {
-  const auto& t = m_sensors[s];
-  const auto& r = t.matrix;
-  return {r[0] * lx + r[1] * ly + t.translation[0], r[3] * lx + r[4] * ly + t.translation[1],
-          r[6] * lx + r[7] * ly + t.translation[2]};
 }
 
 Point3 VeloGeometry::globalToLocal(int s, Point3 g) const {

@@ -4,6 +4,7 @@
 // at chip borders. Units: mm. Indexing lives here and nowhere else:
 //   sensor s (0..207) belongs to module s / 4; module m (0..51) to plane m / 2 (26 planes,
 //   each a pair of left and right modules at slightly different z).
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <string>
@@ -52,7 +53,11 @@ public:
 
   // Cluster centroid in pixel units (mean column cx + fx, mean row cy + fy) to sensor-local mm,
   // as LHCb's VELO clustering does: x = localX[cx] + fx * pitch[cx], y = (cy + 0.5 + fy) * 55 um.
-  float localXOfColumn(float meanColumn) const;
+  // Inline: the clustering calls it for every cluster.
+  float localXOfColumn(float meanColumn) const {
+    const int cx = std::clamp(static_cast<int>(meanColumn), 0, kSensorColumns - 1);
+    return m_localX[cx] + (meanColumn - static_cast<float>(cx)) * m_xPitch[cx];
+  }
   static float localYOfRow(float meanRow) { return (meanRow + 0.5f) * kPixelSize; }
   // Inverse of the above for the digitiser.
   float columnOfLocalX(float localX) const;
@@ -62,7 +67,12 @@ public:
   // an input's positions were made in. A sensor whose map is zero keeps its transform.
   VeloGeometry withSensorOffsets(const SensorOffsetMap& offsets) const;
 
-  Point3 localToGlobal(int sensor, float localX, float localY) const;
+  Point3 localToGlobal(int sensor, float localX, float localY) const {
+    const auto& t = m_sensors[sensor];
+    const auto& r = t.matrix;
+    return {r[0] * localX + r[1] * localY + t.translation[0], r[3] * localX + r[4] * localY + t.translation[1],
+            r[6] * localX + r[7] * localY + t.translation[2]};
+  }
   Point3 globalToLocal(int sensor, Point3 global) const;  // z = distance from the sensor plane
 
 private:

@@ -73,7 +73,6 @@ void loadPlane(const EventHits& h, int plane, PlaneHits& p) {
   if (h.hasTimes())
     for (int i = 0; i < n; ++i) p.t[i] = h.t[begin + i];
   p.n = n;
-  setZRange(p);
 }
 
 void setZRange(PlaneHits& p) {
