@@ -25,13 +25,15 @@ inline std::string joinList(const std::vector<std::string>& items, const char* s
   return out;
 }
 
-inline std::vector<int> parseIntList(const std::string& option, const std::string& text) {
-  std::vector<int> out;
+// Each item parsed whole by `parse` (std::stoi, std::stof), or refused as not a number.
+template <typename T, typename Parse>
+std::vector<T> parseNumberList(const std::string& option, const std::string& text, Parse parse) {
+  std::vector<T> out;
   for (const auto& item : splitList(text)) {
     std::size_t used = 0;
-    int v = 0;
+    T v{};
     try {
-      v = std::stoi(item, &used);
+      v = parse(item, &used);
     } catch (const std::exception&) {
       used = 0;
     }
@@ -40,6 +42,13 @@ inline std::vector<int> parseIntList(const std::string& option, const std::strin
   }
   if (out.empty()) throw InputError(option + ": empty list");
   return out;
+}
+
+inline std::vector<int> parseIntList(const std::string& option, const std::string& text) {
+  return parseNumberList<int>(option, text, [](const std::string& item, std::size_t* used) { return std::stoi(item, used); });
+}
+inline std::vector<float> parseFloatList(const std::string& option, const std::string& text) {
+  return parseNumberList<float>(option, text, [](const std::string& item, std::size_t* used) { return std::stof(item, used); });
 }
 
 }  // namespace velobench::cli

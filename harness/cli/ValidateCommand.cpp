@@ -35,20 +35,13 @@ std::vector<std::vector<std::int32_t>> truthTracks(const Truth& truth) {
 
 // Time windows in ns: 0 (none) or positive, finite.
 std::vector<float> parseWindowList(const std::string& s) {
-  std::vector<float> out;
-  for (const auto& item : splitList(s)) {
-    std::size_t used = 0;
-    float v = 0;
-    try {
-      v = std::stof(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
+  std::vector<float> out = parseFloatList("--scan-time-window", s);
+  for (float v : out)
+    if (!(v >= 0.f && v < 1e6f)) {
+      char text[32];
+      std::snprintf(text, sizeof text, "%g", v);
+      throw InputError(std::string("--scan-time-window: ") + text + " ns is not a window (0 for none, or positive)");
     }
-    if (used != item.size()) throw InputError("--scan-time-window: '" + item + "' is not a number");
-    if (!(v >= 0.f && v < 1e6f)) throw InputError("--scan-time-window: " + item + " ns is not a window (0 for none, or positive)");
-    out.push_back(v);
-  }
-  if (out.empty()) throw InputError("--scan-time-window: empty list");
   return out;
 }
 

@@ -14,6 +14,7 @@
 #include "reco/Pipeline.h"
 #include "tests/EveryBackend.h"
 #include "tests/TestData.h"
+#include "tests/reco/TrackSets.h"
 
 using namespace velobench;
 using velobench::test::dataPath;
@@ -31,14 +32,7 @@ std::vector<std::set<std::vector<std::int32_t>>> tracksOf(Backend b) {
   std::vector<std::set<std::vector<std::int32_t>>> out;
   for (const auto& ev : events) {
     reco.run(ev);
-    auto& set = out.emplace_back();
-    const auto& t = reco.tracks();
-    for (std::size_t k = 0; k < t.size(); ++k) {
-      std::vector<std::int32_t> ids;
-      for (auto h = t.offset[k]; h < t.offset[k + 1]; ++h) ids.push_back(reco.hits().id[t.hits[h]]);
-      std::sort(ids.begin(), ids.end());
-      set.insert(ids);
-    }
+    out.push_back(test::trackSetOf(reco));
   }
   return out;
 }

@@ -15,6 +15,7 @@
 #include "reco/TrackTime.h"
 #include "tests/EveryBackend.h"
 #include "tests/TestData.h"
+#include "tests/reco/TrackSets.h"
 #include "validation/Validation.h"
 
 using namespace velobench;
@@ -68,7 +69,7 @@ const Sample& sample(Times mode) {
 
 struct Outcome {
   ValidationResult physics;
-  std::vector<std::set<std::vector<std::int32_t>>> tracks;  // per event, each track's hit ids sorted
+  std::vector<test::TrackSet> tracks;  // per event
 };
 Outcome reconstruct(Times mode, Backend b, HitSource hits, float window) {
   const Sample& s = sample(mode);
@@ -82,14 +83,7 @@ Outcome reconstruct(Times mode, Backend b, HitSource hits, float window) {
   for (const auto& ev : s.events) {
     reco.run(ev);
     v.addEvent(ev.truth, reco.trackMcClusters(ev.truth));
-    auto& set = out.tracks.emplace_back();
-    const auto& t = reco.tracks();
-    for (std::size_t k = 0; k < t.size(); ++k) {
-      std::vector<std::int32_t> ids;
-      for (auto h = t.offset[k]; h < t.offset[k + 1]; ++h) ids.push_back(reco.hits().id[t.hits[h]]);
-      std::sort(ids.begin(), ids.end());
-      set.insert(ids);
-    }
+    out.tracks.push_back(test::trackSetOf(reco));
   }
   out.physics = v.result();
   return out;
@@ -140,12 +134,6 @@ TEST(TrackTime, ConsistentTimesKeepTheTracksAndRandomOnesAreRefused) {
 TEST_P(EveryBackend, TimedTracksMatchTheScalarBackend) {
   static const auto scalar = reconstruct(Times::Consistent, Backend::Scalar, HitSource::Raw, 0.1f).tracks;
   const auto mine = reconstruct(Times::Consistent, GetParam(), HitSource::Raw, 0.1f).tracks;
-  std::size_t differing = 0;
-  for (std::size_t e = 0; e < mine.size(); ++e) {
-    std::vector<std::vector<std::int32_t>> onlyMine;
-    std::set_symmetric_difference(mine[e].begin(), mine[e].end(), scalar[e].begin(), scalar[e].end(), std::back_inserter(onlyMine));
-    differing += onlyMine.size();
-  }
   // SSE has no FMA (tests/reco/BackendAgreementTest.cpp): a few tracks may differ.
-  EXPECT_LE(differing, GetParam() == Backend::Sse ? 6u : 0u);
+  EXPECT_LE(test::differingTracks(mine, scalar), GetParam() == Backend::Sse ? 6u : 0u);
 }

@@ -11,6 +11,7 @@
 #include "reco/Pipeline.h"
 #include "tests/EveryBackend.h"
 #include "tests/TestData.h"
+#include "tests/reco/TrackSets.h"
 #include "validation/Validation.h"
 
 using namespace velobench;
@@ -19,7 +20,7 @@ using velobench::test::dataPath;
 namespace {
 struct Outcome {
   ValidationResult physics;
-  std::vector<std::set<std::vector<std::int32_t>>> tracks;  // per event, each track's hit ids sorted
+  std::vector<test::TrackSet> tracks;  // per event
 };
 Outcome reconstruct(Backend b, Search search, float pairWindow = TrackingParameters{}.searchPairPhiWindow) {
   SensorOffsetMap offsets;
@@ -35,26 +36,10 @@ Outcome reconstruct(Backend b, Search search, float pairWindow = TrackingParamet
   for (const auto& ev : events) {
     reco.run(ev);
     v.addEvent(ev.truth, reco.trackMcClusters(ev.truth));
-    auto& set = out.tracks.emplace_back();
-    const auto& t = reco.tracks();
-    for (std::size_t k = 0; k < t.size(); ++k) {
-      std::vector<std::int32_t> ids;
-      for (auto h = t.offset[k]; h < t.offset[k + 1]; ++h) ids.push_back(reco.hits().id[t.hits[h]]);
-      std::sort(ids.begin(), ids.end());
-      set.insert(ids);
-    }
+    out.tracks.push_back(test::trackSetOf(reco));
   }
   out.physics = v.result();
   return out;
-}
-std::size_t differing(const Outcome& a, const Outcome& b) {
-  std::size_t n = 0;
-  for (std::size_t e = 0; e < a.tracks.size(); ++e) {
-    std::vector<std::vector<std::int32_t>> diff;
-    std::set_symmetric_difference(a.tracks[e].begin(), a.tracks[e].end(), b.tracks[e].begin(), b.tracks[e].end(), std::back_inserter(diff));
-    n += diff.size();
-  }
-  return n;
 }
 }  // namespace
 
@@ -64,7 +49,7 @@ std::size_t differing(const Outcome& a, const Outcome& b) {
 TEST_P(EveryBackend, AWholeCirclePairWindowGivesThePapersSearchsTracks) {
   const auto all = reconstruct(GetParam(), Search::All);
   const auto window = reconstruct(GetParam(), Search::Window, 7.f);
-  EXPECT_LE(differing(all, window), 20u);
+  EXPECT_LE(test::differingTracks(all.tracks, window.tracks), 20u);
   EXPECT_EQ(window.physics.fakes, all.physics.fakes);
 }
 
