@@ -11,6 +11,7 @@
 
 #include "events/Digitiser.h"
 #include "events/EventFile.h"
+#include "events/PileupMix.h"
 #include "reco/Pipeline.h"
 #include "reco/TrackTime.h"
 #include "tests/EveryBackend.h"
@@ -71,16 +72,21 @@ struct Outcome {
   ValidationResult physics;
   std::vector<test::TrackSet> tracks;  // per event
 };
-Outcome reconstruct(Times mode, Backend b, HitSource hits, float window) {
+Outcome reconstruct(Times mode, Backend b, HitSource hits, float window, Search search = Search::All, int pileupMix = 1) {
   const Sample& s = sample(mode);
+  static std::map<Times, std::vector<Event>> mixed;
+  if (pileupMix > 1 && !mixed.count(mode)) mixed[mode] = mixPileup(std::vector<Event>(s.events.begin(), s.events.begin() + 8), pileupMix);
+  const std::vector<Event>& events = pileupMix > 1 ? mixed[mode] : s.events;
   PipelineConfig config;
   config.backend = b;
   config.hits = hits;
   config.params.timeWindow = window;
+  config.params.search = search;
+  config.params.searchPairPhiWindow = 7.f;  // the whole circle: the window search is then exact
   Reconstruction reco(s.geometry, config);
   Validator v;
   Outcome out;
-  for (const auto& ev : s.events) {
+  for (const auto& ev : events) {
     reco.run(ev);
     v.addEvent(ev.truth, reco.trackMcClusters(ev.truth));
     out.tracks.push_back(test::trackSetOf(reco));
@@ -129,6 +135,18 @@ TEST(TrackTime, ConsistentTimesKeepTheTracksAndRandomOnesAreRefused) {
     }
     EXPECT_EQ(filled, timed.cut[int(Category::Velo)].reconstructible);
   }
+}
+
+TEST(TrackTime, TheWindowSearchKeepsTheTimes) {
+  // Timed and windowed together (the SIMD tracker's fourth variant), on 8 events each overlaid
+  // with 3 more so that planes hold the window search's 128 hits or more: the same tracks as the
+  // timed search over whole planes, but for ties broken in another hit order.
+  const Backend b = defaultBackend().selected;
+  const auto all = reconstruct(Times::Consistent, b, HitSource::Raw, 0.1f, Search::All, 4);
+  const auto window = reconstruct(Times::Consistent, b, HitSource::Raw, 0.1f, Search::Window, 4);
+  EXPECT_GT(all.physics.tracks, 2000u);
+  EXPECT_LE(test::differingTracks(all.tracks, window.tracks), 20u);
+  EXPECT_EQ(window.physics.fakes, all.physics.fakes);
 }
 
 TEST_P(EveryBackend, TimedTracksMatchTheScalarBackend) {

@@ -8,6 +8,7 @@
 #include <set>
 
 #include "events/EventFile.h"
+#include "events/PileupMix.h"
 #include "reco/Pipeline.h"
 #include "tests/EveryBackend.h"
 #include "tests/TestData.h"
@@ -22,9 +23,11 @@ struct Outcome {
   ValidationResult physics;
   std::vector<test::TrackSet> tracks;  // per event
 };
+// The bundled events each overlaid with the next 3 (events/PileupMix.h): planes then hold the
+// 128 hits or more that the window search needs (about 270 on average).
 Outcome reconstruct(Backend b, Search search, float pairWindow = TrackingParameters{}.searchPairPhiWindow) {
   SensorOffsetMap offsets;
-  static const auto events = loadEvents(dataPath("bsphiphi.vpev"), dataPath("velo_geometry.bin"), 0, &offsets);
+  static const auto events = mixPileup(loadEvents(dataPath("bsphiphi.vpev"), dataPath("velo_geometry.bin"), 30, &offsets), 4);
   static const auto geometry = VeloGeometry::load(dataPath("velo_geometry.bin")).withSensorOffsets(offsets);
   PipelineConfig config;
   config.backend = b;
@@ -44,12 +47,14 @@ Outcome reconstruct(Backend b, Search search, float pairWindow = TrackingParamet
 }  // namespace
 
 // Only the order of the hits differs, which can break an exact tie of two scatters (raw hits sit
-// on the pixel grid, so equal scatters happen) the other way: measured 8 to 10 of the 29,483
-// tracks; a window that missed hits under the cuts would change hundreds.
+// on the pixel grid, so equal scatters happen) the other way: 24 of the 30 mixed events' 35,000
+// tracks differ, and as many with every window made ten times wider, so it is the order, not
+// the window; one that missed hits under the cut would change far more. Bound: 0.1%.
 TEST_P(EveryBackend, AWholeCirclePairWindowGivesThePapersSearchsTracks) {
   const auto all = reconstruct(GetParam(), Search::All);
   const auto window = reconstruct(GetParam(), Search::Window, 7.f);
-  EXPECT_LE(test::differingTracks(all.tracks, window.tracks), 20u);
+  EXPECT_GT(all.physics.tracks, 20000u);
+  EXPECT_LE(test::differingTracks(all.tracks, window.tracks), all.physics.tracks / 1000);
   EXPECT_EQ(window.physics.fakes, all.physics.fakes);
 }
 
