@@ -47,7 +47,7 @@ Outcome reconstruct(Backend b, Search search, float pairWindow = TrackingParamet
 }  // namespace
 
 // Only the order of the hits differs, which can break an exact tie of two scatters (raw hits sit
-// on the pixel grid, so equal scatters happen) the other way: 24 of the 30 mixed events' 35,000
+// on the pixel grid, so equal scatters happen) the other way: 24 of the 30 mixed events' 34,885
 // tracks differ, and as many with every window made ten times wider, so it is the order, not
 // the window; one that missed hits under the cut would change far more. Bound: 0.1%.
 TEST_P(EveryBackend, AWholeCirclePairWindowGivesThePapersSearchsTracks) {
