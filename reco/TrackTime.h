@@ -15,11 +15,17 @@ namespace velobench {
 
 inline bool usesTimes(const EventHits& hits, const TrackingParameters& params) { return hits.hasTimes() && params.timeWindow > 0; }
 
-// The line through the hits a and b (distinct z), with the mean beam time of `hits`.
-inline TrackTime trackTimeOf(const EventHits& e, std::int32_t a, std::int32_t b, const std::int32_t* hits, int n) {
+// The frame of the line through the hits a and b (distinct z): where it meets the beam and its
+// flight per mm; its time is not set.
+inline TrackTime lineFrameOf(const EventHits& e, std::int32_t a, std::int32_t b) {
   const float dz = e.z[b] - e.z[a];
   const float tx = (e.x[b] - e.x[a]) / dz, ty = (e.y[b] - e.y[a]) / dz;
-  TrackTime tt{beamZ(e.x[a], e.y[a], e.z[a], tx, ty), flightPerZ(tx, ty), 0.f};
+  return {beamZ(e.x[a], e.y[a], e.z[a], tx, ty), flightPerZ(tx, ty), 0.f};
+}
+
+// The line through the hits a and b (distinct z), with the mean beam time of `hits`.
+inline TrackTime trackTimeOf(const EventHits& e, std::int32_t a, std::int32_t b, const std::int32_t* hits, int n) {
+  TrackTime tt = lineFrameOf(e, a, b);
   double sum = 0;
   for (int k = 0; k < n; ++k) sum += tt.beamTime(e.z[hits[k]], e.t[hits[k]]);
   tt.t = static_cast<float>(sum / n);
@@ -39,7 +45,7 @@ inline TrackTime trackTimeOf(const EventHits& e, const std::int32_t* hits, int n
 // seeding asks: the two of the pair (the first two) within the window, the third with their mean,
 // on the line through the outer two.
 inline bool timesAgree(const EventHits& e, const std::int32_t (&h)[3], float window) {
-  const TrackTime tt = trackTimeOf(e, h[0], h[2], h, 0);
+  const TrackTime tt = lineFrameOf(e, h[0], h[2]);
   const float b0 = tt.beamTime(e.z[h[0]], e.t[h[0]]), b1 = tt.beamTime(e.z[h[1]], e.t[h[1]]), b2 = tt.beamTime(e.z[h[2]], e.t[h[2]]);
   return std::abs(b0 - b1) < window && std::abs(b2 - 0.5f * (b0 + b1)) < window;
 }

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "reco/Pipeline.h"
+#include "validation/Validation.h"
 
 namespace velobench::test {
 
@@ -34,6 +35,25 @@ inline std::size_t differingTracks(const std::vector<TrackSet>& a, const std::ve
     n += diff.size();
   }
   return n;
+}
+
+// One reconstruction's physics over the events and its tracks per event.
+struct ReconstructionOutcome {
+  ValidationResult physics;
+  std::vector<TrackSet> tracks;  // per event
+};
+
+inline ReconstructionOutcome reconstructAll(const VeloGeometry& geometry, const PipelineConfig& config, const std::vector<Event>& events) {
+  Reconstruction reco(geometry, config);
+  Validator v;
+  ReconstructionOutcome out;
+  for (const auto& ev : events) {
+    reco.run(ev);
+    v.addEvent(ev.truth, reco.trackMcClusters(ev.truth));
+    out.tracks.push_back(trackSetOf(reco));
+  }
+  out.physics = v.result();
+  return out;
 }
 
 }  // namespace velobench::test

@@ -68,10 +68,7 @@ const Sample& sample(Times mode) {
   return cache.emplace(mode, Sample{std::move(events), geometry}).first->second;
 }
 
-struct Outcome {
-  ValidationResult physics;
-  std::vector<test::TrackSet> tracks;  // per event
-};
+using Outcome = test::ReconstructionOutcome;
 Outcome reconstruct(Times mode, Backend b, HitSource hits, float window, Search search = Search::All, int pileupMix = 1) {
   const Sample& s = sample(mode);
   static std::map<Times, std::vector<Event>> mixed;
@@ -83,16 +80,7 @@ Outcome reconstruct(Times mode, Backend b, HitSource hits, float window, Search 
   config.params.timeWindow = window;
   config.params.search = search;
   config.params.searchPairPhiWindow = 7.f;  // the whole circle: the window search is then exact
-  Reconstruction reco(s.geometry, config);
-  Validator v;
-  Outcome out;
-  for (const auto& ev : events) {
-    reco.run(ev);
-    v.addEvent(ev.truth, reco.trackMcClusters(ev.truth));
-    out.tracks.push_back(test::trackSetOf(reco));
-  }
-  out.physics = v.result();
-  return out;
+  return test::reconstructAll(s.geometry, config, events);
 }
 double velo(const ValidationResult& r) { return 100 * r.cut[int(Category::Velo)].efficiency(); }
 }  // namespace

@@ -19,10 +19,7 @@ using namespace velobench;
 using velobench::test::dataPath;
 
 namespace {
-struct Outcome {
-  ValidationResult physics;
-  std::vector<test::TrackSet> tracks;  // per event
-};
+using Outcome = test::ReconstructionOutcome;
 // The bundled events each overlaid with the next 3 (events/PileupMix.h): planes then hold the
 // 128 hits or more that the window search needs (about 270 on average).
 Outcome reconstruct(Backend b, Search search, float pairWindow = TrackingParameters{}.searchPairPhiWindow) {
@@ -33,16 +30,7 @@ Outcome reconstruct(Backend b, Search search, float pairWindow = TrackingParamet
   config.backend = b;
   config.params.search = search;
   config.params.searchPairPhiWindow = pairWindow;
-  Reconstruction reco(geometry, config);
-  Validator v;
-  Outcome out;
-  for (const auto& ev : events) {
-    reco.run(ev);
-    v.addEvent(ev.truth, reco.trackMcClusters(ev.truth));
-    out.tracks.push_back(test::trackSetOf(reco));
-  }
-  out.physics = v.result();
-  return out;
+  return test::reconstructAll(geometry, config, events);
 }
 }  // namespace
 
