@@ -19,7 +19,7 @@ STAGES_AND_TOTAL = tuple(model.STAGES) + ("total",)
 def curve_key(cell):
     """Cells on one curve differ only in their occupancy (the mix or the sample)."""
     c = cell["config"]
-    return (c.get("tracker", "simd"), c["backend"], c["threads"], c["candidates"], c["processes"], c["source"])
+    return (c.get("tracker", "simd"), c["backend"], c["threads"], c["candidates"], c["processes"], c["source"]) + results.variant_of(cell)
 
 
 def points(datas):
@@ -75,8 +75,9 @@ def curves(datas):
 
 
 def label(key):
-    tracker, backend, threads, n, processes, source = key
-    return f"{'' if tracker == 'simd' else tracker + '/'}{backend}/t{threads}/N{n}/p{processes}/{source}"
+    tracker, backend, threads, n, processes, source, search, window = key
+    variant = ("" if search == "all" else f"/{search}") + ("" if window is None else f"/tw{window:g}")
+    return f"{'' if tracker == 'simd' else tracker + '/'}{backend}/t{threads}/N{n}/p{processes}/{source}" + (variant if tracker == "simd" else "")
 
 
 def main(paths):

@@ -300,6 +300,67 @@ def section_trackers(page, data):
         page.raw(table((f"hit efficiency, {name}",) + cats, [(label(t),) + tuple(fmt(100 * phys[t]["physics"]["categories"][k][key]) for k in cats) for t in order]))
 
 
+def section_variants(page, data):
+    """The SIMD tracker's searches and time windows side by side, where the file has more than one
+    (velobench matrix --searches all,window --time-windows 0,0.1)."""
+    cells = results.simd_cells(data, every_variant=True)
+    variants = list(dict.fromkeys(results.variant_of(c) for c in cells))
+    if len(variants) < 2:
+        return
+    page.h("Searches and time windows")
+    main = results.main_variant(data)
+    variants.sort(key=lambda v: v != main)
+    same = {}
+    for c in cells:
+        cfg = c["config"]
+        key = (cfg["backend"], cfg["threads"], cfg["candidates"], cfg["processes"], cfg["source"], cfg["instrumentation"], cfg.get("pileup_mix", 1))
+        same.setdefault(key, {})[results.variant_of(c)] = c
+    rows = []
+    for key, by in same.items():
+        base = by.get(main)
+        row = [f"{key[0]}/t{key[1]}/N{key[2]}/p{key[3]}/{key[4]}" + ("" if key[6] == 1 else f"/mix{key[6]}") + ("" if key[5] else "/uninstrumented")]
+        for v in variants:
+            c = by.get(v)
+            if c is None:
+                row += ["-"] if v == main else ["-", "-"]
+                continue
+            s = c["summary"]
+            row.append(f"{s['median']:.0f} ({s['min']:.0f}-{s['max']:.0f})")
+            if v != main:
+                ra, rb = _by_round(c), _by_round(base) if base else {}
+                ratios = [ra[k] / rb[k] for k in ra if k in rb and rb[k] > 0]
+                row.append(fmt(statistics.median(ratios) if ratios else None))
+        rows.append(row)
+    head = ["cell", f"{results.variant_label(main)}: events/s median (min-max)"]
+    for v in variants[1:]:
+        head += [f"{results.variant_label(v)}: events/s", "x (median of the ratios per round)"]
+    page.p("Events/s of the cells that differ only in the SIMD tracker's search and time window; the ratio is to the first variant, "
+           "round by round (the rounds of a matrix are interleaved, so a ratio within a round sees the same machine).")
+    page.raw(table(head, rows))
+    phys = {}
+    for c in cells:
+        if "physics" in c and c["config"]["candidates"] == 3:
+            v = results.variant_of(c)
+            if v not in phys or c["summary"]["median"] > phys[v]["summary"]["median"]:
+                phys[v] = c
+    if not phys:
+        page.missing("The physics of each variant needs an input with truth (data/bsphiphi.vpev, the Upgrade 2 sample) at N = 3.")
+        return
+    cats = ("velo", "long", "from_b", "strange")
+    prow = []
+    for v in variants:
+        if v not in phys:
+            continue
+        ph = phys[v]["physics"]
+        listed = ph.get("fake_rate_listed")
+        prow.append((results.variant_label(v), ph.get("tracks"), fmt(100 * ph["fake_rate"]), fmt(None if listed is None else 100 * listed)) +
+                    tuple(fmt(100 * ph["categories"][k]["efficiency"]) if k in ph["categories"] else "-" for k in cats) +
+                    (fmt(100 * ph["categories"]["velo"]["clone_rate"]),))
+    page.p("Physics of each variant (its fastest cell at N = 3), in %; the listed fake rate leaves out the fakes made only of clusters of "
+           "no listed particle (the Upgrade 2 sample lists only particles of 4 hits or more).")
+    page.raw(table(("variant", "tracks", "fakes", "fakes, listed") + tuple(f"{k} eff." for k in cats) + ("velo clones",), prow))
+
+
 def section_flags(page, data):
     page.h("Flagged cells")
     flagged = [(c["id"], "; ".join(c["flags"])) for c in results.ok_cells(data) if c.get("flags")]
@@ -327,6 +388,7 @@ def one_file(page, data, path):
     section_counters(page, data)
     section_physics(page, data)
     section_trackers(page, data)
+    section_variants(page, data)
     section_flags(page, data)
 
 

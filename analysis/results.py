@@ -39,6 +39,34 @@ def tracker_of(cell):
     return cell.get("config", {}).get("tracker", "simd")
 
 
-def simd_cells(data):
-    """The measured cells of the SIMD tracker (what the backend figures and the model use)."""
-    return [c for c in ok_cells(data) if tracker_of(c) == "simd"]
+def variant_of(cell):
+    """The SIMD tracker's variant of a cell: its search and its time window in ns (None in files
+    from before they were recorded)."""
+    c = cell.get("config", {})
+    window = c.get("time_window")
+    return (c.get("search", "all"), None if window is None else round(window, 6))  # recorded from a float
+
+
+def variant_label(variant):
+    search, window = variant
+    return f"search {search}" + ("" if window is None else f", time window {window:g} ns")
+
+
+def main_variant(data):
+    """The variant the backend figures and the model hold fixed: the paper's search where the file
+    has it, then the most frequent time window (the first in the file's order on a tie)."""
+    vs = [variant_of(c) for c in ok_cells(data) if tracker_of(c) == "simd"]
+    if not vs:
+        return None
+    pool = [v for v in vs if v[0] == "all"] or vs
+    return max(dict.fromkeys(pool), key=pool.count)
+
+
+def simd_cells(data, every_variant=False):
+    """The measured cells of the SIMD tracker of the main variant (what the backend figures and the
+    model use), or of every variant."""
+    cells = [c for c in ok_cells(data) if tracker_of(c) == "simd"]
+    if every_variant:
+        return cells
+    main = main_variant(data)
+    return [c for c in cells if variant_of(c) == main]

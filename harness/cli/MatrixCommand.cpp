@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <cstdio>
 #include <cstring>
@@ -33,6 +34,7 @@
 #include "harness/cli/ListOption.h"
 #include "kernels/CandidateCounts.h"
 #include "kernels/simd/Backend.h"
+#include "reco/TrackingParameters.h"
 #include "topology/Placement.h"
 #include "topology/TopologyReport.h"
 
@@ -50,16 +52,21 @@ struct CellSpec {
   std::string source;
   bool instrumentation;
   int pileupMix = 1;
+  std::string search = "all";
+  std::string timeWindow;  // ns as given, empty for the preset's
   std::string id() const {
     std::string s = (tracker == "simd" ? "" : tracker + "/") + backend + "/t" + std::to_string(threads) + "/N" + std::to_string(candidates) + "/p" + std::to_string(processes) + "/" + source;
     if (pileupMix > 1) s += "/mix" + std::to_string(pileupMix);
+    if (search != "all") s += "/" + search;
+    if (!timeWindow.empty()) s += "/tw" + timeWindow;
     return instrumentation ? s : s + "/uninstrumented";
   }
 };
 
 struct MatrixOptions {
   std::string input, out, gbenchJson, backends = "all", threads = "1,2", candidates = "3", processes = "1", bind = "core", sources = "buffered",
-                                        instrumentation = "on", tracker = "simd", preset = "default", gec = "0.07", kernels, pileupMix = "1";
+                                        instrumentation = "on", tracker = "simd", preset = "default", gec = "0.07", kernels, pileupMix = "1",
+                                        searches = "all", timeWindows;
   int repetitions = 3;
   std::size_t events = 0;
   std::uint64_t seed = 0;
@@ -71,7 +78,8 @@ struct MatrixOptions {
     return {{"input", input},   {"backends", backends}, {"threads", threads},   {"candidates", candidates},     {"processes", processes},
             {"bind", bind},     {"smt", smt},           {"sources", sources},   {"instrumentation", instrumentation}, {"tracker", tracker},
             {"preset", preset}, {"gec", gec},           {"events", events},     {"repetitions", repetitions},   {"kernels", kernels},
-            {"cv_threshold", cvThreshold}, {"frequency_threshold", frequencyThreshold}, {"pileup_mix", pileupMix}};
+            {"cv_threshold", cvThreshold}, {"frequency_threshold", frequencyThreshold}, {"pileup_mix", pileupMix},
+            {"searches", searches}, {"time_windows", timeWindows}};
   }
 };
 
@@ -101,6 +109,10 @@ void addMatrixCommand(CLI::App& app, Common& common) {
   cmd->add_flag("--smt", opt->smt, "A core's second hardware thread before the next core");
   cmd->add_option("--sources", opt->sources, "Event sources: buffered, direct")->capture_default_str();
   cmd->add_option("--pileup-mix", opt->pileupMix, "Events overlaid per event (comma-separated, e.g. 1,2,4,8: occupancy as a variable)")->capture_default_str();
+  cmd->add_option("--searches,--search", opt->searches, "The SIMD tracker's searches: all, window or all,window (velobench run --search)")
+      ->capture_default_str();
+  cmd->add_option("--time-windows,--time-window", opt->timeWindows,
+                  "4D tracking's time windows in ns (comma-separated, e.g. 0,0.1; default: the preset's; used only where the events have hit times)");
   cmd->add_option("--instrumentation", opt->instrumentation, "on, off or on,off (event and stage times, counters)")->capture_default_str();
   cmd->add_option("--repetitions,-r", opt->repetitions, "Repetitions of every cell, interleaved")->capture_default_str()->check(CLI::Range(1, 1000));
   cmd->add_option("--events,-e", opt->events, "Events per process and repetition (default as velobench run)")->check(CLI::Range(0.0, 1e8));
@@ -141,7 +153,17 @@ void addMatrixCommand(CLI::App& app, Common& common) {
       if (k < 1 || k > 64) throwInputError("--pileup-mix", std::to_string(k) + " is not between 1 and 64");
     for (int n : ns)
       if (!isCompiledCandidateCount(n)) throwInputError("--candidates", "N = " + std::to_string(n) + " is not compiled in (" + candidateCountList() + ")");
-    const auto sources = splitList(o.sources), instr = splitList(o.instrumentation), trackers = splitList(o.tracker);
+    const auto sources = splitList(o.sources), instr = splitList(o.instrumentation), trackers = splitList(o.tracker), searches = splitList(o.searches);
+    for (const auto& s : searches)
+      if (s != "all" && s != "window") throwInputError("--searches", "'" + s + "' is not all or window");
+    // Kept as written (the cell ids carry them), checked as numbers.
+    std::vector<std::string> timeWindows = o.timeWindows.empty() ? std::vector<std::string>{""} : splitList(o.timeWindows);
+    for (auto& w : timeWindows) {
+      if (o.timeWindows.empty()) break;
+      w.erase(std::remove(w.begin(), w.end(), ' '), w.end());
+      const std::vector<float> value = parseFloatList("--time-windows", w);
+      if (value.size() != 1 || !(value[0] >= 0) || !std::isfinite(value[0])) throwInputError("--time-windows", "'" + w + "' ns is not a window (0 for none, or positive)");
+    }
     for (const auto& t : trackers)
       if (t != "simd" && t != "sbp-fast" && t != "sbp-best") throwInputError("--trackers", "'" + t + "' is not simd, sbp-fast or sbp-best");
     for (const auto& s : sources)
@@ -159,10 +181,13 @@ void addMatrixCommand(CLI::App& app, Common& common) {
           for (int p : procs)
             for (const auto& s : sources)
               for (const auto& i : instr)
-              for (int k : mixes) {
-                if (tracker != "simd" && (b != backends.front() || n != ns.front())) continue;
+              for (int k : mixes)
+              for (const auto& search : searches)
+              for (const auto& window : timeWindows) {
+                // Search by Pair is scalar code without N, windows or times.
+                if (tracker != "simd" && (b != backends.front() || n != ns.front() || search != searches.front() || window != timeWindows.front())) continue;
                 const std::string backend = tracker == "simd" ? b : "scalar";
-                CellSpec c{tracker, backend, t, n, p, s, i == "on", k};
+                CellSpec c{tracker, backend, t, n, p, s, i == "on", k, tracker == "simd" ? search : "all", tracker == "simd" ? window : ""};
                 nlohmann::json cell = {{"id", c.id()},
                                        {"config",
                                         {{"backend", backend},
@@ -175,9 +200,11 @@ void addMatrixCommand(CLI::App& app, Common& common) {
                                          {"instrumentation", c.instrumentation},
                                          {"preset", o.preset},
                                          {"tracker", tracker},
-                                         {"pileup_mix", k}}},
+                                         {"pileup_mix", k},
+                                         {"search", c.search}}},
                                        {"status", "pending"},
                                        {"repetitions", nlohmann::json::array()}};
+                cell["config"]["time_window"] = c.timeWindow.empty() ? double(trackingPreset(o.preset).timeWindow) : double(std::stof(c.timeWindow));
                 if (!cpuSupports(*parseBackend(backend))) {
                   cell["status"] = "skipped";
                   cell["reason"] = "this CPU lacks " + std::string(backendInfo(*parseBackend(backend)).isa);
@@ -309,6 +336,8 @@ void addMatrixCommand(CLI::App& app, Common& common) {
                                        "--tracker",   c.tracker,     "--pileup-mix", std::to_string(c.pileupMix),
                                        "--round",     std::to_string(t.round), "--cv-threshold", std::to_string(o.cvThreshold),
                                        "--frequency-threshold", std::to_string(o.frequencyThreshold), "--json", json};
+      if (c.tracker == "simd") args.insert(args.end(), {"--search", c.search});
+      if (!c.timeWindow.empty()) args.insert(args.end(), {"--time-window", c.timeWindow});
       if (o.smt) args.push_back("--smt");
       if (!c.instrumentation) args.push_back("--no-instrumentation");
       if (o.events) args.insert(args.end(), {"--events", std::to_string(o.events)});
@@ -332,6 +361,9 @@ void addMatrixCommand(CLI::App& app, Common& common) {
         for (const char* key : {"physics", "tracks", "occupancy"})
           if (measured.contains(key) && !cell.contains(key)) cell[key] = measured[key];
         cell["config"]["backend_flags"] = backendCompileFlags(*parseBackend(c.backend));
+        // What the run itself says it tracked with (the asked values until then).
+        for (const char* key : {"search", "time_window"})
+          if (measured["config"].contains(key)) cell["config"][key] = measured["config"][key];
         cell["status"] = cell["repetitions"].size() == static_cast<std::size_t>(o.repetitions) ? "ok" : "partial";
         if (!results.contains("parameters") && one.contains("parameters")) results["parameters"] = one["parameters"];
         if (!results["input"].contains("events") && one.contains("input")) results["input"] = one["input"];

@@ -59,6 +59,7 @@ std::string RunOptions::cellId(Backend selected) const {
   std::string id = prefix + std::string(backendName(selected)) + "/t" + std::to_string(threads) + "/N" + std::to_string(pipeline.candidates) + "/p" +
                    std::to_string(processes) + "/" + bind + (smtFirst ? "+smt" : "") + "/" + source;
   if (pipeline.pileupMix > 1) id += "/mix" + std::to_string(pipeline.pileupMix);
+  if (pipeline.tracker == "simd" && pipeline.search != "all") id += "/" + pipeline.search;
   if (!instrumentation) id += "/uninstrumented";
   return id;
 }
@@ -78,7 +79,9 @@ nlohmann::json RunOptions::configJson(const BackendChoice& choice) const {
           {"preset", pipeline.preset},
           {"hits", pipeline.hits},
           {"tracker", pipeline.tracker},
-          {"pileup_mix", pipeline.pileupMix}};
+          {"pileup_mix", pipeline.pileupMix},
+          {"search", pipeline.search},
+          {"time_window", pipeline.parameters().timeWindow}};
 }
 
 }  // namespace velobench::cli

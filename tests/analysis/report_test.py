@@ -61,6 +61,38 @@ with tempfile.TemporaryDirectory() as d:
     r = run("--compare", golden, golden, "--fail-if-slower", "10")
     check("--compare of a file with itself passes", r.returncode == 0 and "1.00" in r.stdout)
 
+    check("one variant: no variants section", "Searches and time windows" not in page)
+
+    # The same cells again as the window search at 1.2x the rate in every round: the variants
+    # section gives each cell's ratio, and the backend figures and the model keep to one variant.
+    sys.path.insert(0, os.path.join(src, "analysis"))
+    import results as results_module
+    both = json.load(open(golden))
+    extra = []
+    for c in both["cells"]:
+        w = json.loads(json.dumps(c))
+        w["id"] += "/window"
+        w["config"]["search"] = "window"
+        for rep in w.get("repetitions", []):
+            rep["events_per_s"] *= 1.2
+        if "summary" in w:
+            for k in ("median", "min", "max", "mean"):
+                w["summary"][k] *= 1.2
+        extra.append(w)
+    both["cells"] += extra
+    both_path = os.path.join(d, "variants.json")
+    json.dump(both, open(both_path, "w"))
+    r = run(both_path, "-o", os.path.join(d, "variants"))
+    vpage = open(os.path.join(d, "variants", "index.html")).read()
+    section = vpage[vpage.find("<h2>Searches and time windows"):]
+    section = section[:section.find("<h2>", 4)]
+    golden_data = json.load(open(golden))
+    check("two variants: the section with the ratio per cell", r.returncode == 0 and "search window" in section and
+          section.count("<td>1.20</td>") == len(results_module.simd_cells(golden_data)))
+    check("the backend figures and the model hold the main variant (the paper's search)",
+          results_module.main_variant(both) == ("all", None) and len(results_module.simd_cells(both)) == len(results_module.simd_cells(golden_data))
+          and len(results_module.simd_cells(both, every_variant=True)) == 2 * len(results_module.simd_cells(golden_data)))
+
     old = json.load(open(golden))
     old["schema_version"] = 0
     old_path = os.path.join(d, "old.json")

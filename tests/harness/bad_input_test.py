@@ -213,6 +213,8 @@ def run(vb, src, tmp):
                                           str(c.out / "no" / "such" / "v.json")], 2,
            "no/such/v.json", "v.json")
     c.case("matrix --out -", ["matrix", "--out", "-", "--backends", "scalar"], 2, "give a file, not -", "--out")
+    c.case("matrix --searches not a search", ["matrix", "--dry-run", "--searches", "all,nearest"], 2, "'nearest' is not all or window", "--searches")
+    c.case("matrix --time-windows negative", ["matrix", "--dry-run", "--time-windows", "0,-0.1"], 2, "'-0.1' ns is not a window", "--time-windows")
 
     # Results files
     c.case("results file that is not JSON", ["report", c.file("bad-results.json", b"{ not json"), "--out", str(c.out / "r.html")], 2,

@@ -90,6 +90,13 @@ check "trackers in one matrix" "valid $tmp/trackers.json && $py -c 'import json;
 check "matrix --pileup-mix: cells per K, hits per event about K times" "valid $tmp/mix.json && $py -c 'import json; c={x[\"config\"][\"pileup_mix\"]: x for x in json.load(open(\"$tmp/mix.json\"))[\"cells\"]}; assert sorted(c)==[1,2,4] and c[2][\"id\"].endswith(\"/mix2\"); h={k: v[\"occupancy\"][\"hits_per_event\"] for k, v in c.items()}; assert 1.8 < h[2]/h[1] <= 2.0 and 3.5 < h[4]/h[1] <= 4.0, h'"
 check "the occupancy curve: an exponent per stage" "$py $src/analysis/occupancy.py $tmp/mix.json | grep -q 'exponents: preparation'"
 
+# The SIMD tracker's variants as matrix dimensions: each cell's run tracks with its own search and
+# time window (its config is what the run reports), and the report sets them side by side.
+"$vb" matrix --backends avx2 --threads 1 --searches all,window --time-windows 0,0.25 -r 1 --events 20 --gec off --out "$tmp/variants.json" >/dev/null 2>&1
+check "matrix --searches, --time-windows: a cell per variant, run with it" "valid $tmp/variants.json && $py -c 'import json; c={x[\"id\"]: x[\"config\"] for x in json.load(open(\"$tmp/variants.json\"))[\"cells\"]}; p=\"avx2/t1/N3/p1/buffered\"; assert sorted(c)==[p+\"/tw0\", p+\"/tw0.25\", p+\"/window/tw0\", p+\"/window/tw0.25\"], c; assert c[p+\"/window/tw0\"][\"search\"]==\"window\" and c[p+\"/tw0\"][\"search\"]==\"all\"; assert c[p+\"/tw0\"][\"time_window\"]==0 and abs(c[p+\"/window/tw0.25\"][\"time_window\"]-0.25)<1e-6'"
+"$py" "$src/analysis/report.py" "$tmp/variants.json" -o "$tmp/variants-report" >/dev/null
+check "the report's variants section" "grep -q 'Searches and time windows' $tmp/variants-report/index.html && grep -q 'search window, time window 0.25 ns' $tmp/variants-report/index.html"
+
 # SIGTERM: the finished repetitions stay, the matrix says how to resume, exit 128 + 15.
 t="$tmp/term.json"
 "$vb" matrix --backends scalar --threads 1 -r 3 --events 400 --out "$t" >/dev/null 2>"$tmp/term.err" &
