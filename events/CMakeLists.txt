@@ -10,6 +10,7 @@ add_library(velobench_events
   RawBanks.cpp
   ReferenceClustering.cpp
   SuperPixelMasks.cpp
+  TimeResolution.cpp
   TruthLinks.cpp
   VelopixJson.cpp
 )

@@ -7,6 +7,7 @@
 
 #include "events/Event.h"
 #include "events/Geometry.h"
+#include "events/TimeResolution.h"
 #include "reco/Gec.h"
 
 namespace velobench {
@@ -14,8 +15,10 @@ namespace velobench {
 class EventSource {
 public:
   // InputError when the file holds no events, or the cut keeps none. `pileupMix` K > 1 overlays
-  // each event with the next K-1 (events/PileupMix.h) before the cut.
-  EventSource(const std::string& input, const std::string& geometryPath, const GecConfig& gec, int pileupMix = 1);
+  // each event with the next K-1 (events/PileupMix.h) before the cut; then the SP times get the
+  // time resolution's errors (events/TimeResolution.h).
+  EventSource(const std::string& input, const std::string& geometryPath, const GecConfig& gec, int pileupMix = 1, const TimeResolution& resolution = {});
+  bool allHaveTimes() const;
   const VeloGeometry& geometry() const { return m_geometry; }
   std::size_t inputEvents() const { return m_all.size(); }
   std::size_t size() const { return m_kept.size(); }  // after the cut

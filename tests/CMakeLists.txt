@@ -8,6 +8,7 @@ add_executable(velobench_tests
   events/MdfReaderTest.cpp
   events/PileupMixTest.cpp
   events/SuperPixelTest.cpp
+  events/TimeResolutionTest.cpp
   events/VelopixJsonTest.cpp
   harness/CountersTest.cpp
   harness/EventFeedTest.cpp

@@ -43,6 +43,13 @@ void PipelineOptions::add(CLI::App* cmd, const char* defaultGec, bool withTruthT
   cmd->add_option("--pileup-mix", pileupMix, "Overlay each event with the next K-1 of the input (banks and truth merged): occupancy x K")
       ->capture_default_str()
       ->check(CLI::Range(1, 64));
+  cmd->add_option("--time-resolution", timeResolution.sigma,
+                  "A timing front end's resolution (ns, Gaussian) on each super pixel's time (the sample's times are MC truth; 0 keeps them); "
+                  "without --time-window the window widens to hypot(window, 3 sqrt(2) sigma)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1e3));
+  cmd->add_option("--time-resolution-seed", timeResolution.seed, "Seed of the time errors (each event's errors depend on it and the event alone)")
+      ->capture_default_str();
   cmd->add_option("--hits", hits, "raw: cluster the raw banks; mc: track the MC clusters directly")
       ->capture_default_str()
       ->check(CLI::IsMember({"raw", "mc"}));
@@ -96,6 +103,10 @@ TrackingParameters PipelineOptions::parameters() const {
         },
         info.member);
   if (p.seedingRounds < 1) throwInputError("--seeding-rounds", "must be at least 1");
+  // Measured times: unless --time-window is given, the window widens by the resolution, added in
+  // quadrature to the exact times' window: 3 sigma of the difference of two hits' errors.
+  if (timeResolution.on() && p.timeWindow > 0 && !givenOption(&TrackingParameters::timeWindow))
+    p.timeWindow = static_cast<float>(std::hypot(double(p.timeWindow), 3.0 * std::sqrt(2.0) * timeResolution.sigma));
   p.search = parseSearch(search);
   return p;
 }
@@ -110,6 +121,19 @@ PipelineConfig PipelineOptions::pipelineConfig(Backend b, int n) const {
   return c;
 }
 
+bool PipelineOptions::givenOption(float TrackingParameters::*member) const {
+  const auto& list = trackingParameterList();
+  for (std::size_t i = 0; i < list.size(); ++i)
+    if (const auto* m = std::get_if<float TrackingParameters::*>(&list[i].member); m && *m == member) return m_options[i]->count() > 0;
+  return false;
+}
+
+void PipelineOptions::checkTimeResolution(const std::string& input, bool eventsHaveTimes) const {
+  if (!timeResolution.on()) return;
+  if (hits == "mc") throwInputError("--time-resolution", "smears the super pixels' times, which --hits mc does not use: give --hits raw");
+  if (!eventsHaveTimes) throwInputError(input, "--time-resolution: its events have no hit times (the Upgrade 2 sample has them)");
+}
+
 nlohmann::json PipelineOptions::parametersJson() const {
   const TrackingParameters p = parameters();
   nlohmann::json j;
@@ -119,6 +143,8 @@ nlohmann::json PipelineOptions::parametersJson() const {
   j["preset"] = preset;
   j["tracker"] = tracker;
   j["search"] = search;
+  j["time_resolution"] = timeResolution.sigma;
+  j["time_resolution_seed"] = timeResolution.seed;
   return j;
 }
 

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "events/TimeResolution.h"
 #include "reco/Gec.h"
 #include "reco/Pipeline.h"
 
@@ -21,6 +22,7 @@ struct PipelineOptions {
   std::string tracker = "simd";  // simd, sbp-fast, sbp-best (and truth for validate)
   std::string search = "all";    // the SIMD tracker's searches: all, window
   int pileupMix = 1;             // events overlaid per event (events/PileupMix.h)
+  TimeResolution timeResolution;  // on the SP times (events/TimeResolution.h)
 
   // `withTruthTracker`: also offer --tracker truth (validate).
   void add(CLI::App* cmd, const char* defaultGec, bool withTruthTracker = false);
@@ -30,9 +32,12 @@ struct PipelineOptions {
   // The preset's values, with every option given on the command line over them.
   TrackingParameters parameters() const;
   PipelineConfig pipelineConfig(Backend b, int n) const;
+  // InputError where --time-resolution cannot apply: MC hits, or events without times.
+  void checkTimeResolution(const std::string& input, bool eventsHaveTimes) const;
   nlohmann::json parametersJson() const;  // every parameter, the hits, the preset and the tracker
 
 private:
+  bool givenOption(float TrackingParameters::*member) const;  // on the command line
   TrackingParameters m_given;               // what the options parse into
   std::vector<CLI::Option*> m_options;      // one per trackingParameterList() row
 };

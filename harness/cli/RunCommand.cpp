@@ -121,7 +121,8 @@ void addRunCommand(CLI::App& app, Common& common) {
     const BackendChoice choice = o.pipeline.chooseBackend();
     if (!choice.note.empty() && o.processIndex < 0) std::fprintf(stderr, "velobench: %s\n", choice.note.c_str());
     const GecConfig gecConfig = o.pipeline.gecConfig();
-    const EventSource source(o.input, common.geometryPath, gecConfig, o.pipeline.pileupMix);
+    const EventSource source(o.input, common.geometryPath, gecConfig, o.pipeline.pileupMix, o.pipeline.timeResolution);
+    o.pipeline.checkTimeResolution(o.input, source.allHaveTimes());
     if (o.pipeline.hits == "mc" && !source.allHaveTruth()) throwInputError(o.input, "--hits mc needs events with MC clusters");
     const PipelineConfig config = o.pipeline.pipelineConfig(choice.selected, o.pipeline.candidates);
     const std::size_t total = o.events ? o.events : std::max<std::size_t>(2000, 20 * source.size());

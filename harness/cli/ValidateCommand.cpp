@@ -88,6 +88,8 @@ void addValidateCommand(CLI::App& app, Common& common) {
     for (const auto& ev : events)
       if (!ev.hasTruth) throwInputError(opt->input, "event " + std::to_string(ev.number) + " has no Monte-Carlo truth to validate against");
     events = mixPileupChecked(std::move(events), opt->pipeline.pileupMix, opt->input);
+    opt->pipeline.checkTimeResolution(opt->input, std::all_of(events.begin(), events.end(), [](const Event& ev) { return ev.banks.hasTimes(); }));
+    smearSuperPixelTimes(events, opt->pipeline.timeResolution);
     std::vector<std::uint64_t> sps;
     for (const auto& ev : events) sps.push_back(ev.banks.superPixelCount());
     const GecConfig gec = opt->pipeline.gecConfig();

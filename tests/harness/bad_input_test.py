@@ -196,6 +196,10 @@ def run(vb, src, tmp):
     c.case("VELOBENCH_BACKEND=avx9000 with --backend avx2", run_ + ["--events", "10", "--backend", "avx2"], 2, "not a backend", "avx9000",
            env={"VELOBENCH_BACKEND": "avx9000"})
     c.case("a flag given a value beyond 64 bits", run_ + ["--no-physics=99999999999999999999"], 2, "out of range or malformed", "command line")
+    c.case("--time-resolution on events without times", ["validate", "--input", str(data / "bsphiphi.vpev"), "--max-events", "3", "--time-resolution", "0.05"], 2,
+           "its events have no hit times", "bsphiphi.vpev")
+    c.case("--time-resolution with --hits mc", ["validate", "--input", str(data / "bsphiphi.vpev"), "--max-events", "3", "--hits", "mc", "--time-resolution", "0.05"], 2,
+           "give --hits raw", "--time-resolution")
     c.case("--pileup-mix beyond the events", ["validate", "--input", str(data / "bsphiphi.vpev"), "--max-events", "3", "--pileup-mix", "4"], 2,
            "needs at least 4 events", "--pileup-mix")
     c.case("--scan-time-window on events without times", ["validate", "--input", str(data / "bsphiphi.vpev"), "--max-events", "2",

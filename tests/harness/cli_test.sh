@@ -18,7 +18,7 @@ check "truth tracker: 100% efficiency, no fakes" "$py -c 'import json; j=json.lo
 check "validate simd exits 0" "[ $? -eq 0 ]"
 check "validate JSON keys" "$py -c 'import json; j=json.load(open(\"$tmp/simd.json\")); c=j[\"categories\"][\"velo\"]; assert all(k in c for k in (\"reconstructible\",\"reconstructed\",\"efficiency\",\"clones\",\"clone_rate\",\"hit_efficiency\",\"first3_hit_efficiency\",\"last_hit_efficiency\")); assert \"categories_all\" in j and 0<=j[\"fake_rate\"]<=1'"
 "$vb" parameters --json >"$tmp/parameters.json"
-check "validate JSON parameters: every row of velobench parameters, the hits, the preset, the tracker and the search" "$py -c 'import json; p=json.load(open(\"$tmp/simd.json\"))[\"parameters\"]; rows=json.load(open(\"$tmp/parameters.json\")); assert len(rows)>=18; assert set(p)=={r[\"key\"] for r in rows}|{\"hits\",\"preset\",\"tracker\",\"pileup_mix\",\"search\"}, sorted(p); assert p[\"preset\"]==\"default\" and p[\"tracker\"]==\"simd\" and p[\"search\"]==\"all\"'"
+check "validate JSON parameters: every row of velobench parameters, the hits, the preset, the tracker, the search and the time resolution" "$py -c 'import json; p=json.load(open(\"$tmp/simd.json\"))[\"parameters\"]; rows=json.load(open(\"$tmp/parameters.json\")); assert len(rows)>=18; assert set(p)=={r[\"key\"] for r in rows}|{\"hits\",\"preset\",\"tracker\",\"pileup_mix\",\"search\",\"time_resolution\",\"time_resolution_seed\"}, sorted(p); assert p[\"preset\"]==\"default\" and p[\"tracker\"]==\"simd\" and p[\"search\"]==\"all\"'"
 "$vb" validate --input "$src/data/bsphiphi.vpev" --max-events 3 --preset paper --max-scatter-3hits 0.015 --json "$tmp/paper.json" >/dev/null
 check "--preset paper, an option over it" "$py -c 'import json; p=json.load(open(\"$tmp/paper.json\"))[\"parameters\"]; assert p[\"preset\"]==\"paper\" and p[\"seeding_rounds\"]==1 and not p[\"merge_segments\"] and abs(p[\"max_scatter_seeding\"]-0.1)<1e-6 and abs(p[\"max_scatter_3hits\"]-0.015)<1e-6'"
 sed -n '/<!-- parameters:begin -->/,/<!-- parameters:end -->/p' "$src/README.md" | sed '1d;$d' >"$tmp/readme-table.md"
@@ -135,6 +135,9 @@ check "validate --scan-time-window: a row per window" "[ \$? -eq 0 ] && [ \$(gre
 check "import of timed events writes .vpev version 4" "$py -c 'b=open(\"$tmp/u2.vpev\",\"rb\").read(); assert b[8]==4'"
 "$vb" validate --input "$tmp/u2.vpev" --json "$tmp/u2.json" >/dev/null
 check "validate on timed events: efficiency against time, the window recorded" "$py -c 'import json; j=json.load(open(\"$tmp/u2.json\")); t=j[\"efficiency_vs_time\"]; assert sum(t[\"reconstructible\"])==j[\"categories\"][\"velo\"][\"reconstructible\"]>0; assert j[\"parameters\"][\"time_window\"]>0 and j[\"categories\"][\"velo\"][\"efficiency\"]>0.9; assert 0<=j[\"fake_rate_listed\"]<=j[\"fake_rate\"]+1e-12'"
+"$vb" validate --input "$tmp/u2.vpev" --time-resolution 0.05 --json "$tmp/u2-res.json" >/dev/null
+"$vb" validate --input "$tmp/u2.vpev" --time-resolution 0.05 --time-window 0.1 --json "$tmp/u2-res-w.json" >/dev/null
+check "--time-resolution recorded; the window widened by it in quadrature unless given" "$py -c 'import json, math; a=json.load(open(\"$tmp/u2-res.json\"))[\"parameters\"]; b=json.load(open(\"$tmp/u2-res-w.json\"))[\"parameters\"]; assert abs(a[\"time_resolution\"]-0.05)<1e-6 and abs(a[\"time_window\"]-math.hypot(0.1, 3*math.sqrt(2)*0.05))<1e-5, a; assert abs(b[\"time_window\"]-0.1)<1e-6'"
 "$vb" validate --input "$src/data/bsphiphi.vpev" --max-events 5 --json "$tmp/untimed.json" >/dev/null
 check "validate on events without times: no efficiency against time" "$py -c 'import json; assert \"efficiency_vs_time\" not in json.load(open(\"$tmp/untimed.json\"))'"
 

@@ -12,6 +12,7 @@
 #include "events/Digitiser.h"
 #include "events/EventFile.h"
 #include "events/PileupMix.h"
+#include "events/TimeResolution.h"
 #include "reco/Pipeline.h"
 #include "reco/TrackTime.h"
 #include "tests/EveryBackend.h"
@@ -123,6 +124,25 @@ TEST(TrackTime, ConsistentTimesKeepTheTracksAndRandomOnesAreRefused) {
     }
     EXPECT_EQ(filled, timed.cut[int(Category::Velo)].reconstructible);
   }
+}
+
+TEST(TrackTime, ATimeResolutionWellInsideTheWindowKeepsTheTracksAndOneBeyondItLosesThem) {
+  // SP times measured with 10 ps errors: the differences the 0.1 ns window sees grow by a few
+  // tens of ps at most, so the efficiency stays; with 1 ns errors (10 windows) three hits rarely
+  // agree and most tracks are lost.
+  const Backend b = defaultBackend().selected;
+  const Sample& s = sample(Times::Consistent);
+  PipelineConfig config;
+  config.backend = b;
+  config.params.timeWindow = 0.1f;
+  const auto exact = test::reconstructAll(s.geometry, config, s.events).physics;
+  auto smeared = [&](float sigma) {
+    std::vector<Event> events = s.events;
+    smearSuperPixelTimes(events, {sigma, 5});
+    return test::reconstructAll(s.geometry, config, events).physics;
+  };
+  EXPECT_GE(velo(smeared(0.01f)), velo(exact) - 0.5);
+  EXPECT_LT(velo(smeared(1.0f)), 50.0);
 }
 
 TEST(TrackTime, TheWindowSearchKeepsTheTimes) {
