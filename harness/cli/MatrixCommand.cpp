@@ -67,6 +67,7 @@ struct MatrixOptions {
   std::string input, out, gbenchJson, backends = "all", threads = "1,2", candidates = "3", processes = "1", bind = "core", sources = "buffered",
                                         instrumentation = "on", tracker = "simd", preset = "default", gec = "0.07", kernels, pileupMix = "1",
                                         searches = "all", timeWindows;
+  double timeResolution = 0;
   int repetitions = 3;
   std::size_t events = 0;
   std::uint64_t seed = 0;
@@ -79,7 +80,7 @@ struct MatrixOptions {
             {"bind", bind},     {"smt", smt},           {"sources", sources},   {"instrumentation", instrumentation}, {"tracker", tracker},
             {"preset", preset}, {"gec", gec},           {"events", events},     {"repetitions", repetitions},   {"kernels", kernels},
             {"cv_threshold", cvThreshold}, {"frequency_threshold", frequencyThreshold}, {"pileup_mix", pileupMix},
-            {"searches", searches}, {"time_windows", timeWindows}};
+            {"searches", searches}, {"time_windows", timeWindows}, {"time_resolution", timeResolution}};
   }
 };
 
@@ -113,6 +114,9 @@ void addMatrixCommand(CLI::App& app, Common& common) {
       ->capture_default_str();
   cmd->add_option("--time-windows,--time-window", opt->timeWindows,
                   "4D tracking's time windows in ns (comma-separated, e.g. 0,0.1; default: the preset's; used only where the events have hit times)");
+  cmd->add_option("--time-resolution", opt->timeResolution, "Every cell's time resolution on the SP times, ns (velobench run --time-resolution)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1e3));
   cmd->add_option("--instrumentation", opt->instrumentation, "on, off or on,off (event and stage times, counters)")->capture_default_str();
   cmd->add_option("--repetitions,-r", opt->repetitions, "Repetitions of every cell, interleaved")->capture_default_str()->check(CLI::Range(1, 1000));
   cmd->add_option("--events,-e", opt->events, "Events per process and repetition (default as velobench run)")->check(CLI::Range(0.0, 1e8));
@@ -338,6 +342,7 @@ void addMatrixCommand(CLI::App& app, Common& common) {
                                        "--frequency-threshold", std::to_string(o.frequencyThreshold), "--json", json};
       if (c.tracker == "simd") args.insert(args.end(), {"--search", c.search});
       if (!c.timeWindow.empty()) args.insert(args.end(), {"--time-window", c.timeWindow});
+      if (o.timeResolution > 0) args.insert(args.end(), {"--time-resolution", std::to_string(o.timeResolution)});
       if (o.smt) args.push_back("--smt");
       if (!c.instrumentation) args.push_back("--no-instrumentation");
       if (o.events) args.insert(args.end(), {"--events", std::to_string(o.events)});
