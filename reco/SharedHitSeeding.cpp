@@ -1,11 +1,59 @@
 #include "reco/SharedHitSeeding.h"
 
+#include <algorithm>
 #include <cmath>
+#include <numeric>
+#include <tuple>
 
 #include "events/Geometry.h"
 #include "reco/TrackTime.h"
 
 namespace velobench {
+
+namespace {
+
+// The hits of `f` plane by plane sorted by x into `out`, with each plane's z range.
+void sortByX(const SelectedHits& f, SharedHitSeedWorkspace& ws) {
+  SelectedHits& out = ws.byX;
+  const std::size_t n = static_cast<std::size_t>(f.planeStart[kNumPlanes]);
+  for (auto* v : {&out.x, &out.y, &out.z}) v->resize(n);
+  out.hit.resize(n);
+  out.planeStart = f.planeStart;
+  ws.order.resize(n);
+  std::iota(ws.order.begin(), ws.order.end(), 0);
+  for (int p = 0; p < kNumPlanes; ++p) {
+    const auto begin = ws.order.begin() + f.planeStart[p], end = ws.order.begin() + f.planeStart[p + 1];
+    std::sort(begin, end, [&](std::int32_t a, std::int32_t b) { return f.x[a] < f.x[b]; });
+    float lo = 1e30f, hi = -1e30f;
+    for (auto k = f.planeStart[p]; k < f.planeStart[p + 1]; ++k) {
+      const std::int32_t i = ws.order[k];
+      out.x[k] = f.x[i];
+      out.y[k] = f.y[i];
+      out.z[k] = f.z[i];
+      out.hit[k] = f.hit[i];
+      lo = std::min(lo, f.z[i]);
+      hi = std::max(hi, f.z[i]);
+    }
+    ws.zMin[p] = lo;
+    ws.zMax[p] = hi;
+    auto& start = ws.binStart[p];
+    const std::int32_t first = f.planeStart[p], n = f.planeStart[p + 1] - first;
+    std::int32_t k = 0;
+    for (int bin = 0; bin <= SharedHitSeedWorkspace::kXBins; ++bin) {
+      while (k < n && SharedHitSeedWorkspace::xBinOf(out.x[first + k]) < bin) ++k;
+      start[bin] = k;
+    }
+  }
+}
+
+// [first, last) of the plane's sorted hits in the bins that [lo, hi] touches: every hit within
+// [lo, hi], and some beside it.
+std::pair<std::int32_t, std::int32_t> xRange(const SharedHitSeedWorkspace& ws, int plane, float lo, float hi) {
+  const auto& start = ws.binStart[plane];
+  return {start[SharedHitSeedWorkspace::xBinOf(lo)], start[SharedHitSeedWorkspace::xBinOf(hi) + 1]};
+}
+
+}  // namespace
 
 int seedFromTrackFirstHits(const EventHits& hits, const TrackingParameters& params, FreeHits& free, SharedHitSeedWorkspace& ws,
                            TrackList& tracks) {
@@ -27,7 +75,12 @@ int seedFromTrackFirstHits(const EventHits& hits, const TrackingParameters& para
     for (std::int32_t h : ws.firstHit) ws.firstByPlane[next[planeOfModule(hits.module[h])]++] = h;
   }
   auto& available = free.available;
-  const auto& f = free.byPlane;  // may hold hits taken since: the take below checks them
+  // May hold hits taken since: the take below checks them. The window search sorts each plane's
+  // by x and searches only the x ranges the cuts allow: the same triplets (ties are broken by the
+  // hits, not their order), fewer tested.
+  const bool windowed = params.search == Search::Window;
+  if (windowed) sortByX(free.byPlane, ws);
+  const SelectedHits& f = windowed ? ws.byX : free.byPlane;
   ws.triplets.clear();
   const float maxSlope = params.sharedHitSeedMaxSlope, cut = params.maxScatterSharedHitSeed;
   const bool timed = usesTimes(hits, params);
@@ -48,21 +101,36 @@ int seedFromTrackFirstHits(const EventHits& hits, const TrackingParameters& para
       const float cx = hits.x[c], cy = hits.y[c], cz = hits.z[c];
       // The pair's slope is within the cut's reach (under 0.1 mm over 25 mm) of the slope c-b.
       const float reach = maxSlope + 0.005f;
-      for (std::int32_t j = 0; j < nb; ++j) {
+      std::int32_t jBegin = 0, jEnd = nb;
+      if (windowed) {  // |cx - bx| <= reach |cz - bz| <= reach times the farthest z of plane p-1 (1 um of slack for rounding)
+        const float r = reach * std::max(std::abs(cz - ws.zMin[plane - 1]), std::abs(cz - ws.zMax[plane - 1])) + 1e-3f;
+        std::tie(jBegin, jEnd) = xRange(ws, plane - 1, cx - r, cx + r);
+      }
+      for (std::int32_t j = jBegin; j < jEnd; ++j) {
         const float r = reach * std::abs(cz - bz[j]);
         flag[j] = static_cast<int>(std::abs(cx - bx[j]) <= r) & static_cast<int>(std::abs(cy - by[j]) <= r);  // no branch
       }
-      for (std::int32_t j = 0; j < nb; ++j) {
+      for (std::int32_t j = jBegin; j < jEnd; ++j) {
         if (!flag[j]) continue;
         const float dc = cz - bz[j], vx = cx - bx[j], vy = cy - by[j];
+        std::int32_t iBegin = 0, iEnd = na;
+        if (windowed) {
+          // The x part of the cut, (vx da - ux dc)^2 < cut da^2, puts ax within
+          // bx + da (vx +- sqrt(cut)) / dc: linear in da = az - bz, so over the z range of plane p
+          // its ends are at the range's ends (2 um of slack for rounding).
+          const float reachX = std::sqrt(cut), inv = 1.f / dc, lo = (ws.zMin[plane] - bz[j]) * inv, hi = (ws.zMax[plane] - bz[j]) * inv;
+          const float e0 = lo * (vx - reachX), e1 = lo * (vx + reachX), e2 = hi * (vx - reachX), e3 = hi * (vx + reachX);
+          std::tie(iBegin, iEnd) = xRange(ws, plane, bx[j] + std::min(std::min(e0, e1), std::min(e2, e3)) - 2e-3f,
+                                          bx[j] + std::max(std::max(e0, e1), std::max(e2, e3)) + 2e-3f);
+        }
         // The x part of the cut first: almost no pair has a hit of plane p within it.
         std::int32_t near = 0;
-        for (std::int32_t i = 0; i < na; ++i) {
+        for (std::int32_t i = iBegin; i < iEnd; ++i) {
           const float da = az[i] - bz[j], ex = vx * da - (ax[i] - bx[j]) * dc;
           near |= ex * ex < cut * da * da;
         }
         if (!near) continue;
-        for (std::int32_t i = 0; i < na; ++i) {
+        for (std::int32_t i = iBegin; i < iEnd; ++i) {
           const float da = az[i] - bz[j], ux = ax[i] - bx[j], uy = ay[i] - by[j];
           const float ex = vx * da - ux * dc, ey = vy * da - uy * dc;
           const float r = maxSlope * std::abs(da);

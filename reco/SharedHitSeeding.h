@@ -13,7 +13,9 @@
 // more often than a seed's three free hits line up; the measurements behind each choice are in
 // docs/tuning.md. Triplets are taken in increasing scatter while a and b are free; one first hit
 // may be shared by several. Returns the number of tracks added.
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -29,6 +31,19 @@ struct SharedHitSeedWorkspace {
   std::array<std::int32_t, kNumPlanes + 1> firstStart{};
   std::vector<std::int32_t> flags;  // scratch of the searches
   std::vector<ScoredTriplet> triplets;  // the last hit is the shared one
+  // --search window: the free hits of each plane sorted by x (x, y, z, hit and planeStart used),
+  // with each plane's z range.
+  // Fixed-width bins in x over each plane's sorted hits: binStart[plane][k] is the first hit
+  // (relative to the plane's) of bin k or later, so a window's hits are found without a search.
+  static constexpr int kXBins = 128;
+  static constexpr float kXBinWidth = 1.f, kXMin = -64.f;  // mm; the hits outside fall in the end bins
+  // Clamped as a float first, so that no value is out of an int's range; truncation is the
+  // floor for the values >= 0 that it leaves unclamped.
+  static int xBinOf(float x) { return static_cast<int>(std::clamp((x - kXMin) * (1.f / kXBinWidth), 0.f, float(kXBins - 1))); }
+  SelectedHits byX;
+  std::vector<std::int32_t> order;
+  std::array<float, kNumPlanes> zMin{}, zMax{};
+  std::array<std::array<std::int32_t, kXBins + 1>, kNumPlanes> binStart{};
 };
 
 // `free` holds the hits on no track (FreeHits::collect, then cleared of those other steps took);

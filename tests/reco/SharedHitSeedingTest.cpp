@@ -1,7 +1,11 @@
 // Shared-hit seeds (reco/SharedHitSeeding.h) on hand-made inputs.
 #include <gtest/gtest.h>
 
+#include "events/EventFile.h"
+#include "events/PileupMix.h"
+#include "reco/Pipeline.h"
 #include "tests/EveryBackend.h"
+#include "tests/TestData.h"
 #include "tests/reco/TrackingFixtures.h"
 #include "reco/SharedHitSeeding.h"
 
@@ -34,4 +38,34 @@ TEST_P(EveryBackend, SharedHitSeedsPairFreeHitsWithTheFirstHitOfATrack) {
   for (int line : {1, 2}) expected.push_back({ev.at.at({line, 12}), ev.at.at({line, 11}), ev.at.at({0, 10})});
   std::sort(expected.begin(), expected.end());
   EXPECT_EQ(tracksOf(tracks), expected);
+}
+
+TEST(SharedHitSeeding, TheWindowSearchFindsTheSameSeedsOnOverlaidEvents) {
+  // Bundled events overlaid 4 at a time, tracked without shared-hit seeds; then the seeds of the
+  // free hits from both searches: the x windows are bounds the cuts imply, and ties are broken by
+  // hit indices, so the tracks must be the same, track for track.
+  SensorOffsetMap offsets;
+  const auto events = mixPileup(loadEvents(dataPath("bsphiphi.vpev"), dataPath("velo_geometry.bin"), 24, &offsets), 4);
+  const auto geometry = VeloGeometry::load(dataPath("velo_geometry.bin")).withSensorOffsets(offsets);
+  PipelineConfig config;
+  config.backend = defaultBackend().selected;
+  config.params.sharedHitSeeds = false;
+  Reconstruction reco(geometry, config);
+  int seeds = 0;
+  for (const auto& ev : events) {
+    reco.run(ev);
+    TrackList all = reco.tracks(), windowed = reco.tracks();
+    TrackingParameters params;
+    SharedHitSeedWorkspace ws;
+    FreeHits free;
+    free.collect(reco.hits(), all);
+    const int n = seedFromTrackFirstHits(reco.hits(), params, free, ws, all);
+    params.search = Search::Window;
+    free.collect(reco.hits(), windowed);
+    EXPECT_EQ(seedFromTrackFirstHits(reco.hits(), params, free, ws, windowed), n);
+    EXPECT_EQ(all.hits, windowed.hits);
+    EXPECT_EQ(all.scatter, windowed.scatter);
+    seeds += n;
+  }
+  EXPECT_GT(seeds, 100);  // enough seeds for the comparison to mean something
 }
