@@ -342,7 +342,12 @@ void bestHitIn(const PlaneHits& plane, int begin, int end, s::Vf x1, s::Vf y1, s
 // (shareExtensionHits). Candidates that found no hit are kept while they have skipped at most
 // maxSkippedPlanes planes; beyond that they are finished (more than three hits, or three under
 // maxScatter3Hits) or dropped.
-template <bool Timed>
+// Windowed (a plane of kWindowMinHits or more, each module sorted by phi): each vector of
+// candidates searches only the hits of its lanes' phi window per module, from the reach of the
+// larger of the extension and overlap cuts (widenByReach), so the same hits are chosen. The
+// candidates are not sorted: they keep the order of their seeds, which the windowed seeding
+// makes in phi order per plane, so consecutive lanes mostly lie close in phi.
+template <bool Timed, bool Windowed = false>
 void extendCandidates(Candidates& in, PlaneHits& plane, const TrackingParameters& params, TrackingWorkspace& ws, Candidates& next) {
   next.n = 0;
   next.reserve(static_cast<std::size_t>(in.n));
@@ -356,6 +361,7 @@ void extendCandidates(Candidates& in, PlaneHits& plane, const TrackingParameters
   // Pass 1: every candidate's closest hit of each module of the plane: the better one extends
   // it, the other is attached too when close (a particle crossing where the halves overlap).
   const int split = firstOfSecondModule(plane);
+  [[maybe_unused]] const float reach = std::sqrt(std::max(params.maxScatterExtending, params.overlapHits ? params.maxScatterOverlap : 0.f));
   for (int i = 0; i < in.n; i += s::kLanes) {
     const s::Mask tail = s::firstN(in.n - i);
     const s::Vf x0 = s::loadF(in.x0.get() + i, tail, s::setF(0.f)), y0 = s::loadF(in.y0.get() + i, tail, s::setF(0.f));
@@ -371,8 +377,18 @@ void extendCandidates(Candidates& in, PlaneHits& plane, const TrackingParameters
       frame = {s::loadF(in.zBeam.get() + i, tail, s::setF(0.f)), s::loadF(in.flightPerZ.get() + i, tail, s::setF(0.f))};
     }
     BestHit a{s::setF(1e30f), s::setI(0)}, b{s::setF(1e30f), s::setI(0)};
-    bestHitIn<Timed>(plane, 0, split, x1, y1, z1, tx, ty, frame, time, window, a);
-    bestHitIn<Timed>(plane, split, plane.n, x1, y1, z1, tx, ty, frame, time, window, b);
+    if (Windowed && plane.n >= kWindowMinHits) {
+      for (int m = 0; m < 2; ++m) {
+        PhiWindow w;
+        widenByReach(w, tail, x1, y1, z1, tx, ty, plane.zMin[m], plane.zMax[m], reach);
+        PhiRanges r;
+        addPhiRanges(r, plane, m ? split : 0, m ? plane.n : split, w.lo, w.hi);
+        for (int q = 0; q < r.count; ++q) bestHitIn<Timed>(plane, r.begin[q], r.end[q], x1, y1, z1, tx, ty, frame, time, window, m ? b : a);
+      }
+    } else {
+      bestHitIn<Timed>(plane, 0, split, x1, y1, z1, tx, ty, frame, time, window, a);
+      bestHitIn<Timed>(plane, split, plane.n, x1, y1, z1, tx, ty, frame, time, window, b);
+    }
     const s::Mask aFirst = a.scatter <= b.scatter;
     const s::Mask found = tail & (s::select(aFirst, a.scatter, b.scatter) < maxScatter);
     s::storeF(choice.best.get() + i, s::select(found, s::select(aFirst, a.scatter, b.scatter), s::setF(kNoHitScatter)));
@@ -460,6 +476,52 @@ void extendCandidates(Candidates& in, PlaneHits& plane, const TrackingParameters
   removeUsedHits<Timed>(plane);
 }
 
+// The candidates in the order of the phi of their last hit, into `out` (a counting sort into
+// kCandidatePhiBins bins, stable within each): for the windowed extension, whose windows are the
+// union over a vector's lanes. A track from the beam line keeps its phi, so one sort per plane
+// keeps the order nearly right for the next plane too; new seeds are what it puts in place.
+inline constexpr int kCandidatePhiBins = 256;
+template <bool Timed>
+void sortCandidatesByPhi(const Candidates& in, Candidates& out, TrackingWorkspace& ws) {
+  constexpr float kPi = 3.14159265f;
+  const std::size_t n = static_cast<std::size_t>(in.n);
+  ws.candidatePhi.resize(n + s::kLanes);
+  ws.candidateBin.resize(n);
+  for (int i = 0; i < in.n; i += s::kLanes) {
+    const s::Mask tail = s::firstN(in.n - i);
+    s::storeF(ws.candidatePhi.data() + i, tail, fastAtan2(s::loadF(in.y1.get() + i, tail, s::setF(0.f)), s::loadF(in.x1.get() + i, tail, s::setF(1.f))));
+  }
+  ws.binStart.assign(kCandidatePhiBins + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const float f = (ws.candidatePhi[i] + kPi) * (kCandidatePhiBins / (2 * kPi));
+    const int bin = static_cast<int>(std::clamp(f, 0.f, float(kCandidatePhiBins - 1)));
+    ws.candidateBin[i] = bin;
+    ++ws.binStart[bin + 1];
+  }
+  for (int b = 0; b < kCandidatePhiBins; ++b) ws.binStart[b + 1] += ws.binStart[b];
+  out.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto k = static_cast<std::size_t>(ws.binStart[ws.candidateBin[i]]++);
+    out.x0[k] = in.x0[i];
+    out.y0[k] = in.y0[i];
+    out.z0[k] = in.z0[i];
+    out.x1[k] = in.x1[i];
+    out.y1[k] = in.y1[i];
+    out.z1[k] = in.z1[i];
+    out.scatter[k] = in.scatter[i];
+    out.nHits[k] = in.nHits[i];
+    out.skipped[k] = in.skipped[i];
+    out.track[k] = in.track[i];
+    if constexpr (Timed) {
+      out.t[k] = in.t[i];
+      out.tHits[k] = in.tHits[i];
+      out.zBeam[k] = in.zBeam[i];
+      out.flightPerZ[k] = in.flightPerZ[i];
+    }
+  }
+  out.n = in.n;
+}
+
 // Candidates left when the traversal ends are finished by the same rule.
 inline void finishCandidates(Candidates& in, const TrackingParameters& params, TrackingWorkspace& ws) {
   auto& fin = ws.finished;
@@ -497,11 +559,16 @@ void findTracksWith(const EventHits& hits, const TrackingParameters& params, Tra
   load(kNumPlanes - 2, *p1);
   for (int plane = kNumPlanes - 3; plane >= 0; --plane) {
     load(plane, *p2);
-    extendCandidates<Timed>(*cur, *p2, params, ws, *nxt);
+    extendCandidates<Timed, Windowed>(*cur, *p2, params, ws, *nxt);
     std::swap(cur, nxt);
     const std::uint64_t t1 = __rdtsc();
     seedTriplets<N, Timed, Windowed>(*p0, *p1, *p2, params, ws, *cur);
     ws.seedingTicks += __rdtsc() - t1;
+    // The next plane extended with windows: the candidates in phi order for narrow ones.
+    if (Windowed && plane > 0 && cur->n > 4 * s::kLanes && int(hits.planePrefix[plane] - hits.planePrefix[plane - 1]) >= kWindowMinHits) {
+      sortCandidatesByPhi<Timed>(*cur, *nxt, ws);
+      std::swap(cur, nxt);
+    }
     // Pointer rotation: the plane that leaves the window is refilled next.
     PlaneHits* freed = p0;
     p0 = p1;

@@ -37,6 +37,8 @@ struct TrackingWorkspace {
   ExtensionChoices extension;
   std::vector<PhiKey> planeOrder;        // scratch of loadPlaneByPhi
   PhiSortBuffers phiSort;                // scratch of loadPlaneByPhi
+  std::vector<float> candidatePhi;       // scratch of sortCandidatesByPhi
+  std::vector<std::int32_t> candidateBin, binStart;
   // Time stamp counter ticks spent seeding, accumulated until reset by the caller (the rest of
   // the traversal is the extension's).
   std::uint64_t seedingTicks = 0;

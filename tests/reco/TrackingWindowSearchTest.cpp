@@ -34,15 +34,17 @@ Outcome reconstruct(Backend b, Search search, float pairWindow = TrackingParamet
 }
 }  // namespace
 
-// Only the order of the hits differs, which can break an exact tie of two scatters (raw hits sit
-// on the pixel grid, so equal scatters happen) the other way: 24 of the 30 mixed events' 34,885
-// tracks differ, and as many with every window made ten times wider, so it is the order, not
-// the window; one that missed hits under the cut would change far more. Bound: 0.1%.
+// Only the order differs: of the hits (by phi), which can break an exact tie of two scatters
+// (raw hits sit on the pixel grid, so equal scatters happen) the other way, and of the extension's
+// candidates (by phi), which decides which of two candidates takes a hit both want. Measured on
+// the 30 mixed events' 34,885 tracks: 24 differ with the hits reordered alone, 37 with the
+// candidates too, and as many with the extension's windows ten times wider, so it is the order,
+// not the window; with the extension's window cut to 0.3 of its reach 113 differ. Bound: 0.2%.
 TEST_P(EveryBackend, AWholeCirclePairWindowGivesThePapersSearchsTracks) {
   const auto all = reconstruct(GetParam(), Search::All);
   const auto window = reconstruct(GetParam(), Search::Window, 7.f);
   EXPECT_GT(all.physics.tracks, 20000u);
-  EXPECT_LE(test::differingTracks(all.tracks, window.tracks), all.physics.tracks / 1000);
+  EXPECT_LE(test::differingTracks(all.tracks, window.tracks), all.physics.tracks / 500);
   EXPECT_EQ(window.physics.fakes, all.physics.fakes);
 }
 
