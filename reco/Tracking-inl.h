@@ -89,7 +89,7 @@ inline int firstOfSecondModule(const PlaneHits& p) {
 // (one module, sorted by phi), appended to r: two where the window crosses +-pi, the whole
 // module where it is 2 pi wide (or not a number).
 struct PhiRanges {
-  int begin[4] = {0, 0, 0, 0}, end[4] = {0, 0, 0, 0};
+  int begin[6] = {}, end[6] = {};  // two modules, at most three ranges each
   int count = 0;
   void add(int b, int e) {
     if (b >= e) return;
@@ -114,6 +114,26 @@ inline void addPhiRanges(PhiRanges& r, const PlaneHits& p, int from, int to, flo
   } else {
     r.add(lower(lo), upper(hi));
   }
+}
+
+// Index ranges of the hits [from, to) (one module, sorted by phi) that hold the n nearest in phi
+// (circular) to every phi in [lo, hi]: those within n places of where [lo, hi] falls, around the
+// circle, so a nearest-in-phi search over them finds what the module's whole scan finds. In
+// index order, as the whole scan meets them.
+inline void addNearestRanges(PhiRanges& r, const PlaneHits& p, int from, int to, float lo, float hi, int n) {
+  const float* phi = p.phi.get();
+  int b = static_cast<int>(std::lower_bound(phi + from, phi + to, lo) - phi) - n;
+  int e = static_cast<int>(std::upper_bound(phi + from, phi + to, hi) - phi) + n;
+  if (!(lo <= hi) || e - b >= to - from) {
+    r.add(from, to);
+    return;
+  }
+  const int tail = b < from ? from - b : 0, head = e > to ? e - to : 0;  // the parts around the circle
+  b = std::max(b, from);
+  e = std::min(e, to);
+  r.add(from, from + head);
+  r.add(b, e);
+  r.add(to - tail, to);
 }
 
 // Below this many hits a plane is searched whole even with --search window: a scan of a small
@@ -153,9 +173,10 @@ inline void appendHit(TrackPool& pool, int row, int nHits, std::int32_t hit) {
 // candidates, the triplet of least scatter over all p2 hits, kept under maxScatterSeeding.
 // Timed: a pair's beam times agree within the time window, and the third hit's with the pair's
 // mean, on the pair's line (a few more operations and one mask per candidate).
-// Windowed (planes of kWindowMinHits or more, each module sorted by phi): the pair candidates come from the P0 hits within
-// search_pair_phi_window of the vector's P1 hits, the third hits from the P2 hits that can pass the
-// scatter cut (widenByReach: the same triplets as the whole plane gives).
+// Windowed (planes of kWindowMinHits or more, each module sorted by phi): the pair candidates come
+// from the P0 hits within N places of the vector's P1 phis (addNearestRanges), the third hits from
+// the P2 hits that can pass the scatter cut (widenByReach): the same triplets as the whole plane
+// gives.
 template <int N, bool Timed, bool Windowed>
 void bestTriplets(const PlaneHits& p0, const PlaneHits& p1, const PlaneHits& p2, const TrackingParameters& params, SeedChoices& sc) {
   const s::Vf maxScatter = s::setF(params.maxScatterSeeding);
@@ -170,12 +191,11 @@ void bestTriplets(const PlaneHits& p0, const PlaneHits& p1, const PlaneHits& p2,
     if (Windowed && p0.n >= kWindowMinHits) {
       cand = noPhiCandidates<N>();
       PhiWindow w;
-      const s::Vf pairWindow = s::setF(params.searchPairPhiWindow);
-      w.add(tail, phi1 - pairWindow, phi1 + pairWindow);
+      w.add(tail, phi1, phi1);
       const int split0 = firstOfSecondModule(p0);
       PhiRanges r;
-      addPhiRanges(r, p0, 0, split0, w.lo, w.hi);
-      addPhiRanges(r, p0, split0, p0.n, w.lo, w.hi);
+      addNearestRanges(r, p0, 0, split0, w.lo, w.hi, N);
+      addNearestRanges(r, p0, split0, p0.n, w.lo, w.hi, N);
       for (int q = 0; q < r.count; ++q) nearestInPhiOver(cand, phi1, p0.phi.get(), r.begin[q], r.end[q]);
     } else {
       cand = nearestInPhi<N>(phi1, p0.phi.get(), p0.n);

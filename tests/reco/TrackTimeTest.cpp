@@ -80,7 +80,6 @@ Outcome reconstruct(Times mode, Backend b, HitSource hits, float window, Search 
   config.hits = hits;
   config.params.timeWindow = window;
   config.params.search = search;
-  config.params.searchPairPhiWindow = 7.f;  // the whole circle: the window search is then exact
   return test::reconstructAll(s.geometry, config, events);
 }
 double velo(const ValidationResult& r) { return 100 * r.cut[int(Category::Velo)].efficiency(); }

@@ -22,14 +22,13 @@ namespace {
 using Outcome = test::ReconstructionOutcome;
 // The bundled events each overlaid with the next 3 (events/PileupMix.h): planes then hold the
 // 128 hits or more that the window search needs (about 270 on average).
-Outcome reconstruct(Backend b, Search search, float pairWindow = TrackingParameters{}.searchPairPhiWindow) {
+Outcome reconstruct(Backend b, Search search) {
   SensorOffsetMap offsets;
   static const auto events = mixPileup(loadEvents(dataPath("bsphiphi.vpev"), dataPath("velo_geometry.bin"), 30, &offsets), 4);
   static const auto geometry = VeloGeometry::load(dataPath("velo_geometry.bin")).withSensorOffsets(offsets);
   PipelineConfig config;
   config.backend = b;
   config.params.search = search;
-  config.params.searchPairPhiWindow = pairWindow;
   return test::reconstructAll(geometry, config, events);
 }
 }  // namespace
@@ -39,19 +38,14 @@ Outcome reconstruct(Backend b, Search search, float pairWindow = TrackingParamet
 // candidates (by phi), which decides which of two candidates takes a hit both want. Measured on
 // the 30 mixed events' 34,885 tracks: 24 differ with the hits reordered alone, 37 with the
 // candidates too, and as many with the extension's windows ten times wider, so it is the order,
-// not the window; with the extension's window cut to 0.3 of its reach 113 differ. Bound: 0.2%.
-TEST_P(EveryBackend, AWholeCirclePairWindowGivesThePapersSearchsTracks) {
+// not the window; with the extension's window cut to 0.3 of its reach 113 differ, with the pair
+// search's ranges two places short of N 166. Bound: 0.2%.
+TEST_P(EveryBackend, TheWindowSearchGivesThePapersSearchsTracks) {
   const auto all = reconstruct(GetParam(), Search::All);
-  const auto window = reconstruct(GetParam(), Search::Window, 7.f);
+  const auto window = reconstruct(GetParam(), Search::Window);
   EXPECT_GT(all.physics.tracks, 20000u);
   EXPECT_LE(test::differingTracks(all.tracks, window.tracks), all.physics.tracks / 500);
   EXPECT_EQ(window.physics.fakes, all.physics.fakes);
-}
-
-TEST(TrackingWindowSearch, TheDefaultPairWindowKeepsThePhysics) {
-  const Backend b = defaultBackend().selected;
-  const auto all = reconstruct(b, Search::All).physics, window = reconstruct(b, Search::Window).physics;
   for (int c = 0; c < kNumCategories; ++c)
-    EXPECT_NEAR(100 * window.cut[c].efficiency(), 100 * all.cut[c].efficiency(), 0.1) << kCategoryKeys[c];
-  EXPECT_LE(window.fakeRate(), all.fakeRate() + 0.0005);
+    EXPECT_NEAR(100 * window.physics.cut[c].efficiency(), 100 * all.physics.cut[c].efficiency(), 0.05) << kCategoryKeys[c];
 }
