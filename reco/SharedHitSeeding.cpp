@@ -78,7 +78,10 @@ int seedFromTrackFirstHits(const EventHits& hits, const TrackingParameters& para
   // May hold hits taken since: the take below checks them. The window search sorts each plane's
   // by x and searches only the x ranges the cuts allow: the same triplets (ties are broken by the
   // hits, not their order), fewer tested.
-  const bool windowed = params.search == Search::Window;
+  // Under 64 free hits per plane on average the sort costs more than the scans it shortens
+  // (measured against --search all: K = 2 overlays, about 40, 22% slower with it; README).
+  const bool windowed = params.search == Search::Window && free.byPlane.planeStart[kNumPlanes] >= kSharedHitWindowMinFree * kNumPlanes;
+  ws.windowed = windowed;
   if (windowed) sortByX(free.byPlane, ws);
   const SelectedHits& f = windowed ? ws.byX : free.byPlane;
   ws.triplets.clear();

@@ -25,6 +25,9 @@
 
 namespace velobench {
 
+// --search window uses the windows from this many free hits per plane on average.
+inline constexpr int kSharedHitWindowMinFree = 64;
+
 struct SharedHitSeedWorkspace {
   std::vector<std::int32_t> firstHit;      // of each track: its lowest-z hit
   std::vector<std::int32_t> firstByPlane;  // the same, by plane
@@ -35,6 +38,7 @@ struct SharedHitSeedWorkspace {
   // with each plane's z range.
   // Fixed-width bins in x over each plane's sorted hits: binStart[plane][k] is the first hit
   // (relative to the plane's) of bin k or later, so a window's hits are found without a search.
+  bool windowed = false;  // whether the last call searched by windows
   static constexpr int kXBins = 128;
   static constexpr float kXBinWidth = 1.f, kXMin = -64.f;  // mm; the hits outside fall in the end bins
   // Clamped as a float first, so that no value is out of an int's range; truncation is the

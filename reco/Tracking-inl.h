@@ -136,9 +136,9 @@ inline void addNearestRanges(PhiRanges& r, const PlaneHits& p, int from, int to,
   r.add(to - tail, to);
 }
 
-// Below this many hits a plane is searched whole even with --search window: a scan of a small
-// plane costs less than working out the windows (measured at minimum bias, README).
-inline constexpr int kWindowMinHits = 128;
+// A plane is searched with windows when it holds params.windowMinHits hits or more (below, the
+// sort by phi and the windows cost more than the scan saves), and is then loaded sorted by phi.
+inline bool searchedByWindows(int hitsInPlane, const TrackingParameters& params) { return hitsInPlane >= params.windowMinHits; }
 
 // The union over a vector's lanes of the phis a hit may have: lo > hi while no lane is in.
 struct PhiWindow {
@@ -173,7 +173,7 @@ inline void appendHit(TrackPool& pool, int row, int nHits, std::int32_t hit) {
 // candidates, the triplet of least scatter over all p2 hits, kept under maxScatterSeeding.
 // Timed: a pair's beam times agree within the time window, and the third hit's with the pair's
 // mean, on the pair's line (a few more operations and one mask per candidate).
-// Windowed (planes of kWindowMinHits or more, each module sorted by phi): the pair candidates come
+// Windowed (planes of window_min_hits or more, each module sorted by phi): the pair candidates come
 // from the P0 hits within N places of the vector's P1 phis (addNearestRanges), the third hits from
 // the P2 hits that can pass the scatter cut (widenByReach): the same triplets as the whole plane
 // gives.
@@ -188,7 +188,7 @@ void bestTriplets(const PlaneHits& p0, const PlaneHits& p1, const PlaneHits& p2,
     const s::Vf z1 = s::loadF(p1.z.get() + i, tail, s::setF(0.f));
     const s::Vf phi1 = s::loadF(p1.phi.get() + i, tail, s::setF(0.f));
     PhiCandidates<N> cand;
-    if (Windowed && p0.n >= kWindowMinHits) {
+    if (Windowed && searchedByWindows(p0.n, params)) {
       cand = noPhiCandidates<N>();
       PhiWindow w;
       w.add(tail, phi1, phi1);
@@ -223,7 +223,7 @@ void bestTriplets(const PlaneHits& p0, const PlaneHits& p1, const PlaneHits& p2,
     s::Vf best = s::setF(1e30f);
     s::Vi bestJ = s::setI(0), bestI0 = s::setI(0);
     PhiRanges thirds;
-    if (Windowed && p2.n >= kWindowMinHits) {
+    if (Windowed && searchedByWindows(p2.n, params)) {
       const int split2 = firstOfSecondModule(p2);
       for (int m = 0; m < 2; ++m) {
         PhiWindow w;
@@ -362,7 +362,7 @@ void bestHitIn(const PlaneHits& plane, int begin, int end, s::Vf x1, s::Vf y1, s
 // (shareExtensionHits). Candidates that found no hit are kept while they have skipped at most
 // maxSkippedPlanes planes; beyond that they are finished (more than three hits, or three under
 // maxScatter3Hits) or dropped.
-// Windowed (a plane of kWindowMinHits or more, each module sorted by phi): each vector of
+// Windowed (a plane of window_min_hits or more, each module sorted by phi): each vector of
 // candidates searches only the hits of its lanes' phi window per module, from the reach of the
 // larger of the extension and overlap cuts (widenByReach), so the same hits are chosen. The
 // candidates are not sorted: they keep the order of their seeds, which the windowed seeding
@@ -397,7 +397,7 @@ void extendCandidates(Candidates& in, PlaneHits& plane, const TrackingParameters
       frame = {s::loadF(in.zBeam.get() + i, tail, s::setF(0.f)), s::loadF(in.flightPerZ.get() + i, tail, s::setF(0.f))};
     }
     BestHit a{s::setF(1e30f), s::setI(0)}, b{s::setF(1e30f), s::setI(0)};
-    if (Windowed && plane.n >= kWindowMinHits) {
+    if (Windowed && searchedByWindows(plane.n, params)) {
       for (int m = 0; m < 2; ++m) {
         PhiWindow w;
         widenByReach(w, tail, x1, y1, z1, tx, ty, plane.zMin[m], plane.zMax[m], reach);
@@ -565,7 +565,7 @@ void findTracksWith(const EventHits& hits, const TrackingParameters& params, Tra
   auto load = [&](int plane, PlaneHits& p) {
     // A plane too small for the windows is loaded as it is (it never grows, so none of the
     // windowed paths, which need the phi order, meets it).
-    if (Windowed && int(hits.planePrefix[plane + 1] - hits.planePrefix[plane]) >= kWindowMinHits) loadPlaneByPhi(hits, plane, p, ws.planeOrder, ws.phiSort);
+    if (Windowed && searchedByWindows(int(hits.planePrefix[plane + 1] - hits.planePrefix[plane]), params)) loadPlaneByPhi(hits, plane, p, ws.planeOrder, ws.phiSort);
     else loadPlane(hits, plane, p);
   };
   load(kNumPlanes - 1, ws.planes[0]);
@@ -585,7 +585,7 @@ void findTracksWith(const EventHits& hits, const TrackingParameters& params, Tra
     seedTriplets<N, Timed, Windowed>(*p0, *p1, *p2, params, ws, *cur);
     ws.seedingTicks += __rdtsc() - t1;
     // The next plane extended with windows: the candidates in phi order for narrow ones.
-    if (Windowed && plane > 0 && cur->n > 4 * s::kLanes && int(hits.planePrefix[plane] - hits.planePrefix[plane - 1]) >= kWindowMinHits) {
+    if (Windowed && plane > 0 && cur->n > 4 * s::kLanes && searchedByWindows(int(hits.planePrefix[plane] - hits.planePrefix[plane - 1]), params)) {
       sortCandidatesByPhi<Timed>(*cur, *nxt, ws);
       std::swap(cur, nxt);
     }

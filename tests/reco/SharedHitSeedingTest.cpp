@@ -51,7 +51,7 @@ TEST(SharedHitSeeding, TheWindowSearchFindsTheSameSeedsOnOverlaidEvents) {
   config.backend = defaultBackend().selected;
   config.params.sharedHitSeeds = false;
   Reconstruction reco(geometry, config);
-  int seeds = 0;
+  int seeds = 0, windowedEvents = 0;
   for (const auto& ev : events) {
     reco.run(ev);
     TrackList all = reco.tracks(), windowed = reco.tracks();
@@ -63,9 +63,11 @@ TEST(SharedHitSeeding, TheWindowSearchFindsTheSameSeedsOnOverlaidEvents) {
     params.search = Search::Window;
     free.collect(reco.hits(), windowed);
     EXPECT_EQ(seedFromTrackFirstHits(reco.hits(), params, free, ws, windowed), n);
+    windowedEvents += ws.windowed;
     EXPECT_EQ(all.hits, windowed.hits);
     EXPECT_EQ(all.scatter, windowed.scatter);
     seeds += n;
   }
   EXPECT_GT(seeds, 100);  // enough seeds for the comparison to mean something
+  EXPECT_GT(windowedEvents, 3);  // and the windows were used
 }

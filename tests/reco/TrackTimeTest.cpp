@@ -80,6 +80,7 @@ Outcome reconstruct(Times mode, Backend b, HitSource hits, float window, Search 
   config.hits = hits;
   config.params.timeWindow = window;
   config.params.search = search;
+  config.params.windowMinHits = 128;  // windows on most planes of these overlays (about 270 hits each)
   return test::reconstructAll(s.geometry, config, events);
 }
 double velo(const ValidationResult& r) { return 100 * r.cut[int(Category::Velo)].efficiency(); }
@@ -146,7 +147,7 @@ TEST(TrackTime, ATimeResolutionWellInsideTheWindowKeepsTheTracksAndOneBeyondItLo
 
 TEST(TrackTime, TheWindowSearchKeepsTheTimes) {
   // Timed and windowed together (the SIMD tracker's fourth variant), on 8 events each overlaid
-  // with 3 more so that planes hold the window search's 128 hits or more: the same tracks as the
+  // with 3 more so that planes hold the 128 hits or more the windows are asked from: the same tracks as the
   // timed search over whole planes, but for ties broken in another hit order.
   const Backend b = defaultBackend().selected;
   const auto all = reconstruct(Times::Consistent, b, HitSource::Raw, 0.1f, Search::All, 4);

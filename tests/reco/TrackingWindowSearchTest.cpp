@@ -21,7 +21,7 @@ using velobench::test::dataPath;
 namespace {
 using Outcome = test::ReconstructionOutcome;
 // The bundled events each overlaid with the next 3 (events/PileupMix.h): planes then hold the
-// 128 hits or more that the window search needs (about 270 on average).
+// 128 hits or more that the windows are asked from here (about 270 on average).
 Outcome reconstruct(Backend b, Search search) {
   SensorOffsetMap offsets;
   static const auto events = mixPileup(loadEvents(dataPath("bsphiphi.vpev"), dataPath("velo_geometry.bin"), 30, &offsets), 4);
@@ -29,6 +29,7 @@ Outcome reconstruct(Backend b, Search search) {
   PipelineConfig config;
   config.backend = b;
   config.params.search = search;
+  config.params.windowMinHits = 128;  // windows on most planes of these overlays (about 270 hits each)
   return test::reconstructAll(geometry, config, events);
 }
 }  // namespace
