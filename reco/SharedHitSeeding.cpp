@@ -85,7 +85,7 @@ int seedFromTrackFirstHits(const EventHits& hits, const TrackingParameters& para
   if (windowed) sortByX(free.byPlane, ws);
   const SelectedHits& f = windowed ? ws.byX : free.byPlane;
   ws.triplets.clear();
-  const float maxSlope = params.sharedHitSeedMaxSlope, cut = params.maxScatterSharedHitSeed;
+  const float maxSlope = params.sharedHitSeedMaxSlope, cut = params.maxScatterSharedHitSeed, reachX = std::sqrt(cut);
   const bool timed = usesTimes(hits, params);
   // From the shared hit c (plane p-2) and a free hit b (p-1) out to the free hits a of plane p:
   // there are fewer first hits than free ones. With the offsets u = a - b, v = c - b in (x, y)
@@ -121,7 +121,7 @@ int seedFromTrackFirstHits(const EventHits& hits, const TrackingParameters& para
           // The x part of the cut, (vx da - ux dc)^2 < cut da^2, puts ax within
           // bx + da (vx +- sqrt(cut)) / dc: linear in da = az - bz, so over the z range of plane p
           // its ends are at the range's ends (2 um of slack for rounding).
-          const float reachX = std::sqrt(cut), inv = 1.f / dc, lo = (ws.zMin[plane] - bz[j]) * inv, hi = (ws.zMax[plane] - bz[j]) * inv;
+          const float inv = 1.f / dc, lo = (ws.zMin[plane] - bz[j]) * inv, hi = (ws.zMax[plane] - bz[j]) * inv;
           const float e0 = lo * (vx - reachX), e1 = lo * (vx + reachX), e2 = hi * (vx - reachX), e3 = hi * (vx + reachX);
           std::tie(iBegin, iEnd) = xRange(ws, plane, bx[j] + std::min(std::min(e0, e1), std::min(e2, e3)) - 2e-3f,
                                           bx[j] + std::max(std::max(e0, e1), std::max(e2, e3)) + 2e-3f);

@@ -34,11 +34,11 @@ struct SharedHitSeedWorkspace {
   std::array<std::int32_t, kNumPlanes + 1> firstStart{};
   std::vector<std::int32_t> flags;  // scratch of the searches
   std::vector<ScoredTriplet> triplets;  // the last hit is the shared one
-  // --search window: the free hits of each plane sorted by x (x, y, z, hit and planeStart used),
-  // with each plane's z range.
-  // Fixed-width bins in x over each plane's sorted hits: binStart[plane][k] is the first hit
-  // (relative to the plane's) of bin k or later, so a window's hits are found without a search.
   bool windowed = false;  // whether the last call searched by windows
+  // --search window: the free hits of each plane sorted by x (x, y, z, hit and planeStart used),
+  // with each plane's z range, and fixed-width bins in x over them: binStart[plane][k] is the
+  // first hit (relative to the plane's) of bin k or later, so a window's hits are found without a
+  // search.
   static constexpr int kXBins = 128;
   static constexpr float kXBinWidth = 1.f, kXMin = -64.f;  // mm; the hits outside fall in the end bins
   // Clamped as a float first, so that no value is out of an int's range; truncation is the

@@ -365,8 +365,8 @@ void bestHitIn(const PlaneHits& plane, int begin, int end, s::Vf x1, s::Vf y1, s
 // Windowed (a plane of window_min_hits or more, each module sorted by phi): each vector of
 // candidates searches only the hits of its lanes' phi window per module, from the reach of the
 // larger of the extension and overlap cuts (widenByReach), so the same hits are chosen. The
-// candidates are not sorted: they keep the order of their seeds, which the windowed seeding
-// makes in phi order per plane, so consecutive lanes mostly lie close in phi.
+// union over a vector's lanes is narrow because the traversal puts the candidates in phi order
+// before such a plane (sortCandidatesByPhi).
 template <bool Timed, bool Windowed = false>
 void extendCandidates(Candidates& in, PlaneHits& plane, const TrackingParameters& params, TrackingWorkspace& ws, Candidates& next) {
   next.n = 0;

@@ -161,12 +161,14 @@ void addMatrixCommand(CLI::App& app, Common& common) {
     for (const auto& s : searches)
       if (s != "all" && s != "window") throwInputError("--searches", "'" + s + "' is not all or window");
     // Kept as written (the cell ids carry them), checked as numbers.
-    std::vector<std::string> timeWindows = o.timeWindows.empty() ? std::vector<std::string>{""} : splitList(o.timeWindows);
-    for (auto& w : timeWindows) {
-      if (o.timeWindows.empty()) break;
-      w.erase(std::remove(w.begin(), w.end(), ' '), w.end());
-      const std::vector<float> value = parseFloatList("--time-windows", w);
-      if (value.size() != 1 || !(value[0] >= 0) || !std::isfinite(value[0])) throwInputError("--time-windows", "'" + w + "' ns is not a window (0 for none, or positive)");
+    std::vector<std::string> timeWindows = {""};  // "": the preset's
+    if (!o.timeWindows.empty()) {
+      timeWindows = splitList(o.timeWindows);
+      for (auto& w : timeWindows) {
+        w.erase(std::remove(w.begin(), w.end(), ' '), w.end());
+        const std::vector<float> value = parseFloatList("--time-windows", w);
+        if (value.size() != 1 || !(value[0] >= 0) || !std::isfinite(value[0])) throwInputError("--time-windows", "'" + w + "' ns is not a window (0 for none, or positive)");
+      }
     }
     for (const auto& t : trackers)
       if (t != "simd" && t != "sbp-fast" && t != "sbp-best") throwInputError("--trackers", "'" + t + "' is not simd, sbp-fast or sbp-best");
