@@ -49,6 +49,7 @@ TrackingParameters trackingPreset(const std::string& name) {
     p.overlapSeeds = false;
     p.sharedHitSeeds = false;
     p.timeWindow = 0.f;  // the paper tracks in three dimensions
+    p.search = Search::All;  // and tests every hit of a plane
     return p;
   }
   throw std::invalid_argument("unknown preset '" + name + "' (default, paper)");

@@ -55,7 +55,10 @@ struct TrackingParameters {
 #define VELOBENCH_MEMBER_(type, member, key, value, unit, meaning) type member = value;
   VELOBENCH_TRACKING_PARAMETERS(VELOBENCH_MEMBER_)
 #undef VELOBENCH_MEMBER_
-  Search search = Search::All;  // --search, beside the list: a choice of algorithm, not a number
+  // --search, beside the list: a choice of algorithm, not a number. The windows give the paper's
+  // tracks (README, "The window search") and apply only to planes of --window-min-hits hits or more,
+  // so below that occupancy the two are one algorithm.
+  Search search = Search::Window;
 };
 
 // One row of the list, with a pointer to its member.

@@ -66,7 +66,7 @@ struct CellSpec {
 struct MatrixOptions {
   std::string input, out, gbenchJson, backends = "all", threads = "1,2", candidates = "3", processes = "1", bind = "core", sources = "buffered",
                                         instrumentation = "on", tracker = "simd", preset = "default", gec = "0.07", kernels, pileupMix = "1",
-                                        searches = "all", timeWindows;
+                                        searches, timeWindows;  // searches: empty for the preset's
   double timeResolution = 0;
   int repetitions = 3;
   std::size_t events = 0;
@@ -110,8 +110,8 @@ void addMatrixCommand(CLI::App& app, Common& common) {
   cmd->add_flag("--smt", opt->smt, "A core's second hardware thread before the next core");
   cmd->add_option("--sources", opt->sources, "Event sources: buffered, direct")->capture_default_str();
   cmd->add_option("--pileup-mix", opt->pileupMix, "Events overlaid per event (comma-separated, e.g. 1,2,4,8: occupancy as a variable)")->capture_default_str();
-  cmd->add_option("--searches,--search", opt->searches, "The SIMD tracker's searches: all, window or all,window (velobench run --search)")
-      ->capture_default_str();
+  cmd->add_option("--searches,--search", opt->searches,
+                  "The SIMD tracker's searches: all, window or all,window (velobench run --search; default: the preset's)");
   cmd->add_option("--time-windows,--time-window", opt->timeWindows,
                   "4D tracking's time windows in ns (comma-separated, e.g. 0,0.1; default: the preset's; used only where the events have hit times)");
   cmd->add_option("--time-resolution", opt->timeResolution, "Every cell's time resolution on the SP times, ns (velobench run --time-resolution)")
@@ -136,6 +136,7 @@ void addMatrixCommand(CLI::App& app, Common& common) {
   cmd->add_flag("--dry-run", opt->dryRun, "Print the cells and the estimated time, run nothing");
   cmd->callback([opt, &common] {
     MatrixOptions& o = *opt;
+    if (o.searches.empty()) o.searches = searchName(trackingPreset(o.preset).search);  // recorded as run, for --resume
     if (o.out.empty() && !o.dryRun) throwInputError("--out", "a results file is required (or --dry-run)");
     if (o.out == "-") throwInputError("--out", "a matrix writes its file after every repetition and resumes from it: give a file, not -");
     if (o.gbenchJson == "-") reserveStdoutForData();

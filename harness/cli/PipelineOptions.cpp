@@ -19,8 +19,7 @@ void PipelineOptions::add(CLI::App* cmd, const char* defaultGec, bool withTruthT
       ->check(CLI::IsMember(trackers));
   cmd->add_option("--search", search,
                   "The SIMD tracker's searches: all (every hit of a plane, the paper) or window (a plane sorted by phi, the hits of a window "
-                  "around each vector of candidates)")
-      ->capture_default_str()
+                  "around each vector of candidates; default: the preset's, window for default, all for paper)")
       ->check(CLI::IsMember({"all", "window"}));
   std::vector<std::string> names;
   for (Backend b : kAllBackends) names.push_back(backendName(b));
@@ -107,7 +106,7 @@ TrackingParameters PipelineOptions::parameters() const {
   // quadrature to the exact times' window: 3 sigma of the difference of two hits' errors.
   if (timeResolution.on() && p.timeWindow > 0 && !givenOption(&TrackingParameters::timeWindow))
     p.timeWindow = static_cast<float>(std::hypot(double(p.timeWindow), 3.0 * std::sqrt(2.0) * timeResolution.sigma));
-  p.search = parseSearch(search);
+  if (!search.empty()) p.search = parseSearch(search);
   return p;
 }
 
@@ -142,7 +141,7 @@ nlohmann::json PipelineOptions::parametersJson() const {
   j["pileup_mix"] = pileupMix;
   j["preset"] = preset;
   j["tracker"] = tracker;
-  j["search"] = search;
+  j["search"] = searchName(p.search);
   j["time_resolution"] = timeResolution.sigma;
   j["time_resolution_seed"] = timeResolution.seed;
   return j;

@@ -20,7 +20,7 @@ struct PipelineOptions {
   std::uint64_t gecMaxSps = 0;
   std::string hits = "raw";
   std::string tracker = "simd";  // simd, sbp-fast, sbp-best (and truth for validate)
-  std::string search = "all";    // the SIMD tracker's searches: all, window
+  std::string search;            // the SIMD tracker's searches: all, window; empty: the preset's
   int pileupMix = 1;             // events overlaid per event (events/PileupMix.h)
   TimeResolution timeResolution;  // on the SP times (events/TimeResolution.h)
 

@@ -59,7 +59,8 @@ std::string RunOptions::cellId(Backend selected) const {
   std::string id = prefix + std::string(backendName(selected)) + "/t" + std::to_string(threads) + "/N" + std::to_string(pipeline.candidates) + "/p" +
                    std::to_string(processes) + "/" + bind + (smtFirst ? "+smt" : "") + "/" + source;
   if (pipeline.pileupMix > 1) id += "/mix" + std::to_string(pipeline.pileupMix);
-  if (pipeline.tracker == "simd" && pipeline.search != "all") id += "/" + pipeline.search;
+  // "/window" since before it was the default: a cell id keeps meaning what it meant.
+  if (pipeline.tracker == "simd" && pipeline.parameters().search != Search::All) id += std::string("/") + searchName(pipeline.parameters().search);
   if (!instrumentation) id += "/uninstrumented";
   return id;
 }
@@ -80,7 +81,7 @@ nlohmann::json RunOptions::configJson(const BackendChoice& choice) const {
           {"hits", pipeline.hits},
           {"tracker", pipeline.tracker},
           {"pileup_mix", pipeline.pileupMix},
-          {"search", pipeline.search},
+          {"search", searchName(pipeline.parameters().search)},
           {"time_window", pipeline.parameters().timeWindow}};
 }
 

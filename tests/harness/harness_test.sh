@@ -82,12 +82,12 @@ check "and by the Python reader" "[ $? -eq 2 ] && grep -q 'schema version 99' $t
 
 # A matrix of the three trackers: the Search by Pair cells once each, on scalar.
 "$vb" matrix --trackers simd,sbp-fast,sbp-best --backends avx2 --threads 1 --candidates 1,3 -r 1 --events 150 --out "$tmp/trackers.json" >/dev/null 2>&1
-check "trackers in one matrix" "valid $tmp/trackers.json && $py -c 'import json; ids=sorted(c[\"id\"] for c in json.load(open(\"$tmp/trackers.json\"))[\"cells\"]); assert ids==[\"avx2/t1/N1/p1/buffered\",\"avx2/t1/N3/p1/buffered\",\"sbp-best/scalar/t1/N1/p1/buffered\",\"sbp-fast/scalar/t1/N1/p1/buffered\"], ids'"
+check "trackers in one matrix" "valid $tmp/trackers.json && $py -c 'import json; ids=sorted(c[\"id\"] for c in json.load(open(\"$tmp/trackers.json\"))[\"cells\"]); assert ids==[\"avx2/t1/N1/p1/buffered/window\",\"avx2/t1/N3/p1/buffered/window\",\"sbp-best/scalar/t1/N1/p1/buffered\",\"sbp-fast/scalar/t1/N1/p1/buffered\"], ids'"
 
 # Occupancy as a variable: a matrix over --pileup-mix records the hits per event of each cell,
 # about K times the sample's (fewer where two events hit one pixel), and the analysis fits a curve.
 "$vb" matrix --backends avx2 --threads 1 --pileup-mix 1,2,4 -r 1 --events 150 --gec off --out "$tmp/mix.json" >/dev/null 2>&1
-check "matrix --pileup-mix: cells per K, hits per event about K times" "valid $tmp/mix.json && $py -c 'import json; c={x[\"config\"][\"pileup_mix\"]: x for x in json.load(open(\"$tmp/mix.json\"))[\"cells\"]}; assert sorted(c)==[1,2,4] and c[2][\"id\"].endswith(\"/mix2\"); h={k: v[\"occupancy\"][\"hits_per_event\"] for k, v in c.items()}; assert 1.8 < h[2]/h[1] <= 2.0 and 3.5 < h[4]/h[1] <= 4.0, h'"
+check "matrix --pileup-mix: cells per K, hits per event about K times" "valid $tmp/mix.json && $py -c 'import json; c={x[\"config\"][\"pileup_mix\"]: x for x in json.load(open(\"$tmp/mix.json\"))[\"cells\"]}; assert sorted(c)==[1,2,4] and c[2][\"id\"].endswith(\"/mix2/window\"); h={k: v[\"occupancy\"][\"hits_per_event\"] for k, v in c.items()}; assert 1.8 < h[2]/h[1] <= 2.0 and 3.5 < h[4]/h[1] <= 4.0, h'"
 check "the occupancy curve: an exponent per stage" "$py $src/analysis/occupancy.py $tmp/mix.json | grep -q 'exponents: preparation'"
 
 # The SIMD tracker's variants as matrix dimensions: each cell's run tracks with its own search and

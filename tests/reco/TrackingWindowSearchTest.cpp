@@ -1,7 +1,6 @@
 // The window search (--search window, reco/Tracking-inl.h): each module's hits sorted by phi and
-// the seeding's searches over the hits of a window. The third-hit window follows from the seeding
-// cut, so with a pair window of the whole circle the tracks are the paper's search's; the default
-// pair window changes the physics by little (README).
+// every search over the hits of a window that holds whatever the cuts could take, so the tracks are
+// the paper's search's but for the order in which ties are met (README, "The window search").
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -22,15 +21,32 @@ namespace {
 using Outcome = test::ReconstructionOutcome;
 // The bundled events each overlaid with the next 3 (events/PileupMix.h): planes then hold the
 // 128 hits or more that the windows are asked from here (about 270 on average).
-Outcome reconstruct(Backend b, Search search) {
-  SensorOffsetMap offsets;
-  static const auto events = mixPileup(loadEvents(dataPath("bsphiphi.vpev"), dataPath("velo_geometry.bin"), 30, &offsets), 4);
-  static const auto geometry = VeloGeometry::load(dataPath("velo_geometry.bin")).withSensorOffsets(offsets);
+struct Sample {
+  std::vector<Event> events;
+  VeloGeometry geometry;
+};
+const Sample& bundledEvents(int pileupMix) {
+  static const Sample mixed = [] {
+    SensorOffsetMap offsets;
+    auto events = mixPileup(loadEvents(dataPath("bsphiphi.vpev"), dataPath("velo_geometry.bin"), 30, &offsets), 4);
+    return Sample{std::move(events), VeloGeometry::load(dataPath("velo_geometry.bin")).withSensorOffsets(offsets)};
+  }();
+  static const Sample plain = [] {
+    SensorOffsetMap offsets;
+    auto events = loadEvents(dataPath("bsphiphi.vpev"), dataPath("velo_geometry.bin"), 30, &offsets);
+    return Sample{std::move(events), VeloGeometry::load(dataPath("velo_geometry.bin")).withSensorOffsets(offsets)};
+  }();
+  return pileupMix == 4 ? mixed : plain;
+}
+
+// windowMinHits 128: windows on most planes of the overlays (about 270 hits each).
+Outcome reconstruct(Backend b, Search search, int pileupMix = 4, int windowMinHits = 128) {
+  const Sample& s = bundledEvents(pileupMix);
   PipelineConfig config;
   config.backend = b;
   config.params.search = search;
-  config.params.windowMinHits = 128;  // windows on most planes of these overlays (about 270 hits each)
-  return test::reconstructAll(geometry, config, events);
+  config.params.windowMinHits = windowMinHits;
+  return test::reconstructAll(s.geometry, config, s.events);
 }
 }  // namespace
 
@@ -49,4 +65,18 @@ TEST_P(EveryBackend, TheWindowSearchGivesThePapersSearchsTracks) {
   EXPECT_EQ(window.physics.fakes, all.physics.fakes);
   for (int c = 0; c < kNumCategories; ++c)
     EXPECT_NEAR(100 * window.physics.cut[c].efficiency(), 100 * all.physics.cut[c].efficiency(), 0.05) << kCategoryKeys[c];
+}
+
+// Why the window search can be the default: at today's occupancy (about 70 hits per plane, under
+// the default --window-min-hits, and too few free hits for the shared-hit windows) it runs the
+// paper's scans themselves, so its tracks are the paper's to the last one, order included.
+TEST_P(EveryBackend, TheDefaultWindowSearchIsThePapersSearchAtMinimumBias) {
+  const int defaultMinHits = TrackingParameters{}.windowMinHits;
+  EXPECT_EQ(TrackingParameters{}.search, Search::Window);
+  EXPECT_EQ(trackingPreset("paper").search, Search::All);
+  const auto all = reconstruct(GetParam(), Search::All, 1, defaultMinHits);
+  const auto window = reconstruct(GetParam(), Search::Window, 1, defaultMinHits);
+  EXPECT_GT(all.physics.tracks, 2000u);
+  EXPECT_EQ(test::differingTracks(all.tracks, window.tracks), 0u);
+  EXPECT_EQ(window.physics.tracks, all.physics.tracks);
 }
