@@ -1,6 +1,7 @@
 #include "reco/Clustering.h"
 
 #include <algorithm>
+#include <array>
 #include <limits>
 
 #include "events/SuperPixel.h"
@@ -8,146 +9,213 @@
 
 namespace velobench {
 
-namespace {
-std::int32_t findRoot(std::vector<std::int32_t>& parent, std::int32_t i) {
-  while (parent[i] != i) {
-    parent[i] = parent[parent[i]];
-    i = parent[i];
-  }
-  return i;
+void ClusterStage::ensure(std::size_t capacity) {
+  if (x.size() >= capacity) return;
+  const std::size_t grown = std::max(capacity, 2 * x.size());
+  for (auto* v : {&x, &y, &z, &t}) v->resize(grown);
+  id.resize(grown);
+  module.resize(grown);
 }
-}  // namespace
 
-void clusterSensor(int sensor, std::span<const std::uint32_t> bank, std::uint8_t version, const VeloGeometry& geometry,
-                   ClusteringWorkspace& ws, EventHits& hits, BankErrors& errors, std::span<const float> times) {
-  if (bank.empty()) return;
-  const bool timed = times.size() == bank.size();
-  if (version != kVpBankVersion) {
-    ++errors.unknownVersion;
-    return;
-  }
+void ClusterStage::appendTo(EventHits& hits, bool timed) const {
+  hits.x.insert(hits.x.end(), x.begin(), x.begin() + n);
+  hits.y.insert(hits.y.end(), y.begin(), y.begin() + n);
+  hits.z.insert(hits.z.end(), z.begin(), z.begin() + n);
+  hits.id.insert(hits.id.end(), id.begin(), id.begin() + n);
+  hits.module.insert(hits.module.end(), module.begin(), module.begin() + n);
+  if (timed) hits.t.insert(hits.t.end(), t.begin(), t.begin() + n);
+}
+
+namespace {
+static_assert(kSpRows == 64, "a column of SPs is one 64-bit word");
+constexpr std::uint32_t gridCell(int column, int row) { return std::uint32_t(column * kSpRows + row); }
+constexpr int columnOfCell(std::uint32_t cell) { return int(cell / kSpRows); }
+constexpr int rowOfCell(std::uint32_t cell) { return int(cell % kSpRows); }
+
+// The linked SPs among the neighbours later in (column, row) order, as bits 0..3 for the
+// directions 4..7 of kSpNeighbours: (0, +1), (+1, -1), (+1, 0), (+1, +1). Each pair is tested once.
+inline unsigned laterLinkedNeighbours(const std::uint64_t* linked, int c, int r) {
+  const unsigned above = unsigned((linked[c] >> r) >> 1) & 1u;  // row r + 1; none past row 63
+  const std::uint64_t next = linked[c + 1];                   // column 384 is the empty border
+  const unsigned right = unsigned(r > 0 ? next >> (r - 1) : next << 1) & 7u;  // rows r - 1 .. r + 1
+  return above | right << 1;
+}
+
+// One sensor's clusters onto the stage. Isolated SPs (flagged by the front end, about half of
+// them) are resolved from the lookup tables in the same pass that validates the words; the others
+// go to the grid and the union-find. Timed is a template argument so that the untimed banks of
+// every Run 3 event carry no time branch in the loops.
+template <bool Timed>
+void clusterSensorOnto(int sensor, std::span<const std::uint32_t> bank, const VeloGeometry& geometry, ClusteringWorkspace& ws,
+                       BankErrors& errors, std::span<const float> times) {
   const SpTables& t = spTables();
   std::size_t count = bank[0];
   if (count > bank.size() - 1) {
     ++errors.countPastEnd;
     count = bank.size() - 1;
   }
-  if (ws.grid.size() != std::size_t(kSpColumns) * kSpRows) ws.grid.assign(std::size_t(kSpColumns) * kSpRows, -1);
+  if (ws.grid.size() != std::size_t(kSpColumns) * kSpRows) {
+    ws.grid.assign(std::size_t(kSpColumns) * kSpRows, -1);
+    ws.occupied.assign(kSpColumns + 1, 0);
+    ws.linked.assign(kSpColumns + 1, 0);
+  }
+  // Room for every SP of the bank, at most two components each: written by index below.
+  if (ws.usedCells.size() < count) ws.usedCells.resize(count);
+  if (ws.subs.size() < 2 * count) {
+    ws.subs.resize(2 * count);
+    ws.parent.resize(2 * count);
+    ws.sums.resize(2 * count);
+    if constexpr (Timed) ws.subTime.resize(2 * count);
+  }
+  if (Timed && ws.subTime.size() < ws.subs.size()) ws.subTime.resize(ws.subs.size());
+  ClusterStage& out = ws.stage;
+  out.ensure(out.n + 2 * count);
+  const std::uint8_t module = static_cast<std::uint8_t>(moduleOfSensor(sensor));
+  std::int32_t* const grid = ws.grid.data();
+  std::uint64_t* const occupied = ws.occupied.data();
+  std::uint64_t* const linked = ws.linked.data();
 
   auto emit = [&](float sumCol, float sumRow, float n, std::uint32_t minChannel, float time) {
     const float lx = geometry.localXOfColumn(sumCol / n);
     const float ly = VeloGeometry::localYOfRow(sumRow / n);
     const Point3 g = geometry.localToGlobal(sensor, lx, ly);
-    hits.push(g.x, g.y, g.z, static_cast<std::int32_t>(minChannel), moduleOfSensor(sensor));
-    if (timed) hits.t.push_back(time);
+    const std::size_t k = out.n++;
+    out.x[k] = g.x;
+    out.y[k] = g.y;
+    out.z[k] = g.z;
+    out.id[k] = static_cast<std::int32_t>(minChannel);
+    out.module[k] = module;
+    if constexpr (Timed) out.t[k] = time;
   };
   auto minChannelOf = [&](int spCol, int spRow, std::uint8_t mask) {
     const int bit = __builtin_ctz(mask);
     return channelId(sensor, 2 * spCol + (bit >> 2), 4 * spRow + (bit & 3));
   };
 
-  // Pass 1: validate words, resolve isolated SPs, register the others in the grid.
-  ws.spWords.clear();
-  ws.spTimes.clear();
+  // Pass 1: validate words, resolve isolated SPs, register the others in the grid (every SP is
+  // marked there, for the duplicate check).
+  std::size_t used = 0, nSub = 0;
   for (std::size_t k = 1; k <= count; ++k) {
     const std::uint32_t w = bank[k];
     if (!spReservedBitsClear(w) || spColumn(w) >= kSpColumns) {
       ++errors.outOfRange;
       continue;
     }
-    if (spMask(w) == 0) {
+    const std::uint8_t mask = spMask(w);
+    if (mask == 0) {
       ++errors.emptySpWords;
       continue;
     }
-    const std::size_t cell = std::size_t(spColumn(w)) * kSpRows + spRow(w);
-    if (ws.grid[cell] != -1) {
+    const int c = spColumn(w), r = spRow(w);
+    const std::uint64_t bit = std::uint64_t(1) << r;
+    if (occupied[c] & bit) {
       ++errors.duplicatedSps;
       continue;
     }
-    ws.grid[cell] = -2;  // occupied; replaced by a sub-SP index below for non-isolated SPs
-    ws.spWords.push_back(w);
-    if (timed) ws.spTimes.push_back(times[k]);
-  }
-  ws.subMask.clear();
-  ws.cellOfSub.clear();
-  ws.subTime.clear();
-  for (std::size_t k = 0; k < ws.spWords.size(); ++k) {
-    const std::uint32_t w = ws.spWords[k];
-    const float time = timed ? ws.spTimes[k] : 0.f;
-    const int c = spColumn(w), r = spRow(w);
-    const std::uint8_t mask = spMask(w);
+    occupied[c] |= bit;
+    ws.usedCells[used++] = std::uint32_t(c);
+    const float time = Timed ? times[k] : 0.f;
     const SpPatternInfo& p = t.pattern[mask];
     if (spIsolated(w)) {
-      for (int k = 0; k < p.components; ++k) {
-        const SpMoments& m = t.moments[p.componentMask[k]];
-        emit(float(2 * c * m.pixels + m.sumCol), float(4 * r * m.pixels + m.sumRow), float(m.pixels),
-             minChannelOf(c, r, p.componentMask[k]), time);
+      for (int j = 0; j < p.components; ++j) {
+        const SpMoments& m = t.moments[p.componentMask[j]];
+        emit(float(2 * c * m.pixels + m.sumCol), float(4 * r * m.pixels + m.sumRow), float(m.pixels), minChannelOf(c, r, p.componentMask[j]), time);
       }
       continue;
     }
-    const std::size_t cell = std::size_t(c) * kSpRows + r;
-    ws.grid[cell] = static_cast<std::int32_t>(ws.subMask.size());
-    for (int k = 0; k < p.components; ++k) {
-      ws.subMask.push_back(p.componentMask[k]);
-      ws.cellOfSub.push_back(static_cast<std::uint32_t>(cell));
-      if (timed) ws.subTime.push_back(time);
+    const std::uint32_t cell = gridCell(c, r);
+    linked[c] |= bit;
+    grid[cell] = static_cast<std::int32_t>(nSub);
+    for (int j = 0; j < p.components; ++j) {
+      ws.subs[nSub] = {cell, p.componentMask[j]};
+      ws.parent[nSub] = static_cast<std::int32_t>(nSub);
+      if constexpr (Timed) ws.subTime[nSub] = time;
+      ++nSub;
     }
   }
 
-  // Pass 2: union-find over the sub-SPs of the non-isolated SPs.
-  const std::size_t nSub = ws.subMask.size();
-  ws.parent.resize(nSub);
-  for (std::size_t i = 0; i < nSub; ++i) ws.parent[i] = static_cast<std::int32_t>(i);
+  // Pass 2: union-find over the sub-SPs of the non-isolated SPs. A union keeps the smaller index
+  // as the root, so a cluster's root is its first sub-SP.
+  const SubSp* const subs = ws.subs.data();
+  std::int32_t* const parent = ws.parent.data();
+  auto findRoot = [parent](std::int32_t i) {
+    while (parent[i] != i) {
+      parent[i] = parent[parent[i]];
+      i = parent[i];
+    }
+    return i;
+  };
   for (std::size_t i = 0; i < nSub; ++i) {
-    const std::uint32_t cell = ws.cellOfSub[i];
-    const int c = int(cell / kSpRows), r = int(cell % kSpRows);
-    // Only neighbours later in (column, row) order: each pair is tested once.
-    for (int d = 4; d < 8; ++d) {
-      const int nc = c + kSpNeighbours[d][0], nr = r + kSpNeighbours[d][1];
-      if (nc >= kSpColumns || nr < 0 || nr >= kSpRows) continue;
-      const std::int32_t first = ws.grid[std::size_t(nc) * kSpRows + nr];
-      if (first < 0) continue;
-      for (std::int32_t j = first; j < std::int32_t(nSub) && ws.cellOfSub[j] == std::uint32_t(nc * kSpRows + nr); ++j) {
-        if (!spAdjacent(t, d, ws.subMask[i], ws.subMask[j])) continue;
-        const auto a = findRoot(ws.parent, std::int32_t(i)), b = findRoot(ws.parent, j);
-        if (a != b) ws.parent[std::max(a, b)] = std::min(a, b);
+    const std::uint32_t cell = subs[i].cell;
+    for (unsigned m = laterLinkedNeighbours(linked, columnOfCell(cell), rowOfCell(cell)); m != 0; m &= m - 1) {
+      const int d = __builtin_ctz(m);
+      const std::uint32_t next = cell + std::uint32_t(kSpNeighbours[4 + d][0] * kSpRows + kSpNeighbours[4 + d][1]);
+      for (std::size_t j = std::size_t(grid[next]); j < nSub && subs[j].cell == next; ++j) {
+        if (!spAdjacent(t, 4 + d, subs[i].mask, subs[j].mask)) continue;
+        const auto a = findRoot(std::int32_t(i)), b = findRoot(std::int32_t(j));
+        if (a != b) parent[std::max(a, b)] = std::min(a, b);
       }
     }
     // Same-SP components are never connected (that is what split them).
   }
-  ws.sumCol.assign(nSub, 0);
-  ws.sumRow.assign(nSub, 0);
-  ws.count.assign(nSub, 0);
-  ws.minChannel.assign(nSub, 0xFFFFFFFFu);
-  if (timed) ws.minTime.assign(nSub, std::numeric_limits<float>::infinity());
+  // Sums at the roots: a root comes before the rest of its cluster, so it starts the sums.
+  ClusterSums* const sums = ws.sums.data();
   for (std::size_t i = 0; i < nSub; ++i) {
-    const auto root = findRoot(ws.parent, std::int32_t(i));
-    const std::uint32_t cell = ws.cellOfSub[i];
-    const int c = int(cell / kSpRows), r = int(cell % kSpRows);
-    const SpMoments& m = t.moments[ws.subMask[i]];
-    ws.sumCol[root] += std::uint32_t(2 * c * m.pixels + m.sumCol);
-    ws.sumRow[root] += std::uint32_t(4 * r * m.pixels + m.sumRow);
-    ws.count[root] += m.pixels;
-    ws.minChannel[root] = std::min(ws.minChannel[root], minChannelOf(c, r, ws.subMask[i]));
-    if (timed) ws.minTime[root] = std::min(ws.minTime[root], ws.subTime[i]);
+    const auto root = findRoot(std::int32_t(i));
+    const int c = columnOfCell(subs[i].cell), r = rowOfCell(subs[i].cell);
+    const SpMoments& m = t.moments[subs[i].mask];
+    const ClusterSums own{std::uint32_t(2 * c * m.pixels + m.sumCol), std::uint32_t(4 * r * m.pixels + m.sumRow), m.pixels,
+                          minChannelOf(c, r, subs[i].mask), Timed ? ws.subTime[i] : 0.f};
+    if (std::size_t(root) == i) {
+      sums[i] = own;
+      continue;
+    }
+    ClusterSums& s = sums[root];
+    s.sumCol += own.sumCol;
+    s.sumRow += own.sumRow;
+    s.pixels += own.pixels;
+    s.minChannel = std::min(s.minChannel, own.minChannel);
+    if constexpr (Timed) s.minTime = std::min(s.minTime, own.minTime);
   }
   for (std::size_t i = 0; i < nSub; ++i)
-    if (ws.parent[i] == std::int32_t(i))
-      emit(float(ws.sumCol[i]), float(ws.sumRow[i]), float(ws.count[i]), ws.minChannel[i], timed ? ws.minTime[i] : 0.f);
+    if (parent[i] == std::int32_t(i)) emit(float(sums[i].sumCol), float(sums[i].sumRow), float(sums[i].pixels), sums[i].minChannel, sums[i].minTime);
 
-  // Leave the grid empty for the next sensor, touching only the cells used.
-  for (const std::uint32_t w : ws.spWords) ws.grid[std::size_t(spColumn(w)) * kSpRows + spRow(w)] = -1;
+  // Leave the columns empty for the next sensor, touching only those used (the grid is read only
+  // where a column's bit is set).
+  for (std::size_t k = 0; k < used; ++k) occupied[ws.usedCells[k]] = linked[ws.usedCells[k]] = 0;
+}
+
+// Appends to the stage; false where the bank is skipped whole.
+bool clusterSensorOnto(int sensor, std::span<const std::uint32_t> bank, std::uint8_t version, const VeloGeometry& geometry, ClusteringWorkspace& ws,
+                       BankErrors& errors, std::span<const float> times) {
+  if (bank.empty()) return false;
+  if (version != kVpBankVersion) {
+    ++errors.unknownVersion;
+    return false;
+  }
+  if (times.size() == bank.size()) clusterSensorOnto<true>(sensor, bank, geometry, ws, errors, times);
+  else clusterSensorOnto<false>(sensor, bank, geometry, ws, errors, times);
+  return true;
+}
+}  // namespace
+
+void clusterSensor(int sensor, std::span<const std::uint32_t> bank, std::uint8_t version, const VeloGeometry& geometry,
+                   ClusteringWorkspace& ws, EventHits& hits, BankErrors& errors, std::span<const float> times) {
+  ws.stage.n = 0;
+  if (clusterSensorOnto(sensor, bank, version, geometry, ws, errors, times)) ws.stage.appendTo(hits, times.size() == bank.size());
 }
 
 ClusteringSummary clusterEvent(const RawBanks& banks, const VeloGeometry& geometry, ClusteringWorkspace& ws, EventHits& hits) {
   ClusteringSummary s;
   hits.clear();
+  ws.stage.n = 0;
   for (int sensor = 0; sensor < kNumSensors; ++sensor) {
     const int plane = planeOfModule(moduleOfSensor(sensor));
-    if (sensor % (2 * kSensorsPerModule) == 0) hits.planePrefix[plane] = static_cast<std::uint32_t>(hits.size());
-    clusterSensor(sensor, banks.bank(sensor), banks.version[sensor], geometry, ws, hits, s.errors, banks.bankTimes(sensor));
+    if (sensor % (2 * kSensorsPerModule) == 0) hits.planePrefix[plane] = static_cast<std::uint32_t>(ws.stage.n);
+    clusterSensorOnto(sensor, banks.bank(sensor), banks.version[sensor], geometry, ws, s.errors, banks.bankTimes(sensor));
   }
-  hits.planePrefix[kNumPlanes] = static_cast<std::uint32_t>(hits.size());
+  hits.planePrefix[kNumPlanes] = static_cast<std::uint32_t>(ws.stage.n);
+  ws.stage.appendTo(hits, banks.hasTimes());  // one time per word, or none, for every bank
   hits.phi.resize(hits.size());
   s.clusters = hits.size();
   return s;

@@ -31,14 +31,41 @@ struct BankErrors {
   }
 };
 
+// Clusters as they are made, written by index into arrays that only grow: a sensor's clusters
+// cost no push_back each, and the event's are copied to the hits once.
+struct ClusterStage {
+  std::vector<float> x, y, z, t;
+  std::vector<std::int32_t> id;
+  std::vector<std::uint8_t> module;
+  std::size_t n = 0;
+  void ensure(std::size_t capacity);  // room for `capacity` clusters in all
+  void appendTo(EventHits& hits, bool timed) const;
+};
+
+// A non-isolated SP's connected component ("sub-SP") and, once linked, its cluster's sums: the
+// sums are the root's, the root being the smallest index of its cluster.
+struct SubSp {
+  std::uint32_t cell;  // column * 64 + row
+  std::uint8_t mask;
+};
+struct ClusterSums {
+  std::uint32_t sumCol, sumRow, pixels, minChannel;
+  float minTime;
+};
+
 // Reused buffers: nothing is allocated per event once they have grown.
 struct ClusteringWorkspace {
-  std::vector<std::int32_t> grid;  // 384 x 64 SP cells of one sensor, -1 when empty
-  std::vector<std::uint32_t> spWords, cellOfSub;
-  std::vector<float> spTimes, subTime, minTime;  // used when the banks carry SP times
-  std::vector<std::uint8_t> subMask;
+  ClusterStage stage;
+  // One sensor's SPs as a bit per row in a word per column (64 rows), so that the duplicate check
+  // and the neighbour search read a few words that stay in L1: every SP (`occupied`) and the
+  // non-isolated ones (`linked`), one column past the last always empty.
+  std::vector<std::uint64_t> occupied, linked;
+  std::vector<std::int32_t> grid;  // 384 x 64 cells: a linked SP's first sub-SP (valid where linked)
+  std::vector<std::uint32_t> usedCells;
+  std::vector<SubSp> subs;
+  std::vector<float> subTime;  // used when the banks carry SP times
   std::vector<std::int32_t> parent;
-  std::vector<std::uint32_t> sumCol, sumRow, count, minChannel;
+  std::vector<ClusterSums> sums;
 };
 
 struct ClusteringSummary {
