@@ -1,6 +1,7 @@
 #include "reco/Fit.h"
 
 #include <cmath>
+#include <utility>
 
 namespace velobench {
 
@@ -8,45 +9,53 @@ namespace {
 constexpr float kMeasurementVariance = (0.055f * 0.055f) / 12.f;  // binary pixel resolution, mm^2
 constexpr float kScatteringPerMm = 2.0e-8f;                        // slope variance added per mm travelled
 
-struct Filter1D {
-  float x, t, pxx, pxt, ptt;
+// Both projections at once: their covariances start equal and see the same steps, so they stay
+// equal and are propagated once (the same operations as one filter per projection).
+struct Filter2D {
+  float x, y, tx, ty, pxx, pxt, ptt;
   void predict(float dz) {
-    x += t * dz;
+    x += tx * dz;
+    y += ty * dz;
     pxx += 2.f * dz * pxt + dz * dz * ptt;
     pxt += dz * ptt;
     ptt += kScatteringPerMm * std::abs(dz);
   }
-  void update(float m) {
+  void update(float mx, float my) {
     const float s = pxx + kMeasurementVariance;
     const float kx = pxx / s, kt = pxt / s;
-    const float r = m - x;
-    x += kx * r;
-    t += kt * r;
+    const float rx = mx - x, ry = my - y;
+    x += kx * rx;
+    tx += kt * rx;
+    y += kx * ry;
+    ty += kt * ry;
     ptt -= kt * pxt;
     pxt -= kt * pxx;
     pxx -= kx * pxx;
   }
+  TrackState state(float z) const { return {x, y, z, tx, ty, pxx, pxx, ptt, ptt}; }
 };
 
-// Filters hits in the given order (indices into hits); returns the state at the last one.
-TrackState filter(const EventHits& h, const std::int32_t* order, int n, int step) {
-  const int first = step > 0 ? 0 : n - 1;
-  const int second = first + step;
-  const auto a = order[first], b = order[second];
+Filter2D startAt(const EventHits& h, std::int32_t a, std::int32_t b) {
   const float dz = h.z[b] - h.z[a];
-  const float tx = (h.x[b] - h.x[a]) / dz, ty = (h.y[b] - h.y[a]) / dz;
-  Filter1D fx{h.x[a], tx, kMeasurementVariance, 0.f, 1e-2f}, fy{h.y[a], ty, kMeasurementVariance, 0.f, 1e-2f};
-  float z = h.z[a];
-  for (int k = second; k >= 0 && k < n; k += step) {
-    const auto i = order[k];
-    const float d = h.z[i] - z;
-    fx.predict(d);
-    fy.predict(d);
-    fx.update(h.x[i]);
-    fy.update(h.y[i]);
-    z = h.z[i];
+  return {h.x[a], h.y[a], (h.x[b] - h.x[a]) / dz, (h.y[b] - h.y[a]) / dz, kMeasurementVariance, 0.f, 1e-2f};
+}
+
+// The filter over the hits in order (indices into hits) and in reverse, in one loop: two
+// independent chains of divisions, which the core overlaps. Returns the states at the last hit
+// and at the first.
+std::pair<TrackState, TrackState> filterBothWays(const EventHits& h, const std::int32_t* order, int n) {
+  Filter2D up = startAt(h, order[0], order[1]), down = startAt(h, order[n - 1], order[n - 2]);
+  float zUp = h.z[order[0]], zDown = h.z[order[n - 1]];
+  for (int k = 1; k < n; ++k) {
+    const auto i = order[k], j = order[n - 1 - k];
+    up.predict(h.z[i] - zUp);
+    down.predict(h.z[j] - zDown);
+    up.update(h.x[i], h.y[i]);
+    down.update(h.x[j], h.y[j]);
+    zUp = h.z[i];
+    zDown = h.z[j];
   }
-  return {fx.x, fy.x, z, fx.t, fy.t, fx.pxx, fy.pxx, fx.ptt, fy.ptt};
+  return {up.state(zUp), down.state(zDown)};
 }
 
 TrackState extrapolate(TrackState s, float z) {
@@ -73,8 +82,9 @@ void fitTracks(const EventHits& h, const TrackList& tracks, std::vector<FittedTr
     const bool backward = std::hypot(h.x[hiZ], h.y[hiZ]) < std::hypot(h.x[loZ], h.y[loZ]);
     f.backward = backward;
     // Towards the beam: forward tracks in traversal order, backward ones in reverse.
-    const TrackState nearBeam = filter(h, hits, n, backward ? -1 : 1);
-    const TrackState farEnd = filter(h, hits, n, backward ? 1 : -1);
+    const auto [inOrder, reversed] = filterBothWays(h, hits, n);
+    const TrackState& nearBeam = backward ? reversed : inOrder;
+    const TrackState& farEnd = backward ? inOrder : reversed;
     const float t2 = nearBeam.tx * nearBeam.tx + nearBeam.ty * nearBeam.ty;
     const float zBeam = t2 > 0.f ? nearBeam.z - (nearBeam.x * nearBeam.tx + nearBeam.y * nearBeam.ty) / t2 : nearBeam.z;
     f.beam = extrapolate(nearBeam, zBeam);
