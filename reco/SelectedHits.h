@@ -25,6 +25,7 @@ struct SelectedHits {
     for (auto* v : {&x, &y, &z}) v->resize(hits.size());
     t.resize(hits.hasTimes() ? hits.size() : 0);
     hit.resize(hits.size());
+    // Every hit is written and the count moves by the keep flag: no branch on it.
     std::int32_t n = 0;
     for (int plane = 0; plane < kNumPlanes; ++plane) {
       planeStart[plane] = n;
@@ -32,12 +33,13 @@ struct SelectedHits {
         x[n] = hits.x[h];
         y[n] = hits.y[h];
         z[n] = hits.z[h];
-        if (!t.empty()) t[n] = hits.t[h];
         hit[n] = static_cast<std::int32_t>(h);
         n += keep(static_cast<std::int32_t>(h)) ? 1 : 0;
       }
     }
     planeStart[kNumPlanes] = n;
+    if (!t.empty())
+      for (std::int32_t k = 0; k < n; ++k) t[k] = hits.t[hit[k]];
     available.assign(static_cast<std::size_t>(n), 1);
   }
 };

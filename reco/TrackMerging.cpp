@@ -181,7 +181,11 @@ int extendTrackEnds(const KernelSet& kernels, const EventHits& hits, const Track
     for (auto k = tracks.offset[t]; k < tracks.offset[t + 1]; ++k) ws.owner[tracks.hits[k]] = t;
   }
   // Free hits, and those of 3-hit tracks, may be taken.
-  ws.takeable.select(hits, [&](std::int32_t h) { return ws.owner[h] < 0 || ws.length[ws.owner[h]] == 3; });
+  // (Without a branch: a free hit is as likely as not, and mispredicted it cost more than the copy.)
+  ws.takeable.select(hits, [&](std::int32_t h) {
+    const std::int32_t o = ws.owner[h];
+    return (o < 0) | (ws.length[std::max(o, 0)] == 3);
+  });
   // Longest first, ties in track order: a counting sort on the length (capped; order among
   // the longest does not matter), which allocates nothing once warm.
   constexpr int kLengthBuckets = 64;
