@@ -1,19 +1,33 @@
 #include "reco/SeedAcceptance.h"
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 
 namespace velobench {
 
+namespace {
+// The bits of a float (not NaN) as an unsigned integer in the floats' order: negatives flipped
+// whole, positives above them.
+std::uint32_t orderedBits(float f) {
+  const auto u = std::bit_cast<std::uint32_t>(f);
+  return (u & 0x80000000u) ? ~u : u | 0x80000000u;
+}
+}  // namespace
+
 void acceptSeedsBestFirst(PlaneHits& p0, PlaneHits& p1, PlaneHits& p2, SeedChoices& c) {
+  // Increasing scatter, ties by index, as one integer per seed (orderedBits: the floats' order;
+  // + 0 makes a -0 a 0, equal to it as a float): the keys sort without the indirection of a
+  // comparison through the scatter array.
   c.order.clear();
   for (int i = 0; i < p1.n; ++i) {
     c.accepted[i] = 0;
-    if (c.scatter[i] < kNoSeedScatter) c.order.push_back(i);
+    const float s = c.scatter[i] + 0.f;
+    if (s < kNoSeedScatter) c.order.push_back(std::uint64_t(orderedBits(s)) << 32 | std::uint32_t(i));
   }
-  std::sort(c.order.begin(), c.order.end(), [&](std::int32_t a, std::int32_t b) {
-    return c.scatter[a] != c.scatter[b] ? c.scatter[a] < c.scatter[b] : a < b;
-  });
-  for (const std::int32_t i : c.order) {
+  std::sort(c.order.begin(), c.order.end());
+  for (const std::uint64_t key : c.order) {
+    const auto i = static_cast<std::int32_t>(key & 0xFFFFFFFFu);
     const std::int32_t a = c.p0[i], b = c.p2[i];
     if (p0.used[a] || p2.used[b]) continue;
     p0.used[a] = p2.used[b] = p1.used[i] = 1;

@@ -71,7 +71,7 @@ inline constexpr float kNoSeedScatter = 1e30f;  // a P1 hit without a triplet un
 struct SeedChoices {
   PaddedArray<float> scatter;              // kNoSeedScatter where no triplet passes
   PaddedArray<std::int32_t> p0, p2, accepted;  // indices into P0 and P2; accepted: 0 or 1
-  std::vector<std::int32_t> order;
+  std::vector<std::uint64_t> order;  // (scatter's bits, P1 index) as one sort key
   void reserve(std::size_t cap);
 };
 
