@@ -220,8 +220,14 @@ void bestTriplets(const PlaneHits& p0, const PlaneHits& p1, const PlaneHits& p2,
         tPair[k] = (b0 + b1) * s::setF(0.5f);
       }
     }
-    s::Vf best = s::setF(1e30f);
-    s::Vi bestJ = s::setI(0), bestI0 = s::setI(0);
+    // The best third hit per pair candidate k, each its own chain of compares (one chain through
+    // every k was bound by the compare's latency), then the k merged in the scan's order.
+    s::Vf best[N];
+    s::Vi bestJ[N];
+    for (int k = 0; k < N; ++k) {
+      best[k] = s::setF(1e30f);
+      bestJ[k] = s::setI(0);
+    }
     PhiRanges thirds;
     if (Windowed && searchedByWindows(p2.n, params)) {
       const int split2 = firstOfSecondModule(p2);
@@ -243,20 +249,30 @@ void bestTriplets(const PlaneHits& p0, const PlaneHits& p1, const PlaneHits& p2,
         t2 = s::setF(p2.t[j]);
         z2 = s::setF(p2.z[j]);
       }
+      const s::Vi jv = s::setI(j);
       for (int k = 0; k < N; ++k) {
         const s::Vf dx = s::fmadd(tx[k], dz2, ex), dy = s::fmadd(ty[k], dz2, ey);
         const s::Vf scatter = s::fmadd(dx, dx, dy * dy);
-        s::Mask better = valid[k] & (scatter < best);
+        s::Mask better = valid[k] & (scatter < best[k]);
         if constexpr (Timed) better = better & (s::absF(t2 - frame[k].timeAt(z2, tPair[k])) < window);
-        best = s::select(better, scatter, best);
-        bestJ = s::select(better, s::setI(j), bestJ);
-        bestI0 = s::select(better, cand.index[k], bestI0);
+        best[k] = s::select(better, scatter, best[k]);
+        bestJ[k] = s::select(better, jv, bestJ[k]);
       }
     }
-    const s::Mask accept = tail & (best < maxScatter);
-    s::storeF(sc.scatter.get() + i, s::select(accept, best, s::setF(kNoSeedScatter)));
+    // One chain would have kept the first (j, k) in scan order (j, then k) at the smallest
+    // scatter: a later k wins with a smaller scatter, or an equal one at a smaller j.
+    s::Vf bestAll = best[0];
+    s::Vi bestJAll = bestJ[0], bestI0 = s::select(best[0] < s::setF(1e30f), cand.index[0], s::setI(0));
+    for (int k = 1; k < N; ++k) {
+      const s::Mask wins = (best[k] < bestAll) | ((best[k] <= bestAll) & (bestJAll > bestJ[k]) & (best[k] < s::setF(1e30f)));
+      bestAll = s::select(wins, best[k], bestAll);
+      bestJAll = s::select(wins, bestJ[k], bestJAll);
+      bestI0 = s::select(wins, cand.index[k], bestI0);
+    }
+    const s::Mask accept = tail & (bestAll < maxScatter);
+    s::storeF(sc.scatter.get() + i, s::select(accept, bestAll, s::setF(kNoSeedScatter)));
     s::storeI(sc.p0.get() + i, bestI0);
-    s::storeI(sc.p2.get() + i, bestJ);
+    s::storeI(sc.p2.get() + i, bestJAll);
   }
 }
 
