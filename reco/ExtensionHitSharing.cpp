@@ -12,8 +12,15 @@ void shareExtensionHits(const Candidates& in, PlaneHits& plane, float maxScatter
   // Each hit goes to the closest of the candidates whose closest hit it is; plane.used holds
   // that candidate + 1 until the step ends (removeUsedHits only asks for non-zero).
   c.order.clear();  // the candidates that lost their hit
+  // The candidates with a hit first, compacted without a branch (about half have one, so a branch
+  // on it is mispredicted as often as not).
+  int withHit = 0;
   for (int i = 0; i < in.n; ++i) {
-    if (!(c.best[i] < maxScatter)) continue;
+    c.withHit[withHit] = i;
+    withHit += c.best[i] < maxScatter;
+  }
+  for (int k = 0; k < withHit; ++k) {
+    const int i = c.withHit[k];
     std::int32_t& owner = plane.used[c.bestJ[i]];
     if (owner == 0) {
       owner = i + 1;
@@ -51,9 +58,10 @@ void shareExtensionHits(const Candidates& in, PlaneHits& plane, float maxScatter
     c.bestJ[i] = bestJ;
     plane.used[bestJ] = i + 1;
   }
-  // Overlap hits, in candidate order, where still free.
+  // Overlap hits, in candidate order, where still free (few candidates have one: one branch on
+  // both tests).
   for (int i = 0; i < in.n; ++i) {
-    if (!(c.best[i] < maxScatter) || !(c.other[i] < maxScatterOverlap)) continue;
+    if (!(int(c.best[i] < maxScatter) & int(c.other[i] < maxScatterOverlap))) continue;
     if (plane.used[c.otherJ[i]]) {
       c.other[i] = kNoHitScatter;
       continue;

@@ -83,6 +83,7 @@ struct ExtensionChoices {
   PaddedArray<float> best, other;            // squared distances; kNoHitScatter for none
   PaddedArray<std::int32_t> bestJ, otherJ;   // indices into the plane
   std::vector<std::int32_t> order;
+  std::vector<std::int32_t> withHit;  // sized by reserve: the candidates with a hit, by index
   void reserve(std::size_t cap);
 };
 
