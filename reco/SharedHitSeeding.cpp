@@ -90,7 +90,7 @@ int seedFromTrackFirstHits(const EventHits& hits, const TrackingParameters& para
   // From the shared hit c (plane p-2) and a free hit b (p-1) out to the free hits a of plane p:
   // there are fewer first hits than free ones. With the offsets u = a - b, v = c - b in (x, y)
   // and da, dc in z, c's offset from the line ab is (v da - u dc) / da: tested before dividing.
-  // The tests run in loops the compiler vectorises, over flags; few pass either.
+  // The tests run in short loops without branches on their outcome (few pass).
   ws.flags.resize(hits.size());
   std::int32_t* const flag = ws.flags.data();
   for (int plane = 2; plane < kNumPlanes; ++plane) {
@@ -109,12 +109,16 @@ int seedFromTrackFirstHits(const EventHits& hits, const TrackingParameters& para
         const float r = reach * std::max(std::abs(cz - ws.zMin[plane - 1]), std::abs(cz - ws.zMax[plane - 1])) + 1e-3f;
         std::tie(jBegin, jEnd) = xRange(ws, plane - 1, cx - r, cx + r);
       }
+      // The b that pass, compacted without a branch (about one in four passes: a branch on it was
+      // mispredicted often), then visited in order.
+      std::int32_t passing = 0;
       for (std::int32_t j = jBegin; j < jEnd; ++j) {
         const float r = reach * std::abs(cz - bz[j]);
-        flag[j] = static_cast<int>(std::abs(cx - bx[j]) <= r) & static_cast<int>(std::abs(cy - by[j]) <= r);  // no branch
+        flag[passing] = j;
+        passing += static_cast<int>(std::abs(cx - bx[j]) <= r) & static_cast<int>(std::abs(cy - by[j]) <= r);
       }
-      for (std::int32_t j = jBegin; j < jEnd; ++j) {
-        if (!flag[j]) continue;
+      for (std::int32_t q = 0; q < passing; ++q) {
+        const std::int32_t j = flag[q];
         const float dc = cz - bz[j], vx = cx - bx[j], vy = cy - by[j];
         std::int32_t iBegin = 0, iEnd = na;
         if (windowed) {
