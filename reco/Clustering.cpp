@@ -60,12 +60,11 @@ void clusterSensorOnto(int sensor, std::span<const std::uint32_t> bank, const Ve
     ws.linked.assign(kSpColumns + 1, 0);
   }
   // Room for every SP of the bank, at most two components each: written by index below.
-  if (ws.usedCells.size() < count) ws.usedCells.resize(count);
+  if (ws.usedColumns.size() < count) ws.usedColumns.resize(count);
   if (ws.subs.size() < 2 * count) {
     ws.subs.resize(2 * count);
     ws.parent.resize(2 * count);
     ws.sums.resize(2 * count);
-    if constexpr (Timed) ws.subTime.resize(2 * count);
   }
   if (Timed && ws.subTime.size() < ws.subs.size()) ws.subTime.resize(ws.subs.size());
   ClusterStage& out = ws.stage;
@@ -113,7 +112,7 @@ void clusterSensorOnto(int sensor, std::span<const std::uint32_t> bank, const Ve
       continue;
     }
     occupied[c] |= bit;
-    ws.usedCells[used++] = std::uint32_t(c);
+    ws.usedColumns[used++] = std::uint32_t(c);
     const float time = Timed ? times[k] : 0.f;
     const SpPatternInfo& p = t.pattern[mask];
     if (spIsolated(w)) {
@@ -182,7 +181,7 @@ void clusterSensorOnto(int sensor, std::span<const std::uint32_t> bank, const Ve
 
   // Leave the columns empty for the next sensor, touching only those used (the grid is read only
   // where a column's bit is set).
-  for (std::size_t k = 0; k < used; ++k) occupied[ws.usedCells[k]] = linked[ws.usedCells[k]] = 0;
+  for (std::size_t k = 0; k < used; ++k) occupied[ws.usedColumns[k]] = linked[ws.usedColumns[k]] = 0;
 }
 
 // Appends to the stage; false where the bank is skipped whole.

@@ -61,7 +61,7 @@ struct ClusteringWorkspace {
   // non-isolated ones (`linked`), one column past the last always empty.
   std::vector<std::uint64_t> occupied, linked;
   std::vector<std::int32_t> grid;  // 384 x 64 cells: a linked SP's first sub-SP (valid where linked)
-  std::vector<std::uint32_t> usedCells;
+  std::vector<std::uint32_t> usedColumns;  // of the SPs taken, to clear their words after
   std::vector<SubSp> subs;
   std::vector<float> subTime;  // used when the banks carry SP times
   std::vector<std::int32_t> parent;

@@ -60,7 +60,7 @@ std::string RunOptions::cellId(Backend selected) const {
                    std::to_string(processes) + "/" + bind + (smtFirst ? "+smt" : "") + "/" + source;
   if (pipeline.pileupMix > 1) id += "/mix" + std::to_string(pipeline.pileupMix);
   // "/window" since before it was the default: a cell id keeps meaning what it meant.
-  if (pipeline.tracker == "simd" && pipeline.parameters().search != Search::All) id += std::string("/") + searchName(pipeline.parameters().search);
+  if (const Search search = pipeline.parameters().search; pipeline.tracker == "simd" && search != Search::All) id += std::string("/") + searchName(search);
   if (!instrumentation) id += "/uninstrumented";
   return id;
 }
