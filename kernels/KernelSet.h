@@ -52,6 +52,17 @@ struct KernelSet {
   // gate (nullptr for none) only the hits it lets through count.
   int (*closestHit)(const float* x, const float* y, const float* z, const std::int32_t* available, int n, float fromX,
                     float fromY, float fromZ, float tx, float ty, float maxScatter, const TimeGate* gate);
+  // The shared-hit seeds' searches (reco/SharedHitSeeding.cpp, kernels/SharedHitPairs-inl.h).
+  // hitsWithinSlope: the indices j in [0, n), in order, of the hits with |x[j] - fromX| and
+  // |y[j] - fromY| at most maxSlope |z[j] - fromZ|; returns how many. out needs n + kSlack.
+  int (*hitsWithinSlope)(const float* x, const float* y, const float* z, int n, float fromX, float fromY, float fromZ, float maxSlope,
+                         std::int32_t* out);
+  // linesPassingNear: of the n hits a, those whose straight line from b = (bx, by, bz) passes
+  // within sqrt(maxScatter) of c = (cx, cy, cz) at c's z, with |dx| and |dy| from b at most
+  // maxSlope |dz|: their indices in order and the squared distances; returns how many. Both
+  // outputs need n + kSlack.
+  int (*linesPassingNear)(const float* x, const float* y, const float* z, int n, float bx, float by, float bz, float cx, float cy,
+                          float cz, float maxSlope, float maxScatter, std::int32_t* outIndex, float* outScatter);
 };
 
 const KernelSet& kernelSet(Backend b);

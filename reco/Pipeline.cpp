@@ -57,7 +57,7 @@ void Reconstruction::run(const Event& ev, StageTicks* ticks) {
   extendTrackEnds(m_kernels, m_hits, m_config.params, m_merging, m_tracks);
   if (m_config.params.overlapSeeds || m_config.params.sharedHitSeeds) m_freeHits.collect(m_hits, m_tracks);
   seedOverlapPairs(m_kernels, m_hits, m_config.params, m_freeHits, m_overlapSeeds, m_tracks);
-  seedFromTrackFirstHits(m_hits, m_config.params, m_freeHits, m_sharedHitSeeds, m_tracks);
+  seedFromTrackFirstHits(m_kernels, m_hits, m_config.params, m_freeHits, m_sharedHitSeeds, m_tracks);
   const std::uint64_t t2m = __rdtsc();
   if (m_config.fit) fitTracks(m_hits, m_tracks, m_fitted);
   const std::uint64_t t3 = __rdtsc();

@@ -6,6 +6,7 @@
 #include <tuple>
 
 #include "events/Geometry.h"
+#include "kernels/PaddedArray.h"
 #include "reco/TrackTime.h"
 
 namespace velobench {
@@ -55,7 +56,7 @@ std::pair<std::int32_t, std::int32_t> xRange(const SharedHitSeedWorkspace& ws, i
 
 }  // namespace
 
-int seedFromTrackFirstHits(const EventHits& hits, const TrackingParameters& params, FreeHits& free, SharedHitSeedWorkspace& ws,
+int seedFromTrackFirstHits(const KernelSet& kernels, const EventHits& hits, const TrackingParameters& params, FreeHits& free, SharedHitSeedWorkspace& ws,
                            TrackList& tracks) {
   if (!params.sharedHitSeeds) return 0;
   // The first hit of every track, by plane (a counting sort).
@@ -88,11 +89,11 @@ int seedFromTrackFirstHits(const EventHits& hits, const TrackingParameters& para
   const float maxSlope = params.sharedHitSeedMaxSlope, cut = params.maxScatterSharedHitSeed, reachX = std::sqrt(cut);
   const bool timed = usesTimes(hits, params);
   // From the shared hit c (plane p-2) and a free hit b (p-1) out to the free hits a of plane p:
-  // there are fewer first hits than free ones. With the offsets u = a - b, v = c - b in (x, y)
-  // and da, dc in z, c's offset from the line ab is (v da - u dc) / da: tested before dividing.
-  // The tests run in short loops without branches on their outcome (few pass).
-  ws.flags.resize(hits.size());
-  std::int32_t* const flag = ws.flags.data();
+  // there are fewer first hits than free ones. Both searches are the backend's
+  // (kernels/SharedHitPairs-inl.h): few hits pass either.
+  ws.passingB.resize(hits.size() + kSlack);
+  ws.passingA.resize(hits.size() + kSlack);
+  ws.passingScatter.resize(hits.size() + kSlack);
   for (int plane = 2; plane < kNumPlanes; ++plane) {
     const std::int32_t aBegin = f.planeStart[plane], na = f.planeStart[plane + 1] - aBegin;
     const std::int32_t bBegin = f.planeStart[plane - 1], nb = f.planeStart[plane] - bBegin;
@@ -109,42 +110,27 @@ int seedFromTrackFirstHits(const EventHits& hits, const TrackingParameters& para
         const float r = reach * std::max(std::abs(cz - ws.zMin[plane - 1]), std::abs(cz - ws.zMax[plane - 1])) + 1e-3f;
         std::tie(jBegin, jEnd) = xRange(ws, plane - 1, cx - r, cx + r);
       }
-      // The b that pass, compacted without a branch (about one in four passes: a branch on it was
-      // mispredicted often), then visited in order.
-      std::int32_t passing = 0;
-      for (std::int32_t j = jBegin; j < jEnd; ++j) {
-        const float r = reach * std::abs(cz - bz[j]);
-        flag[passing] = j;
-        passing += static_cast<int>(std::abs(cx - bx[j]) <= r) & static_cast<int>(std::abs(cy - by[j]) <= r);
-      }
-      for (std::int32_t q = 0; q < passing; ++q) {
-        const std::int32_t j = flag[q];
-        const float dc = cz - bz[j], vx = cx - bx[j], vy = cy - by[j];
+      const int passing = kernels.hitsWithinSlope(bx + jBegin, by + jBegin, bz + jBegin, jEnd - jBegin, cx, cy, cz, reach, ws.passingB.data());
+      for (int q = 0; q < passing; ++q) {
+        const std::int32_t j = jBegin + ws.passingB[q];
         std::int32_t iBegin = 0, iEnd = na;
         if (windowed) {
-          // The x part of the cut, (vx da - ux dc)^2 < cut da^2, puts ax within
-          // bx + da (vx +- sqrt(cut)) / dc: linear in da = az - bz, so over the z range of plane p
-          // its ends are at the range's ends (2 um of slack for rounding).
+          // The x part of the cut, (vx da - ux dc)^2 < cut da^2 with v = c - b, u = a - b, puts
+          // ax within bx + da (vx +- sqrt(cut)) / dc: linear in da = az - bz, so over the z range
+          // of plane p its ends are at the range's ends (2 um of slack for rounding).
+          const float dc = cz - bz[j], vx = cx - bx[j];
           const float inv = 1.f / dc, lo = (ws.zMin[plane] - bz[j]) * inv, hi = (ws.zMax[plane] - bz[j]) * inv;
           const float e0 = lo * (vx - reachX), e1 = lo * (vx + reachX), e2 = hi * (vx - reachX), e3 = hi * (vx + reachX);
           std::tie(iBegin, iEnd) = xRange(ws, plane, bx[j] + std::min(std::min(e0, e1), std::min(e2, e3)) - 2e-3f,
                                           bx[j] + std::max(std::max(e0, e1), std::max(e2, e3)) + 2e-3f);
         }
-        // The x part of the cut first: almost no pair has a hit of plane p within it.
-        std::int32_t near = 0;
-        for (std::int32_t i = iBegin; i < iEnd; ++i) {
-          const float da = az[i] - bz[j], ex = vx * da - (ax[i] - bx[j]) * dc;
-          near |= ex * ex < cut * da * da;
-        }
-        if (!near) continue;
-        for (std::int32_t i = iBegin; i < iEnd; ++i) {
-          const float da = az[i] - bz[j], ux = ax[i] - bx[j], uy = ay[i] - by[j];
-          const float ex = vx * da - ux * dc, ey = vy * da - uy * dc;
-          const float r = maxSlope * std::abs(da);
-          if (ex * ex + ey * ey >= cut * da * da || std::abs(ux) > r || std::abs(uy) > r) continue;
+        const int near = kernels.linesPassingNear(ax + iBegin, ay + iBegin, az + iBegin, iEnd - iBegin, bx[j], by[j], bz[j], cx, cy, cz,
+                                                  maxSlope, cut, ws.passingA.data(), ws.passingScatter.data());
+        for (int q2 = 0; q2 < near; ++q2) {
+          const std::int32_t i = iBegin + ws.passingA[q2];
           const std::int32_t triplet[3] = {f.hit[aBegin + i], f.hit[bBegin + j], c};
           if (timed && !timesAgree(hits, triplet, params.timeWindow)) continue;
-          ws.triplets.push_back({(ex * ex + ey * ey) / (da * da), {triplet[0], triplet[1], triplet[2]}});
+          ws.triplets.push_back({ws.passingScatter[q2], {triplet[0], triplet[1], triplet[2]}});
         }
       }
     }

@@ -19,6 +19,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "kernels/KernelSet.h"
 #include "reco/EventHits.h"
 #include "reco/SelectedHits.h"
 #include "reco/Tracking.h"
@@ -32,7 +33,9 @@ struct SharedHitSeedWorkspace {
   std::vector<std::int32_t> firstHit;      // of each track: its lowest-z hit
   std::vector<std::int32_t> firstByPlane;  // the same, by plane
   std::array<std::int32_t, kNumPlanes + 1> firstStart{};
-  std::vector<std::int32_t> flags;  // scratch of the searches
+  // The searches' output (KernelSet::hitsWithinSlope, linesPassingNear), with kSlack.
+  std::vector<std::int32_t> passingB, passingA;
+  std::vector<float> passingScatter;
   std::vector<ScoredTriplet> triplets;  // the last hit is the shared one
   bool windowed = false;  // whether the last call searched by windows
   // --search window: the free hits of each plane sorted by x (x, y, z, hit and planeStart used),
@@ -52,7 +55,7 @@ struct SharedHitSeedWorkspace {
 
 // `free` holds the hits on no track (FreeHits::collect, then cleared of those other steps took);
 // the hits taken are cleared from it.
-int seedFromTrackFirstHits(const EventHits& hits, const TrackingParameters& params, FreeHits& free,
+int seedFromTrackFirstHits(const KernelSet& kernels, const EventHits& hits, const TrackingParameters& params, FreeHits& free,
                            SharedHitSeedWorkspace& ws, TrackList& tracks);
 
 }  // namespace velobench

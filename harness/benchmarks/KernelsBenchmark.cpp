@@ -317,6 +317,38 @@ void closestHitBench(benchmark::State& state, Backend b) {
   perItem(state, std::int64_t(fromEnd - fromBegin) * n);
 }
 
+// --- shared-hit pairs ------------------------------------------------------------------------
+// The shared-hit seeds' two searches with every hit of the plane before the busiest as the shared
+// first hit c, the busiest plane's hits as b and the next plane's as a (the pipeline runs them on
+// the free hits only); items are the hits tested.
+void sharedHitPairsBench(benchmark::State& state, Backend b) {
+  auto& in = inputs();
+  const auto& h = in.hits;
+  const int bBegin = int(h.planePrefix[in.plane]), nb = int(h.planePrefix[in.plane + 1]) - bBegin;
+  const int aBegin = int(h.planePrefix[in.plane + 1]), na = int(h.planePrefix[in.plane + 2]) - aBegin;
+  const int cBegin = int(h.planePrefix[in.plane - 1]), cEnd = int(h.planePrefix[in.plane]);
+  const TrackingParameters params;
+  std::vector<std::int32_t> passingB(std::size_t(nb) + kSlack), passingA(std::size_t(na) + kSlack);
+  std::vector<float> scatter(std::size_t(na) + kSlack);
+  const auto& kernels = kernelSet(b);
+  std::int64_t tested = 0;
+  for (auto _ : state) {
+    tested = 0;
+    for (int c = cBegin; c < cEnd; ++c) {
+      const int passing = kernels.hitsWithinSlope(h.x.data() + bBegin, h.y.data() + bBegin, h.z.data() + bBegin, nb, h.x[c], h.y[c],
+                                                  h.z[c], params.sharedHitSeedMaxSlope + 0.005f, passingB.data());
+      tested += nb + std::int64_t(passing) * na;
+      for (int q = 0; q < passing; ++q) {
+        const int j = bBegin + passingB[q];
+        benchmark::DoNotOptimize(kernels.linesPassingNear(h.x.data() + aBegin, h.y.data() + aBegin, h.z.data() + aBegin, na, h.x[j], h.y[j],
+                                                          h.z[j], h.x[c], h.y[c], h.z[c], params.sharedHitSeedMaxSlope,
+                                                          params.maxScatterSharedHitSeed, passingA.data(), scatter.data()));
+      }
+    }
+  }
+  perItem(state, tested);
+}
+
 // --- super-pixel clustering -----------------------------------------------------------------
 void clusteringTables(benchmark::State& state) {
   auto& in = inputs();
@@ -458,6 +490,7 @@ int main(int argc, char** argv) {
       benchmark::RegisterBenchmark(("seeding/" + name + "/N:" + std::to_string(n)).c_str(), seedBench, b, n);
     benchmark::RegisterBenchmark(("extending/" + name).c_str(), extendBench, b);
     benchmark::RegisterBenchmark(("closest_hit/" + name).c_str(), closestHitBench, b);
+    benchmark::RegisterBenchmark(("shared_hit_pairs/" + name).c_str(), sharedHitPairsBench, b);
   }
   benchmark::RegisterBenchmark("compress/peer/std_copy_if", compressCopyIf);
   benchmark::RegisterBenchmark((std::string("compress/peer/highway_") + peers::hwyTargetName()).c_str(), compressHighway);

@@ -5,6 +5,7 @@
 #include "kernels/FastAtan2-inl.h"
 #include "kernels/KernelSet.h"
 #include "kernels/NearestPhi-inl.h"
+#include "kernels/SharedHitPairs-inl.h"
 
 static_assert(velobench::simd::VELOBENCH_TARGET::kLanes == VELOBENCH_BACKEND_LANES(VELOBENCH_TARGET),
               "the SIMD wrapper and its row of simd/Targets.h disagree on the lanes");
@@ -20,5 +21,7 @@ const KernelSet VELOBENCH_CAT(kKernels_, VELOBENCH_TARGET) = {
     &VELOBENCH_TARGET_NS::nearestPhi,
     &VELOBENCH_TARGET_NS::atan2Array,
     &VELOBENCH_TARGET_NS::closestHit,
+    &VELOBENCH_TARGET_NS::hitsWithinSlope,
+    &VELOBENCH_TARGET_NS::linesPassingNear,
 };
 }  // namespace velobench

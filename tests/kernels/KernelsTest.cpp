@@ -148,3 +148,60 @@ TEST_P(EveryBackend, ClosestHitSkipsTheHitsItsTimeGateRefuses) {
     EXPECT_EQ(kernels().closestHit(x.data(), y.data(), z.data(), available.data(), n, 0.f, 0.f, 0.f, 0.f, 0.f, 1.f, &gate), -1);
   }
 }
+
+TEST_P(EveryBackend, SharedHitPairSearchesKeepTheHitsTheirCutsPass) {
+  // Free hits spread over a plane at z = 50 mm (b) or 75 mm (a), c at the origin's side of them
+  // (z = 25 mm); the plain loops below are the cuts as reco/SharedHitSeeding.h states them. Sizes
+  // around every backend's lane count, so that the tails count.
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> spread(-12.f, 12.f), zJitter(-0.5f, 0.5f);
+  const float cx = 1.5f, cy = -2.f, cz = 25.f, slope = 0.2f, cut = 0.005f;
+  for (int n : {0, 1, 3, 4, 5, 8, 15, 16, 17, 31, 33, 100}) {
+    std::vector<float> x(n), y(n), z(n);
+    for (int i = 0; i < n; ++i) x[i] = cx + spread(rng), y[i] = cy + spread(rng), z[i] = 50.f + zJitter(rng);
+    std::vector<std::int32_t> out(n + kSlack), expected;
+    for (int j = 0; j < n; ++j) {
+      const float r = slope * std::abs(cz - z[j]);
+      if (std::abs(cx - x[j]) <= r && std::abs(cy - y[j]) <= r) expected.push_back(j);
+    }
+    const int k = kernels().hitsWithinSlope(x.data(), y.data(), z.data(), n, cx, cy, cz, slope, out.data());
+    EXPECT_EQ(std::vector<std::int32_t>(out.begin(), out.begin() + k), expected) << "n " << n;
+    if (n >= 17) {  // the cut both met and failed
+      EXPECT_GT(expected.size(), 0u) << "n " << n;
+      EXPECT_LT(expected.size(), std::size_t(n)) << "n " << n;
+    }
+
+    // Plane a: every third hit on the line from b through c (off it by up to 0.06 mm at c's z,
+    // inside sqrt(0.005) = 0.071), the others off it by 0.1 mm or more; b's slope from c is 0.08
+    // and 0.04, within the slope cut.
+    if (n == 0) continue;
+    const float bx = cx + 2.f, by = cy - 1.f, bz = 50.f;
+    std::vector<float> ax(n), ay(n), az(n);
+    for (int i = 0; i < n; ++i) {
+      az[i] = 75.f + zJitter(rng);
+      const float along = (az[i] - bz) / (cz - bz);  // c's offset from b, scaled to a's plane
+      const float miss = i % 3 == 0 ? 0.02f * float(i % 4) : 0.1f + 0.05f * float(i % 5);  // at c's z
+      ax[i] = bx + (cx - bx) * along + miss * along;
+      ay[i] = by + (cy - by) * along;
+    }
+    std::vector<std::int32_t> index(n + kSlack), near;
+    std::vector<float> scatter(n + kSlack), nearScatter;
+    for (int i = 0; i < n; ++i) {
+      const float da = az[i] - bz, dc = cz - bz, ux = ax[i] - bx, uy = ay[i] - by;
+      const float ex = (cx - bx) * da - ux * dc, ey = (cy - by) * da - uy * dc, r = slope * std::abs(da);
+      if (ex * ex + ey * ey < cut * da * da && std::abs(ux) <= r && std::abs(uy) <= r) {
+        near.push_back(i);
+        nearScatter.push_back((ex * ex + ey * ey) / (da * da));
+      }
+    }
+    const int m = kernels().linesPassingNear(ax.data(), ay.data(), az.data(), n, bx, by, bz, cx, cy, cz, slope, cut, index.data(),
+                                             scatter.data());
+    EXPECT_EQ(std::vector<std::int32_t>(index.begin(), index.begin() + m), near) << "n " << n;
+    // The backends with FMA fuse the products into the differences, which cancel to a 30th: the
+    // last bits differ.
+    for (int q = 0; q < std::min(m, int(near.size())); ++q) EXPECT_NEAR(scatter[q], nearScatter[q], 1e-5f * cut) << "n " << n;
+    // The ones built on the line are exactly the ones kept.
+    for (int i : near) EXPECT_EQ(i % 3, 0) << "n " << n << " hit " << i;
+    EXPECT_EQ(near.size(), std::size_t((n + 2) / 3)) << "n " << n;
+  }
+}

@@ -31,16 +31,16 @@ TEST_P(EveryBackend, SharedHitSeedsPairFreeHitsWithTheFirstHitOfATrack) {
   FreeHits free;
   free.collect(ev.hits, tracks);
   params.sharedHitSeeds = false;
-  EXPECT_EQ(seedFromTrackFirstHits(ev.hits, params, free, ws, tracks), 0);
+  EXPECT_EQ(seedFromTrackFirstHits(kernels(), ev.hits, params, free, ws, tracks), 0);
   params.sharedHitSeeds = true;
-  EXPECT_EQ(seedFromTrackFirstHits(ev.hits, params, free, ws, tracks), 2);
+  EXPECT_EQ(seedFromTrackFirstHits(kernels(), ev.hits, params, free, ws, tracks), 2);
   std::vector<std::vector<std::int32_t>> expected = tracksOf(before);
   for (int line : {1, 2}) expected.push_back({ev.at.at({line, 12}), ev.at.at({line, 11}), ev.at.at({0, 10})});
   std::sort(expected.begin(), expected.end());
   EXPECT_EQ(tracksOf(tracks), expected);
 }
 
-TEST(SharedHitSeeding, TheWindowSearchFindsTheSameSeedsOnOverlaidEvents) {
+TEST_P(EveryBackend, SharedHitSeedsOfTheWindowSearchAreTheSameOnOverlaidEvents) {
   // Bundled events overlaid 4 at a time, tracked without shared-hit seeds; then the seeds of the
   // free hits from both searches: the x windows are bounds the cuts imply, and ties are broken by
   // hit indices, so the tracks must be the same, track for track.
@@ -48,7 +48,7 @@ TEST(SharedHitSeeding, TheWindowSearchFindsTheSameSeedsOnOverlaidEvents) {
   const auto events = mixPileup(loadEvents(dataPath("bsphiphi.vpev"), dataPath("velo_geometry.bin"), 24, &offsets), 4);
   const auto geometry = VeloGeometry::load(dataPath("velo_geometry.bin")).withSensorOffsets(offsets);
   PipelineConfig config;
-  config.backend = defaultBackend().selected;
+  config.backend = GetParam();
   config.params.sharedHitSeeds = false;
   Reconstruction reco(geometry, config);
   int seeds = 0, windowedEvents = 0;
@@ -59,10 +59,10 @@ TEST(SharedHitSeeding, TheWindowSearchFindsTheSameSeedsOnOverlaidEvents) {
     SharedHitSeedWorkspace ws;
     FreeHits free;
     free.collect(reco.hits(), all);
-    const int n = seedFromTrackFirstHits(reco.hits(), params, free, ws, all);
+    const int n = seedFromTrackFirstHits(kernels(), reco.hits(), params, free, ws, all);
     params.search = Search::Window;
     free.collect(reco.hits(), windowed);
-    EXPECT_EQ(seedFromTrackFirstHits(reco.hits(), params, free, ws, windowed), n);
+    EXPECT_EQ(seedFromTrackFirstHits(kernels(), reco.hits(), params, free, ws, windowed), n);
     windowedEvents += ws.windowed;
     EXPECT_EQ(all.hits, windowed.hits);
     EXPECT_EQ(all.scatter, windowed.scatter);

@@ -1,0 +1,68 @@
+// The two searches of the shared-hit seeds (reco/SharedHitSeeding.cpp), per backend (see
+// KernelSet::hitsWithinSlope and KernelSet::linesPassingNear): a track's first hit c against the
+// free hits b of the next plane, then the pair (c, b) against the free hits a of the plane after.
+// Lanes are hits; the few that pass are compress-stored. Where the backend has FMA the compiler
+// fuses the products into the sums, so the scatters differ from the scalar and SSE backends' in
+// the last bits, as in the other kernels: only a triplet at the cut can tell.
+#include <cstdint>
+
+#include "kernels/KernelSet.h"
+
+#include "kernels/simd/TargetRegion.h"
+#include "kernels/simd/Wrappers.h"
+
+#ifndef VELOBENCH_TARGET_NS
+#error "select the backend first: include kernels/simd/ForTarget.h"
+#endif
+
+#if defined(VELOBENCH_SHARED_HIT_PAIRS_INL_H_) != defined(VELOBENCH_TARGET_TOGGLE)
+#ifdef VELOBENCH_SHARED_HIT_PAIRS_INL_H_
+#undef VELOBENCH_SHARED_HIT_PAIRS_INL_H_
+#else
+#define VELOBENCH_SHARED_HIT_PAIRS_INL_H_
+#endif
+
+VELOBENCH_BEGIN_TARGET(VELOBENCH_TARGET)
+namespace velobench::VELOBENCH_TARGET_NS {
+namespace s = ::velobench::simd::VELOBENCH_TARGET;
+
+inline int hitsWithinSlope(const float* x, const float* y, const float* z, int n, float fromX, float fromY, float fromZ, float maxSlope,
+                           std::int32_t* out) {
+  const s::Vf fx = s::setF(fromX), fy = s::setF(fromY), fz = s::setF(fromZ), slope = s::setF(maxSlope);
+  int k = 0;
+  for (int j = 0; j < n; j += s::kLanes) {
+    const s::Mask tail = s::firstN(n - j);
+    const s::Vf r = slope * s::absF(fz - s::loadF(z + j, tail, s::setF(0.f)));
+    const s::Mask pass = tail & (s::absF(fx - s::loadF(x + j, tail, s::setF(0.f))) <= r) &
+                         (s::absF(fy - s::loadF(y + j, tail, s::setF(0.f))) <= r);
+    k += s::compressStore(out + k, pass, s::iota() + s::setI(j));
+  }
+  return k;
+}
+
+// With u = a - b and v = c - b in (x, y), da and dc their z offsets: c's offset from the line ab
+// at c's z is (v da - u dc) / da, tested before dividing.
+inline int linesPassingNear(const float* x, const float* y, const float* z, int n, float bx, float by, float bz, float cx, float cy,
+                            float cz, float maxSlope, float maxScatter, std::int32_t* outIndex, float* outScatter) {
+  const s::Vf vbx = s::setF(bx), vby = s::setF(by), vbz = s::setF(bz);
+  const s::Vf vx = s::setF(cx - bx), vy = s::setF(cy - by), dc = s::setF(cz - bz);
+  const s::Vf slope = s::setF(maxSlope), cut = s::setF(maxScatter);
+  int k = 0;
+  for (int i = 0; i < n; i += s::kLanes) {
+    const s::Mask tail = s::firstN(n - i);
+    const s::Vf da = s::loadF(z + i, tail, s::setF(0.f)) - vbz;
+    const s::Vf ux = s::loadF(x + i, tail, s::setF(0.f)) - vbx, uy = s::loadF(y + i, tail, s::setF(0.f)) - vby;
+    const s::Vf ex = vx * da - ux * dc, ey = vy * da - uy * dc;
+    const s::Vf d2 = ex * ex + ey * ey, da2 = da * da, r = slope * s::absF(da);
+    const s::Mask pass = tail & (d2 < cut * da * da) & (s::absF(ux) <= r) & (s::absF(uy) <= r);
+    if (s::none(pass)) continue;  // nearly always
+    s::compressStore(outScatter + k, pass, d2 / da2);
+    k += s::compressStore(outIndex + k, pass, s::iota() + s::setI(i));
+  }
+  return k;
+}
+
+}  // namespace velobench::VELOBENCH_TARGET_NS
+VELOBENCH_END_TARGET()
+
+#endif  // per-target guard
