@@ -64,13 +64,18 @@ inline int closestHit(const float* x, const float* y, const float* z, const std:
   s::Vi bestJ = s::setI(-1);
   if (gate) closestHitScan<true>(x, y, z, available, n, fromX, fromY, fromZ, tx, ty, gate, best, bestJ);
   else closestHitScan<false>(x, y, z, available, n, fromX, fromY, fromZ, tx, ty, gate, best, bestJ);
-  const float m = s::hmin(best);
-  if (!(m < maxScatter)) return -1;
+  // The lanes stored once (not a store per lane read): the closest, the lowest index among ties.
+  alignas(64) float laneBest[s::kLanes];
+  alignas(64) std::int32_t laneJ[s::kLanes];
+  s::storeF(laneBest, best);
+  s::storeI(laneJ, bestJ);
+  float m = maxScatter;
   int index = -1;
-  for (int l = 0; l < s::kLanes; ++l) {
-    const int k = s::lane(bestJ, l);
-    if (s::lane(best, l) == m && k >= 0 && (index < 0 || k < index)) index = k;
-  }
+  for (int l = 0; l < s::kLanes; ++l)
+    if (laneBest[l] < m || (laneBest[l] == m && index >= 0 && laneJ[l] < index)) {
+      m = laneBest[l];
+      index = laneJ[l];
+    }
   return index;
 }
 

@@ -149,6 +149,34 @@ TEST_P(EveryBackend, ClosestHitSkipsTheHitsItsTimeGateRefuses) {
   }
 }
 
+TEST_P(EveryBackend, ClosestHitIsTheBruteForceClosestAvailableWithTiesToTheLowestIndex) {
+  // Hits at z = 40 mm off the line x = 0.1 z, y = -0.05 z from (1, 2, 10) by distinct multiples of
+  // 0.013 mm, each position given to two hits (an exact tie whatever the rounding), a quarter of
+  // the hits taken; sizes around every backend's lane count.
+  std::mt19937 rng(11);
+  for (int n : {1, 2, 3, 7, 16, 17, 32, 33, 65, 130}) {
+    std::vector<float> x(n), y(n), z(n, 40.f);
+    std::vector<std::int32_t> available(n), offset(n);
+    for (int i = 0; i < n; ++i) offset[i] = i / 2;
+    std::shuffle(offset.begin(), offset.end(), rng);
+    for (int i = 0; i < n; ++i) {
+      const float d = 0.013f * float(offset[i] + 1), angle = float(offset[i]);
+      x[i] = 1.f + 0.1f * 30.f + d * std::cos(angle);
+      y[i] = 2.f - 0.05f * 30.f + d * std::sin(angle);
+      available[i] = rng() % 4 != 0;
+    }
+    for (float maxScatter : {1.f, 0.013f * 0.013f * 4.5f}) {
+      int expected = -1;
+      for (int i = 0; i < n; ++i)
+        if (available[i] && 0.013 * (offset[i] + 1) < std::sqrt(double(maxScatter)) && (expected < 0 || offset[i] < offset[expected]))
+          expected = i;
+      EXPECT_EQ(kernels().closestHit(x.data(), y.data(), z.data(), available.data(), n, 1.f, 2.f, 10.f, 0.1f, -0.05f, maxScatter, nullptr),
+                expected)
+          << "n " << n << " cut " << maxScatter;
+    }
+  }
+}
+
 TEST_P(EveryBackend, SharedHitPairSearchesKeepTheHitsTheirCutsPass) {
   // Free hits spread over a plane at z = 50 mm (b) or 75 mm (a), c at the origin's side of them
   // (z = 25 mm); the plain loops below are the cuts as reco/SharedHitSeeding.h states them. Sizes
