@@ -9,11 +9,12 @@ the core clock while code of that width runs. tau is measured two ways from a re
 2. fitted to the measured speed-ups of every backend, with freq(c) from the harness's probes.
 
 Vectorised stages: seeding and extending, the tracker compiled per backend (reco/Tracking-inl.h),
-whose loops run over hit and candidate lanes. Preparation (the SP clustering, scalar lookup-table
-code shared by every backend, plus the per-backend phi pass), merging (joining and extending
-tracks, overlap and shared-hit seeds: scalar loops with one per-backend kernel) and the Kalman fit
-(scalar, the same code on every backend) are counted as not vectorised; each stage's own tau,
-fitted to its own speed-ups, shows how far that holds.
+whose loops run over hit and candidate lanes, and the Kalman fit (reco/Fit-inl.h, lanes are
+tracks). Preparation (the SP clustering, scalar lookup-table code shared by every backend, plus
+the per-backend phi pass) and merging (joining and extending tracks, overlap and shared-hit seeds:
+scalar loops around per-backend kernels, the closest-hit search and the shared-hit searches) are
+counted as not vectorised; each stage's own tau, fitted to its own speed-ups, shows how far that
+holds.
 """
 import math
 import statistics
@@ -24,7 +25,7 @@ from scipy.optimize import curve_fit
 import results
 
 STAGES = ("preparation", "seeding", "extending", "merging", "fit")
-VECTORISED_STAGES = ("seeding", "extending")
+VECTORISED_STAGES = ("seeding", "extending", "fit")
 
 # Each backend's lanes (kernels/simd/Targets.h) and the probe class whose clock it runs at: the
 # FMA backends at their width's heavy class, SSE (no FMA) at 128-light.

@@ -129,7 +129,7 @@ def section_summary(page, data, path):
 def section_model(page, data):
     page.h("Frequency-corrected Amdahl model")
     page.p("speedup(c) = freq(c)/freq(1) / (1 - tau + tau/c) (paper, section 2.2). tau from the scalar backend's stage times "
-           "(vectorised stages: seeding and extending, the tracker compiled per backend; preparation, merging and the fit count as scalar) "
+           "(vectorised stages: seeding and extending, the tracker compiled per backend, and the fit, lanes of tracks; preparation and merging count as scalar) "
            "and tau fitted to every backend's measured speed-up with the probed clocks; each stage's own tau fitted to its own speed-ups.")
     reps = model.model_report(data)
     if not reps:

@@ -4,7 +4,6 @@ velobench_backend_sources(tracking_backends reco/backends/TrackingBackend-inl.h)
 add_library(velobench_reco
   Clustering.cpp
   ExtensionHitSharing.cpp
-  Fit.cpp
   Gec.cpp
   OverlapSeeding.cpp
   Pipeline.cpp

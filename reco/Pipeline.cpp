@@ -41,7 +41,7 @@ void Reconstruction::run(const Event& ev, StageTicks* ticks) {
     // counted as seeding; none of the SIMD tracker's additions run after it.
     searchByPair(m_hits, m_config.params, m_searchByPair, m_tracks);
     const std::uint64_t t2 = __rdtsc();
-    if (m_config.fit) fitTracks(m_hits, m_tracks, m_fitted);
+    if (m_config.fit) m_tracker.fitTracks(m_hits, m_tracks, m_fit, m_fitted);
     const std::uint64_t t3 = __rdtsc();
     if (ticks) {
       ticks->preparation += t1 - t0;
@@ -59,7 +59,7 @@ void Reconstruction::run(const Event& ev, StageTicks* ticks) {
   seedOverlapPairs(m_kernels, m_hits, m_config.params, m_freeHits, m_overlapSeeds, m_tracks);
   seedFromTrackFirstHits(m_kernels, m_hits, m_config.params, m_freeHits, m_sharedHitSeeds, m_tracks);
   const std::uint64_t t2m = __rdtsc();
-  if (m_config.fit) fitTracks(m_hits, m_tracks, m_fitted);
+  if (m_config.fit) m_tracker.fitTracks(m_hits, m_tracks, m_fit, m_fitted);
   const std::uint64_t t3 = __rdtsc();
   if (ticks) {
     ticks->preparation += t1 - t0;

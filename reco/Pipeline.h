@@ -79,6 +79,7 @@ private:
   SearchByPairWorkspace m_searchByPair;
   EventHits m_hits;
   TrackList m_tracks;
+  FitWorkspace m_fit;
   std::vector<FittedTrack> m_fitted;
   BankErrors m_errors;
 };

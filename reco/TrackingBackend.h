@@ -4,6 +4,7 @@
 // (reco/backends/, from kernels/backends/Backend.cpp.in).
 #include "kernels/simd/Backend.h"
 #include "reco/EventHits.h"
+#include "reco/Fit.h"
 #include "reco/Tracking.h"
 
 namespace velobench {
@@ -22,6 +23,8 @@ struct TrackingBackend {
                    TrackingWorkspace& ws, Candidates& out);
   void (*extendCore)(Candidates& in, PlaneHits& plane, const TrackingParameters& params, TrackingWorkspace& ws,
                      Candidates& next);
+  // The fit of every track (reco/Fit.h), kLanes tracks at a time (reco/Fit-inl.h).
+  void (*fitTracks)(const EventHits& hits, const TrackList& tracks, FitWorkspace& ws, std::vector<FittedTrack>& out);
 };
 
 const TrackingBackend& trackingBackend(Backend b);

@@ -25,6 +25,7 @@ add_executable(velobench_tests
   reco/GecTest.cpp
   reco/OverlapSeedingTest.cpp
   reco/PipelineTest.cpp
+  reco/FitTest.cpp
   reco/SearchByPairTest.cpp
   reco/SharedHitSeedingTest.cpp
   reco/TrackTimeTest.cpp

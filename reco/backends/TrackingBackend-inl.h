@@ -1,5 +1,6 @@
 // The body of every generated reco/backends/<name>.cpp: the tracking compiled for the backend
 // VELOBENCH_TARGET names, and its TrackingBackend object for the dispatch (TrackingBackend.cpp).
+#include "reco/Fit-inl.h"
 #include "reco/Tracking-inl.h"
 #include "reco/TrackingBackend.h"
 
@@ -12,5 +13,6 @@ const TrackingBackend VELOBENCH_CAT(kTracking_, VELOBENCH_TARGET) = {
     &VELOBENCH_TARGET_NS::findTracks,
     &VELOBENCH_TARGET_NS::seedCore,
     &VELOBENCH_TARGET_NS::extendCandidates<false>,
+    &VELOBENCH_TARGET_NS::fitTracks,
 };
 }  // namespace velobench

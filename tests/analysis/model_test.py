@@ -17,7 +17,9 @@ def check(name, ok):
     failures += not ok
 
 
-TAU = 0.85
+# The scalar run's shares of time per stage; tau is the vectorised stages' share.
+SHARES = {"preparation": 0.05, "seeding": 0.55, "extending": 0.30, "merging": 0.06, "fit": 0.04}
+TAU = sum(SHARES[s] for s in model.VECTORISED_STAGES)
 FREQ = {"scalar": 3.0, "128-light": 3.0, "128-heavy": 2.9, "256-light": 2.9, "256-heavy": 2.6, "512-light": 2.6, "512-heavy": 2.2}
 SCALAR_US = 1000.0  # scalar time per event
 
@@ -29,9 +31,8 @@ def probe():
 def cell(backend, noise=(1.0, 1.0, 1.0)):
     lanes, cls = model.BACKENDS[backend]
     f = FREQ[cls] / FREQ["scalar"]
-    # Vectorised stages (seeding, extending) run c lanes at freq(c); the others at freq(c) only.
-    stages = {"preparation": 0.05, "seeding": 0.55, "extending": 0.30, "merging": 0.06, "fit": 0.04}
-    us = {s: SCALAR_US * share / f / (lanes if s in model.VECTORISED_STAGES else 1) for s, share in stages.items()}
+    # Vectorised stages run c lanes at freq(c); the others at freq(c) only.
+    us = {s: SCALAR_US * share / f / (lanes if s in model.VECTORISED_STAGES else 1) for s, share in SHARES.items()}
     total = sum(us.values())
     reps = []
     for r, k in enumerate(noise):
