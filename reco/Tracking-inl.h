@@ -153,16 +153,23 @@ struct PhiWindow {
 // [zMin, zMax]: the angle under which a circle holding the line's segment there and the reach is
 // seen from the beam axis, around the segment's middle, with a margin for the fast atan2. A hit
 // outside cannot pass a scatter cut of reach^2, so a search over the window is exact.
-[[gnu::always_inline]] inline void widenByReach(PhiWindow& w, s::Mask valid, s::Vf x1, s::Vf y1, s::Vf z1, s::Vf tx, s::Vf ty, float zMin,
-                                                float zMax, float reach) {
+struct LanePhiWindow {
+  s::Vf centre, half;  // [centre - half, centre + half]; half 10 where every phi is
+};
+[[gnu::always_inline]] inline LanePhiWindow phiWindowOfReach(s::Vf x1, s::Vf y1, s::Vf z1, s::Vf tx, s::Vf ty, float zMin, float zMax,
+                                                              float reach) {
   const s::Vf dz = s::setF(0.5f * (zMin + zMax)) - z1;
   const s::Vf xm = s::fmadd(tx, dz, x1), ym = s::fmadd(ty, dz, y1);
   const s::Vf radius = s::sqrtF(s::fmadd(tx, tx, ty * ty)) * s::setF(0.5f * (zMax - zMin)) + s::setF(reach * 1.001f + 1e-4f);
   const s::Vf r2 = s::fmadd(xm, xm, ym * ym), radius2 = radius * radius;
-  const s::Vf centre = fastAtan2(ym, xm);
   const s::Vf half = s::select(r2 > radius2, fastAtan2(radius, s::sqrtF(s::maxF(r2 - radius2, s::setF(0.f)))) + s::setF(1e-3f),
                                s::setF(10.f));  // the beam axis within reach: every phi
-  w.add(valid, centre - half, centre + half);
+  return {fastAtan2(ym, xm), half};
+}
+[[gnu::always_inline]] inline void widenByReach(PhiWindow& w, s::Mask valid, s::Vf x1, s::Vf y1, s::Vf z1, s::Vf tx, s::Vf ty, float zMin,
+                                                float zMax, float reach) {
+  const LanePhiWindow lw = phiWindowOfReach(x1, y1, z1, tx, ty, zMin, zMax, reach);
+  w.add(valid, lw.centre - lw.half, lw.centre + lw.half);
 }
 
 inline void appendHit(TrackPool& pool, int row, int nHits, std::int32_t hit) {
@@ -177,10 +184,119 @@ inline void appendHit(TrackPool& pool, int row, int nHits, std::int32_t hit) {
 // from the P0 hits within N places of the vector's P1 phis (addNearestRanges), the third hits from
 // the P2 hits that can pass the scatter cut (widenByReach): the same triplets as the whole plane
 // gives.
+// The best triplet of each lane from its N pair candidates' best third hits: one chain would
+// have kept the first (j, k) in scan order (j, then k) at the smallest scatter: a later k wins
+// with a smaller scatter, or an equal one at a smaller j.
+template <int N>
+inline void storeBestTriplets(const s::Vf (&best)[N], const s::Vi (&bestJ)[N], const s::Vi (&p0)[N], s::Mask tail, s::Vf maxScatter,
+                              SeedChoices& sc, int i) {
+  s::Vf bestAll = best[0];
+  s::Vi bestJAll = bestJ[0], bestI0 = s::select(best[0] < s::setF(1e30f), p0[0], s::setI(0));
+  for (int k = 1; k < N; ++k) {
+    const s::Mask wins = (best[k] < bestAll) | ((best[k] <= bestAll) & (bestJAll > bestJ[k]) & (best[k] < s::setF(1e30f)));
+    bestAll = s::select(wins, best[k], bestAll);
+    bestJAll = s::select(wins, bestJ[k], bestJAll);
+    bestI0 = s::select(wins, p0[k], bestI0);
+  }
+  const s::Mask accept = tail & (bestAll < maxScatter);
+  s::storeF(sc.scatter.get() + i, s::select(accept, bestAll, s::setF(kNoSeedScatter)));
+  s::storeI(sc.p0.get() + i, bestI0);
+  s::storeI(sc.p2.get() + i, bestJAll);
+}
+
+// The third-hit search of the pairs staged by bestTriplets (SeedPairs), in vectors of pairs
+// whose windows are close: the pairs ordered by their window's middle in phi (a counting sort
+// on kPairPhiBins bins), those with a window wider than kWidePairWindow after the others (a
+// vector's union spans its pairs' middles and twice its widest), the ones that see every phi
+// last. Each lane keeps
+// its pair's least scatter at the lowest index of the hits it scans in order, which hold every
+// hit its cut can take: the same best as the vector of P1 hits would find.
+inline constexpr int kPairPhiBins = 128;
+inline constexpr float kWidePairWindow = 0.1f;  // rad, half-width
+template <bool Timed>
+inline void searchSortedPairs(const PlaneHits& p2, const TrackingParameters& params, SeedPairs& pairs) {
+  constexpr float kPi = 3.14159265f;
+  const int n = pairs.n;
+  auto& start = pairs.bucketStart;
+  start.assign(2 * kPairPhiBins + 2, 0);
+  for (int q = 0; q < n; ++q) {
+    const float half = std::max(pairs.half0[q], pairs.half1[q]);
+    // Clamped as a float first (a NaN to 0), so that the conversion is defined.
+    const float place = (pairs.centre0[q] + kPi) * (kPairPhiBins / (2 * kPi));
+    const int bin = place > 0.f ? static_cast<int>(std::min(place, float(kPairPhiBins - 1))) : 0;
+    // Narrow by the middle, then the wide ones by the middle, then those that see every phi.
+    pairs.key[q] = half <= kWidePairWindow && std::abs(pairs.centre0[q]) <= 4.f ? bin : half < kPi ? kPairPhiBins + bin : 2 * kPairPhiBins;
+    ++start[pairs.key[q] + 1];
+  }
+  for (int b = 0; b <= 2 * kPairPhiBins; ++b) start[b + 1] += start[b];
+  for (int q = 0; q < n; ++q) pairs.order[start[pairs.key[q]]++] = q;
+  const int split2 = firstOfSecondModule(p2);
+  [[maybe_unused]] const s::Vf window = s::setF(params.timeWindow);
+  for (int v = 0; v < n; v += s::kLanes) {
+    const s::Mask tail = s::firstN(n - v);
+    const s::Vi idx = s::loadI(pairs.order.get() + v, tail, s::setI(0));
+    const s::Vf x1 = s::gatherF(pairs.x1.get(), idx), y1 = s::gatherF(pairs.y1.get(), idx), z1 = s::gatherF(pairs.z1.get(), idx);
+    const s::Vf tx = s::gatherF(pairs.tx.get(), idx), ty = s::gatherF(pairs.ty.get(), idx);
+    [[maybe_unused]] LaneTimeFrame frame{s::setF(0.f), s::setF(0.f)};
+    [[maybe_unused]] s::Vf tPair = s::setF(0.f);
+    if constexpr (Timed) {
+      frame = {s::gatherF(pairs.zBeam.get(), idx), s::gatherF(pairs.flightPerZ.get(), idx)};
+      tPair = s::gatherF(pairs.tPair.get(), idx);
+    }
+    PhiRanges thirds;
+    for (int m = 0; m < 2; ++m) {
+      const s::Vf centre = s::gatherF((m ? pairs.centre1 : pairs.centre0).get(), idx), half = s::gatherF((m ? pairs.half1 : pairs.half0).get(), idx);
+      PhiWindow w;
+      w.add(tail, centre - half, centre + half);
+      addPhiRanges(thirds, p2, m ? split2 : 0, m ? p2.n : split2, w.lo, w.hi);
+    }
+    // Two chains of compares, over the even and the odd places of the scan (one chain is bound by
+    // the compare's latency), merged after: the lower index wins among equal scatters.
+    s::Vf best[2] = {s::setF(1e30f), s::setF(1e30f)};
+    s::Vi bestJ[2] = {s::setI(0), s::setI(0)};
+    auto step = [&](int j, int chain) {
+      const s::Vf x2 = s::setF(p2.x[j]), y2 = s::setF(p2.y[j]), dz2 = s::setF(p2.z[j]) - z1;
+      const s::Vf ex = x1 - x2, ey = y1 - y2;
+      const s::Vf dx = s::fmadd(tx, dz2, ex), dy = s::fmadd(ty, dz2, ey);
+      const s::Vf scatter = s::fmadd(dx, dx, dy * dy);
+      s::Mask better = tail & (scatter < best[chain]);
+      if constexpr (Timed) better = better & (s::absF(s::setF(p2.t[j]) - frame.timeAt(s::setF(p2.z[j]), tPair)) < window);
+      best[chain] = s::select(better, scatter, best[chain]);
+      bestJ[chain] = s::select(better, s::setI(j), bestJ[chain]);
+    };
+    for (int q = 0; q < thirds.count; ++q) {
+      int j = thirds.begin[q];
+      for (; j + 1 < thirds.end[q]; j += 2) {
+        step(j, 0);
+        step(j + 1, 1);
+      }
+      if (j < thirds.end[q]) step(j, 0);
+    }
+    const s::Mask odd = (best[1] < best[0]) | ((best[1] <= best[0]) & (bestJ[0] > bestJ[1]));
+    const s::Vf bestOfBoth = s::select(odd, best[1], best[0]);
+    const s::Vi bestJOfBoth = s::select(odd, bestJ[1], bestJ[0]);
+    alignas(64) float laneBest[s::kLanes];
+    alignas(64) std::int32_t laneJ[s::kLanes];
+    s::storeF(laneBest, bestOfBoth);
+    s::storeI(laneJ, bestJOfBoth);
+    for (int l = 0; l < s::kLanes && v + l < n; ++l) {
+      const std::int32_t slot = pairs.slot[pairs.order[v + l]];
+      pairs.bestScatter[slot] = laneBest[l];
+      pairs.bestJ[slot] = laneJ[l];
+    }
+  }
+}
+
 template <int N, bool Timed, bool Windowed>
 void bestTriplets(const PlaneHits& p0, const PlaneHits& p1, const PlaneHits& p2, const TrackingParameters& params, SeedChoices& sc) {
   const s::Vf maxScatter = s::setF(params.maxScatterSeeding);
   const s::Vf window = s::setF(params.timeWindow);
+  // P2 searched by windows: the pairs are staged and searched after, ordered by their windows.
+  const bool pairsSorted = Windowed && searchedByWindows(p2.n, params);
+  if (pairsSorted) {
+    sc.pairs.reserve(std::size_t(N) * std::size_t(p1.n));
+    sc.pairs.n = 0;
+  }
   for (int i = 0; i < p1.n; i += s::kLanes) {
     const s::Mask tail = s::firstN(p1.n - i);
     const s::Vf x1 = s::loadF(p1.x.get() + i, tail, s::setF(0.f));
@@ -220,6 +336,35 @@ void bestTriplets(const PlaneHits& p0, const PlaneHits& p1, const PlaneHits& p2,
         tPair[k] = (b0 + b1) * s::setF(0.5f);
       }
     }
+    if (pairsSorted) {
+      SeedPairs& pairs = sc.pairs;
+      const float reach = std::sqrt(params.maxScatterSeeding);
+      for (int k = 0; k < N; ++k) {
+        const LanePhiWindow w0 = phiWindowOfReach(x1, y1, z1, tx[k], ty[k], p2.zMin[0], p2.zMax[0], reach);
+        const LanePhiWindow w1 = phiWindowOfReach(x1, y1, z1, tx[k], ty[k], p2.zMin[1], p2.zMax[1], reach);
+        const int at = pairs.n;
+        s::compressStore(pairs.x1.get() + at, valid[k], x1);
+        s::compressStore(pairs.y1.get() + at, valid[k], y1);
+        s::compressStore(pairs.z1.get() + at, valid[k], z1);
+        s::compressStore(pairs.tx.get() + at, valid[k], tx[k]);
+        s::compressStore(pairs.ty.get() + at, valid[k], ty[k]);
+        s::compressStore(pairs.centre0.get() + at, valid[k], w0.centre);
+        s::compressStore(pairs.half0.get() + at, valid[k], w0.half);
+        s::compressStore(pairs.centre1.get() + at, valid[k], w1.centre);
+        s::compressStore(pairs.half1.get() + at, valid[k], w1.half);
+        if constexpr (Timed) {
+          s::compressStore(pairs.zBeam.get() + at, valid[k], frame[k].zBeam);
+          s::compressStore(pairs.flightPerZ.get() + at, valid[k], frame[k].flightPerZ);
+          s::compressStore(pairs.tPair.get() + at, valid[k], tPair[k]);
+        }
+        const int slot = k * p1.n + i;
+        pairs.n += s::compressStore(pairs.slot.get() + at, valid[k], s::iota() + s::setI(slot));
+        s::storeI(pairs.p0.get() + slot, tail, cand.index[k]);
+        s::storeF(pairs.bestScatter.get() + slot, tail, s::setF(1e30f));
+        s::storeI(pairs.bestJ.get() + slot, tail, s::setI(0));
+      }
+      continue;  // searched and merged below, when every pair is staged
+    }
     // The best third hit per pair candidate k, each its own chain of compares (one chain through
     // every k was bound by the compare's latency), then the k merged in the scan's order.
     s::Vf best[N];
@@ -228,20 +373,7 @@ void bestTriplets(const PlaneHits& p0, const PlaneHits& p1, const PlaneHits& p2,
       best[k] = s::setF(1e30f);
       bestJ[k] = s::setI(0);
     }
-    PhiRanges thirds;
-    if (Windowed && searchedByWindows(p2.n, params)) {
-      const int split2 = firstOfSecondModule(p2);
-      for (int m = 0; m < 2; ++m) {
-        PhiWindow w;
-        for (int k = 0; k < N; ++k)
-          widenByReach(w, valid[k], x1, y1, z1, tx[k], ty[k], p2.zMin[m], p2.zMax[m], std::sqrt(params.maxScatterSeeding));
-        addPhiRanges(thirds, p2, m ? split2 : 0, m ? p2.n : split2, w.lo, w.hi);
-      }
-    } else {
-      thirds.add(0, p2.n);
-    }
-    for (int q = 0; q < thirds.count; ++q)
-    for (int j = thirds.begin[q]; j < thirds.end[q]; ++j) {
+    for (int j = 0; j < p2.n; ++j) {
       const s::Vf x2 = s::setF(p2.x[j]), y2 = s::setF(p2.y[j]), dz2 = s::setF(p2.z[j]) - z1;
       const s::Vf ex = x1 - x2, ey = y1 - y2;
       [[maybe_unused]] s::Vf t2 = s::setF(0.f), z2 = s::setF(0.f);
@@ -259,20 +391,22 @@ void bestTriplets(const PlaneHits& p0, const PlaneHits& p1, const PlaneHits& p2,
         bestJ[k] = s::select(better, jv, bestJ[k]);
       }
     }
-    // One chain would have kept the first (j, k) in scan order (j, then k) at the smallest
-    // scatter: a later k wins with a smaller scatter, or an equal one at a smaller j.
-    s::Vf bestAll = best[0];
-    s::Vi bestJAll = bestJ[0], bestI0 = s::select(best[0] < s::setF(1e30f), cand.index[0], s::setI(0));
-    for (int k = 1; k < N; ++k) {
-      const s::Mask wins = (best[k] < bestAll) | ((best[k] <= bestAll) & (bestJAll > bestJ[k]) & (best[k] < s::setF(1e30f)));
-      bestAll = s::select(wins, best[k], bestAll);
-      bestJAll = s::select(wins, bestJ[k], bestJAll);
-      bestI0 = s::select(wins, cand.index[k], bestI0);
+    storeBestTriplets<N>(best, bestJ, cand.index, tail, maxScatter, sc, i);
+  }
+  if (pairsSorted) {
+    searchSortedPairs<Timed>(p2, params, sc.pairs);
+    for (int i = 0; i < p1.n; i += s::kLanes) {
+      const s::Mask tail = s::firstN(p1.n - i);
+      s::Vf best[N];
+      s::Vi bestJ[N], p0Of[N];
+      for (int k = 0; k < N; ++k) {
+        const std::size_t at = std::size_t(k) * std::size_t(p1.n) + std::size_t(i);
+        best[k] = s::loadF(sc.pairs.bestScatter.get() + at, tail, s::setF(1e30f));
+        bestJ[k] = s::loadI(sc.pairs.bestJ.get() + at, tail, s::setI(0));
+        p0Of[k] = s::loadI(sc.pairs.p0.get() + at, tail, s::setI(-1));
+      }
+      storeBestTriplets<N>(best, bestJ, p0Of, tail, maxScatter, sc, i);
     }
-    const s::Mask accept = tail & (bestAll < maxScatter);
-    s::storeF(sc.scatter.get() + i, s::select(accept, bestAll, s::setF(kNoSeedScatter)));
-    s::storeI(sc.p0.get() + i, bestI0);
-    s::storeI(sc.p2.get() + i, bestJAll);
   }
 }
 
@@ -630,7 +764,10 @@ inline void findTracks(int candidates, const EventHits& hits, const TrackingPara
 
 inline void seedCore(int candidates, PlaneHits& p0, PlaneHits& p1, PlaneHits& p2, const TrackingParameters& params,
                      TrackingWorkspace& ws, Candidates& out) {
-  withCandidateCount(candidates, [&](auto N) { seedTriplets<decltype(N)::value, false, false>(p0, p1, p2, params, ws, out); });
+  withCandidateCount(candidates, [&](auto N) {
+    if (params.search == Search::Window) seedTriplets<decltype(N)::value, false, true>(p0, p1, p2, params, ws, out);
+    else seedTriplets<decltype(N)::value, false, false>(p0, p1, p2, params, ws, out);
+  });
 }
 
 }  // namespace velobench::VELOBENCH_TARGET_NS

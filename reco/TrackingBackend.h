@@ -18,7 +18,8 @@ struct TrackingBackend {
   void (*findTracks)(int candidates, const EventHits& hits, const TrackingParameters& params, TrackingWorkspace& ws,
                      TrackList& out);
   // Its two cores alone on prepared containers (benchmarks and tests): the seeding of one plane
-  // triple, and one extension step.
+  // triple (with params.search == Window, the planes of windowMinHits hits or more are searched by
+  // windows and must be loaded sorted by phi, loadPlaneByPhi), and one extension step.
   void (*seedCore)(int candidates, PlaneHits& p0, PlaneHits& p1, PlaneHits& p2, const TrackingParameters& params,
                    TrackingWorkspace& ws, Candidates& out);
   void (*extendCore)(Candidates& in, PlaneHits& plane, const TrackingParameters& params, TrackingWorkspace& ws,

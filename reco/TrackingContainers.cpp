@@ -31,6 +31,12 @@ void SeedChoices::reserve(std::size_t cap) {
   if (order.capacity() < cap) order.reserve(cap);
 }
 
+void SeedPairs::reserve(std::size_t pairs) {
+  for (auto* a : {&x1, &y1, &z1, &tx, &ty, &zBeam, &flightPerZ, &tPair, &centre0, &half0, &centre1, &half1, &bestScatter}) a->reserve(pairs);
+  for (auto* a : {&slot, &order, &bestJ, &p0}) a->reserve(pairs);
+  if (key.size() < pairs) key.resize(pairs);
+}
+
 void ExtensionChoices::reserve(std::size_t cap) {
   best.reserve(cap);
   other.reserve(cap);

@@ -68,10 +68,26 @@ struct TrackPool {
 // are taken best first (acceptSeedsBestFirst, reco/SeedAcceptance.h).
 inline constexpr float kNoSeedScatter = 1e30f;  // a P1 hit without a triplet under max_scatter_seeding
 
+// The window search's pair candidates of one seeding round (bestTriplets, where P2 is searched by
+// windows): each valid (P1 hit, k-th nearest P0 hit) with its line and the phi window of the P2
+// hits it can take in each module, then ordered by where the window lies, so that a vector of
+// pairs searches the union of close windows. Per slot k * P1 hits + P1 index: the pair's P0 hit
+// and the best third hit found.
+struct SeedPairs {
+  PaddedArray<float> x1, y1, z1, tx, ty, zBeam, flightPerZ, tPair, centre0, half0, centre1, half1;
+  PaddedArray<std::int32_t> slot, order;
+  PaddedArray<float> bestScatter;
+  PaddedArray<std::int32_t> bestJ, p0;
+  std::vector<std::int32_t> key, bucketStart;
+  int n = 0;
+  void reserve(std::size_t pairs);
+};
+
 struct SeedChoices {
   PaddedArray<float> scatter;              // kNoSeedScatter where no triplet passes
   PaddedArray<std::int32_t> p0, p2, accepted;  // indices into P0 and P2; accepted: 0 or 1
   std::vector<std::uint64_t> order;  // (scatter's bits, P1 index) as one sort key
+  SeedPairs pairs;
   void reserve(std::size_t cap);
 };
 

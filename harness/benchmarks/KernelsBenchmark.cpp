@@ -257,7 +257,8 @@ void seedBench(benchmark::State& state, Backend b, int N) {
   TrackingWorkspace ws;
   PlaneHits p0, p1, p2;
   Candidates out;
-  const TrackingParameters params;
+  TrackingParameters params;
+  params.search = Search::All;  // the paper's scan of the planes as loaded
   const int n1 = int(in.hits.planePrefix[in.plane + 1] - in.hits.planePrefix[in.plane]);
   for (auto _ : state) {
     state.PauseTiming();
@@ -279,7 +280,8 @@ void extendBench(benchmark::State& state, Backend b) {
   TrackingWorkspace ws;
   PlaneHits p0, p1, p2, p3;
   Candidates seeds, cand, next;
-  const TrackingParameters params;
+  TrackingParameters params;
+  params.search = Search::All;
   loadPlane(in.hits, in.plane + 1, p0);
   loadPlane(in.hits, in.plane, p1);
   loadPlane(in.hits, in.plane - 1, p2);

@@ -50,6 +50,7 @@ inline SeedRun seedTriple(const TrackingBackend& tracker, int candidates, int ro
   TrackingWorkspace ws;
   TrackingParameters params;
   params.seedingRounds = rounds;
+  params.search = Search::All;  // the planes as filled, not sorted by phi
   PlaneHits a, b, c;
   fillPlane(a, p0);
   fillPlane(b, p1);

@@ -11,6 +11,7 @@
 #include "reco/Pipeline.h"
 #include "tests/EveryBackend.h"
 #include "tests/TestData.h"
+#include "reco/TrackingContainers.h"
 #include "tests/reco/TrackSets.h"
 #include "validation/Validation.h"
 
@@ -79,4 +80,47 @@ TEST_P(EveryBackend, TheDefaultWindowSearchIsThePapersSearchAtMinimumBias) {
   EXPECT_GT(all.physics.tracks, 2000u);
   EXPECT_EQ(test::differingTracks(all.tracks, window.tracks), 0u);
   EXPECT_EQ(window.physics.tracks, all.physics.tracks);
+}
+
+// The seeding's windows alone, on the same planes in the same order (sorted by phi): the pairs
+// searched in vectors ordered by where their windows lie give the seeds of the whole scan, hit
+// for hit and scatter for scatter, on each plane triple of the 4-fold overlays (with wide and
+// full windows among the pairs: the test fails when the wide ones are left out of the search).
+TEST_P(EveryBackend, TheSeedingsWindowsFindTheWholeScansSeeds) {
+  const Sample& s = bundledEvents(4);
+  PipelineConfig config;
+  config.backend = GetParam();
+  Reconstruction reco(s.geometry, config);
+  std::vector<PhiKey> order;
+  PhiSortBuffers sort;
+  std::size_t seeds = 0;
+  for (std::size_t e = 0; e < 3; ++e) {
+    reco.run(s.events[e]);
+    for (int plane = 2; plane < kNumPlanes; plane += 3) {
+      std::vector<std::int32_t> found[2];
+      std::vector<float> scatter[2];
+      for (int windowed = 0; windowed < 2; ++windowed) {
+        TrackingParameters params;
+        params.search = windowed ? Search::Window : Search::All;
+        params.windowMinHits = 0;
+        TrackingWorkspace ws;
+        PlaneHits p0, p1, p2;
+        loadPlaneByPhi(reco.hits(), plane, p0, order, sort);
+        loadPlaneByPhi(reco.hits(), plane - 1, p1, order, sort);
+        loadPlaneByPhi(reco.hits(), plane - 2, p2, order, sort);
+        Candidates out;
+        out.n = 0;
+        tracker().seedCore(3, p0, p1, p2, params, ws, out);
+        for (int c = 0; c < out.n; ++c) {
+          const std::int32_t* row = ws.pool.row(out.track[c]);
+          found[windowed].insert(found[windowed].end(), row, row + 3);
+          scatter[windowed].push_back(out.scatter[c]);
+        }
+      }
+      EXPECT_EQ(found[1], found[0]) << "event " << e << " plane " << plane;
+      EXPECT_EQ(scatter[1], scatter[0]) << "event " << e << " plane " << plane;
+      seeds += scatter[0].size();
+    }
+  }
+  EXPECT_GT(seeds, 300u);
 }
