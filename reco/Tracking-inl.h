@@ -155,21 +155,25 @@ struct PhiWindow {
 // outside cannot pass a scatter cut of reach^2, so a search over the window is exact.
 struct LanePhiWindow {
   s::Vf centre, half;  // [centre - half, centre + half]; half 10 where every phi is
+  s::Mask none;        // the circle lies inside the radius of the module's innermost hit: no hit in reach
 };
 [[gnu::always_inline]] inline LanePhiWindow phiWindowOfReach(s::Vf x1, s::Vf y1, s::Vf z1, s::Vf tx, s::Vf ty, float zMin, float zMax,
-                                                              float reach) {
+                                                              float reach, float rMin = 0.f) {
   const s::Vf dz = s::setF(0.5f * (zMin + zMax)) - z1;
   const s::Vf xm = s::fmadd(tx, dz, x1), ym = s::fmadd(ty, dz, y1);
   const s::Vf radius = s::sqrtF(s::fmadd(tx, tx, ty * ty)) * s::setF(0.5f * (zMax - zMin)) + s::setF(reach * 1.001f + 1e-4f);
   const s::Vf r2 = s::fmadd(xm, xm, ym * ym), radius2 = radius * radius;
   const s::Vf half = s::select(r2 > radius2, fastAtan2(radius, s::sqrtF(s::maxF(r2 - radius2, s::setF(0.f)))) + s::setF(1e-3f),
                                s::setF(10.f));  // the beam axis within reach: every phi
-  return {fastAtan2(ym, xm), half};
+  // A hit at radius rho is at least rho - |m| from the circle's middle m: none is within the
+  // circle where |m| + radius < rMin (1 um of slack for rounding).
+  const s::Vf inner = s::setF(rMin - 1e-3f) - radius;
+  return {fastAtan2(ym, xm), half, (inner > s::setF(0.f)) & (r2 < inner * inner)};
 }
 [[gnu::always_inline]] inline void widenByReach(PhiWindow& w, s::Mask valid, s::Vf x1, s::Vf y1, s::Vf z1, s::Vf tx, s::Vf ty, float zMin,
-                                                float zMax, float reach) {
-  const LanePhiWindow lw = phiWindowOfReach(x1, y1, z1, tx, ty, zMin, zMax, reach);
-  w.add(valid, lw.centre - lw.half, lw.centre + lw.half);
+                                                float zMax, float reach, float rMin) {
+  const LanePhiWindow lw = phiWindowOfReach(x1, y1, z1, tx, ty, zMin, zMax, reach, rMin);
+  w.add(s::andNot(lw.none, valid), lw.centre - lw.half, lw.centre + lw.half);
 }
 
 inline void appendHit(TrackPool& pool, int row, int nHits, std::int32_t hit) {
@@ -247,8 +251,8 @@ inline void searchSortedPairs(const PlaneHits& p2, const TrackingParameters& par
     for (int m = 0; m < 2; ++m) {
       const s::Vf centre = s::gatherF((m ? pairs.centre1 : pairs.centre0).get(), idx), half = s::gatherF((m ? pairs.half1 : pairs.half0).get(), idx);
       PhiWindow w;
-      w.add(tail, centre - half, centre + half);
-      addPhiRanges(thirds, p2, m ? split2 : 0, m ? p2.n : split2, w.lo, w.hi);
+      w.add(tail & (half > s::setF(-0.5f)), centre - half, centre + half);
+      if (w.lo <= w.hi) addPhiRanges(thirds, p2, m ? split2 : 0, m ? p2.n : split2, w.lo, w.hi);
     }
     // Two chains of compares, over the even and the odd places of the scan (one chain is bound by
     // the compare's latency), merged after: the lower index wins among equal scatters.
@@ -340,8 +344,13 @@ void bestTriplets(const PlaneHits& p0, const PlaneHits& p1, const PlaneHits& p2,
       SeedPairs& pairs = sc.pairs;
       const float reach = std::sqrt(params.maxScatterSeeding);
       for (int k = 0; k < N; ++k) {
-        const LanePhiWindow w0 = phiWindowOfReach(x1, y1, z1, tx[k], ty[k], p2.zMin[0], p2.zMax[0], reach);
-        const LanePhiWindow w1 = phiWindowOfReach(x1, y1, z1, tx[k], ty[k], p2.zMin[1], p2.zMax[1], reach);
+        const LanePhiWindow w0 = phiWindowOfReach(x1, y1, z1, tx[k], ty[k], p2.zMin[0], p2.zMax[0], reach, p2.rMin[0]);
+        const LanePhiWindow w1 = phiWindowOfReach(x1, y1, z1, tx[k], ty[k], p2.zMin[1], p2.zMax[1], reach, p2.rMin[1]);
+        // A pair that passes inside both modules' innermost hits can take none (most of the wide
+        // windows: lines that head for the beam axis): not searched; in one module, that module
+        // not searched (a negative half).
+        valid[k] = s::andNot(w0.none & w1.none, valid[k]);
+        const s::Vf half0 = s::select(w0.none, s::setF(-1.f), w0.half), half1 = s::select(w1.none, s::setF(-1.f), w1.half);
         const int at = pairs.n;
         s::compressStore(pairs.x1.get() + at, valid[k], x1);
         s::compressStore(pairs.y1.get() + at, valid[k], y1);
@@ -349,9 +358,9 @@ void bestTriplets(const PlaneHits& p0, const PlaneHits& p1, const PlaneHits& p2,
         s::compressStore(pairs.tx.get() + at, valid[k], tx[k]);
         s::compressStore(pairs.ty.get() + at, valid[k], ty[k]);
         s::compressStore(pairs.centre0.get() + at, valid[k], w0.centre);
-        s::compressStore(pairs.half0.get() + at, valid[k], w0.half);
+        s::compressStore(pairs.half0.get() + at, valid[k], half0);
         s::compressStore(pairs.centre1.get() + at, valid[k], w1.centre);
-        s::compressStore(pairs.half1.get() + at, valid[k], w1.half);
+        s::compressStore(pairs.half1.get() + at, valid[k], half1);
         if constexpr (Timed) {
           s::compressStore(pairs.zBeam.get() + at, valid[k], frame[k].zBeam);
           s::compressStore(pairs.flightPerZ.get() + at, valid[k], frame[k].flightPerZ);
@@ -550,7 +559,7 @@ void extendCandidates(Candidates& in, PlaneHits& plane, const TrackingParameters
     if (Windowed && searchedByWindows(plane.n, params)) {
       for (int m = 0; m < 2; ++m) {
         PhiWindow w;
-        widenByReach(w, tail, x1, y1, z1, tx, ty, plane.zMin[m], plane.zMax[m], reach);
+        widenByReach(w, tail, x1, y1, z1, tx, ty, plane.zMin[m], plane.zMax[m], reach, plane.rMin[m]);
         PhiRanges r;
         addPhiRanges(r, plane, m ? split : 0, m ? plane.n : split, w.lo, w.hi);
         for (int q = 0; q < r.count; ++q) bestHitIn<Timed>(plane, r.begin[q], r.end[q], x1, y1, z1, tx, ty, frame, time, window, m ? b : a);

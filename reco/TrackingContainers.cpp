@@ -88,10 +88,13 @@ void setZRange(PlaneHits& p) {
   for (int m = 0; m < 2; ++m) {
     const int begin = m ? split : 0, end = m ? p.n : split;
     p.zMin[m] = p.zMax[m] = begin < end ? p.z[begin] : 0.f;
+    float r2 = 1e30f;
     for (int i = begin; i < end; ++i) {
       p.zMin[m] = std::min(p.zMin[m], p.z[i]);
       p.zMax[m] = std::max(p.zMax[m], p.z[i]);
+      r2 = std::min(r2, p.x[i] * p.x[i] + p.y[i] * p.y[i]);
     }
+    p.rMin[m] = begin < end ? std::sqrt(r2) : 0.f;
   }
 }
 

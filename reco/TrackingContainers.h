@@ -24,6 +24,7 @@ struct PlaneHits {
   PaddedArray<std::int32_t> used; // scratch flags of the step in progress, 0 outside it
   int n = 0;
   float zMin[2] = {0, 0}, zMax[2] = {0, 0};  // z range of each module's hits as loaded (the window search)
+  float rMin[2] = {0, 0};  // mm, the least distance of each module's hits from the beam axis, as loaded (the window search)
   void reserve(std::size_t cap);
   HitColumns columns() { return {x.get(), y.get(), z.get(), phi.get(), hit.get(), module.get()}; }
   ConstHitColumns columns() const { return {x.get(), y.get(), z.get(), phi.get(), hit.get(), module.get()}; }
