@@ -14,6 +14,7 @@ int seedOverlapPairs(const KernelSet& kernels, const EventHits& hits, const Trac
   const auto& f = free.byPlane;
   const float window = params.overlapSeedWindow;
   const bool timed = usesTimes(hits, params);
+  const float reach = std::sqrt(params.maxScatterOverlapSeed);
   for (int plane = 0; plane < kNumPlanes; ++plane) {
     const std::int32_t begin = f.planeStart[plane], end = f.planeStart[plane + 1];
     // Free hits keep the module order: the plane's first module, then its second.
@@ -40,6 +41,7 @@ int seedOverlapPairs(const KernelSet& kernels, const EventHits& hits, const Trac
           const int other = plane + step;
           if (other < 0 || other >= kNumPlanes) continue;
           const std::int32_t from = step > 0 ? down : up;
+          if (!f.mayReach(other, hits.x[from], hits.y[from], hits.z[from], tx, ty, reach)) continue;
           const std::int32_t ob = f.planeStart[other];
           gate.t = timed ? f.t.data() + ob : nullptr;
           const int j = kernels.closestHit(f.x.data() + ob, f.y.data() + ob, f.z.data() + ob, f.available.data() + ob,

@@ -4,6 +4,7 @@
 // not whole planes.
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -18,6 +19,22 @@ struct SelectedHits {
   std::vector<std::int32_t> hit;        // index into EventHits
   std::vector<std::int32_t> available;  // 1 until taken (KernelSet::closestHit's flags)
   std::array<std::int32_t, kNumPlanes + 1> planeStart{};
+  // Per plane, of the hits kept: the z range and the least distance from the beam axis (mm).
+  std::array<float, kNumPlanes> zMin{}, zMax{}, rMin{};
+
+  // Whether a hit of the plane can lie within `reach` (mm) of the straight line through
+  // (x, y, z) with slopes (tx, ty): not where the circle that holds the line's points over the
+  // plane's z range, widened by the reach, lies inside the plane's innermost hit (a hit at radius
+  // rho is at least rho - |m| from the circle's middle m; 1 um of slack for rounding). Most of
+  // the end extension's searches towards the beam are refused here: the line passes the beam axis
+  // closer than any hit.
+  bool mayReach(int plane, float x, float y, float z, float tx, float ty, float reach) const {
+    if (planeStart[plane] == planeStart[plane + 1]) return false;
+    const float dz = 0.5f * (zMin[plane] + zMax[plane]) - z;
+    const float xm = x + tx * dz, ym = y + ty * dz;
+    const float radius = std::sqrt(tx * tx + ty * ty) * 0.5f * (zMax[plane] - zMin[plane]) + reach + 1e-3f;
+    return std::sqrt(xm * xm + ym * ym) + radius >= rMin[plane];
+  }
 
   // Keeps the hits h with keep(h), every one available.
   template <typename Keep>
@@ -38,6 +55,15 @@ struct SelectedHits {
       }
     }
     planeStart[kNumPlanes] = n;
+    for (int plane = 0; plane < kNumPlanes; ++plane) {
+      float lo = 1e30f, hi = -1e30f, r2 = 1e30f;
+      for (auto k = planeStart[plane]; k < planeStart[plane + 1]; ++k) {
+        lo = std::min(lo, z[k]);
+        hi = std::max(hi, z[k]);
+        r2 = std::min(r2, x[k] * x[k] + y[k] * y[k]);
+      }
+      zMin[plane] = lo, zMax[plane] = hi, rMin[plane] = std::sqrt(r2);
+    }
     if (!t.empty())
       for (std::int32_t k = 0; k < n; ++k) t[k] = hits.t[hit[k]];
     available.assign(static_cast<std::size_t>(n), 1);

@@ -126,11 +126,16 @@ int growEnd(const KernelSet& kernels, const EventHits& hits, const TrackingParam
     gate = {nullptr, tt.t, tt.zBeam, tt.flightPerZ, params.timeWindow};
   }
   int count = 0;
+  const float reach = std::sqrt(params.maxScatterExtending);
   for (int plane = planeOfModule(hits.module[a]) + step, skipped = 0; plane >= 0 && plane < kNumPlanes && skipped <= params.maxSkippedPlanes;
        plane += step) {
     const float tx = (hits.x[a] - hits.x[b]) / (hits.z[a] - hits.z[b]), ty = (hits.y[a] - hits.y[b]) / (hits.z[a] - hits.z[b]);
     // The search runs over the plane's hits that may be taken (compacted once per event).
     auto& c = ws.takeable;
+    if (!c.mayReach(plane, hits.x[a], hits.y[a], hits.z[a], tx, ty, reach)) {
+      ++skipped;
+      continue;
+    }
     const std::int32_t begin = c.planeStart[plane];
     gate.t = timed ? c.t.data() + begin : nullptr;
     const int j = kernels.closestHit(c.x.data() + begin, c.y.data() + begin, c.z.data() + begin, c.available.data() + begin,

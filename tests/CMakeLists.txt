@@ -27,6 +27,7 @@ add_executable(velobench_tests
   reco/PipelineTest.cpp
   reco/FitTest.cpp
   reco/SearchByPairTest.cpp
+  reco/SelectedHitsTest.cpp
   reco/SharedHitSeedingTest.cpp
   reco/TrackTimeTest.cpp
   reco/TrackingTest.cpp

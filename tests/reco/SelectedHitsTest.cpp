@@ -1,0 +1,76 @@
+// The hits the steps after the tracking search (reco/SelectedHits.h): mayReach, the check that
+// spares the closest-hit search a plane no hit of which the line can reach.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "events/EventFile.h"
+#include "kernels/KernelSet.h"
+#include "kernels/simd/Backend.h"
+#include "reco/Pipeline.h"
+#include "reco/SelectedHits.h"
+#include "tests/TestData.h"
+
+using namespace velobench;
+using velobench::test::dataPath;
+
+TEST(SelectedHits, ALinePastTheBeamAxisReachesNoHitAndOneThroughAHitDoes) {
+  // One plane's hits on a ring of 6 mm to 8 mm radius at z = 100 mm.
+  EventHits hits;
+  for (int k = 0; k < 8; ++k) {
+    const float r = 6.f + 0.25f * float(k), a = 0.7f * float(k);
+    hits.push(r * std::cos(a), r * std::sin(a), 100.f + 0.1f * float(k), 0, 20);
+  }
+  for (int p = 11; p <= kNumPlanes; ++p) hits.planePrefix[p] = 8;  // plane 10 holds them
+  SelectedHits s;
+  s.select(hits, [](std::int32_t) { return true; });
+  EXPECT_FLOAT_EQ(s.rMin[10], 6.f);
+  EXPECT_FALSE(s.mayReach(10, 1.f, 0.f, 120.f, 0.05f, 0.f, 0.3f));   // at z = 100: x = 0, y = 0
+  EXPECT_FALSE(s.mayReach(10, 4.f, 0.f, 100.f, 0.f, 0.f, 0.3f));     // 4 mm + 0.3 < 6
+  EXPECT_TRUE(s.mayReach(10, 5.8f, 0.f, 100.f, 0.f, 0.f, 0.3f));     // 5.8 + 0.3 > 6
+  EXPECT_TRUE(s.mayReach(10, hits.x[3], hits.y[3], 100.f, 0.f, 0.f, 0.01f));
+  EXPECT_FALSE(s.mayReach(11, 20.f, 0.f, 100.f, 0.f, 0.f, 0.3f));    // no hits in the plane
+}
+
+TEST(SelectedHits, WhereNoHitIsInReachTheClosestHitSearchFindsNone) {
+  // The tracks of the bundled events, each end's line (its two outermost hits) extrapolated into
+  // every plane beyond it, as the end extension does: every plane mayReach refuses holds no hit
+  // within the reach, and most of the planes towards the beam are refused.
+  SensorOffsetMap offsets;
+  const auto events = loadEvents(dataPath("bsphiphi.vpev"), dataPath("velo_geometry.bin"), 10, &offsets);
+  const auto geometry = VeloGeometry::load(dataPath("velo_geometry.bin")).withSensorOffsets(offsets);
+  Reconstruction reco(geometry, PipelineConfig{});
+  const KernelSet& kernels = kernelSet(defaultBackend().selected);
+  const float reach = 0.3f;
+  std::size_t lines = 0, refused = 0;
+  for (const auto& ev : events) {
+    reco.run(ev);
+    const EventHits& h = reco.hits();
+    const TrackList& tracks = reco.tracks();
+    SelectedHits s;
+    s.select(h, [](std::int32_t) { return true; });
+    for (std::size_t t = 0; t < tracks.size(); ++t) {
+      const std::int32_t* hit = tracks.hits.data() + tracks.offset[t];
+      const int n = static_cast<int>(tracks.offset[t + 1] - tracks.offset[t]);
+      for (int end = 0; end < 2; ++end) {
+        const std::int32_t a = end ? hit[n - 1] : hit[0], b = end ? hit[n - 2] : hit[1];
+        const float dz = h.z[a] - h.z[b];
+        if (std::abs(dz) < 1.f) continue;
+        const float tx = (h.x[a] - h.x[b]) / dz, ty = (h.y[a] - h.y[b]) / dz;
+        const int step = end ? -1 : 1;
+        for (int plane = planeOfModule(h.module[a]) + step; plane >= 0 && plane < kNumPlanes; plane += step) {
+          const int begin = s.planeStart[plane], count = s.planeStart[plane + 1] - begin;
+          ++lines;
+          if (s.mayReach(plane, h.x[a], h.y[a], h.z[a], tx, ty, reach)) continue;
+          ++refused;
+          ASSERT_EQ(kernels.closestHit(s.x.data() + begin, s.y.data() + begin, s.z.data() + begin, s.available.data() + begin, count,
+                                       h.x[a], h.y[a], h.z[a], tx, ty, reach * reach, nullptr),
+                    -1);
+        }
+      }
+    }
+  }
+  EXPECT_GT(lines, 10000u);
+  EXPECT_GT(refused, lines / 10);
+  RecordProperty("refused", std::to_string(refused) + " of " + std::to_string(lines));
+}
