@@ -180,14 +180,6 @@ inline void appendHit(TrackPool& pool, int row, int nHits, std::int32_t hit) {
   if (nHits < kMaxTrackHits) pool.row(row)[nHits] = hit;
 }
 
-// Seeding core, one round: every hit of p1 with its N nearest p0 hits in phi as pair
-// candidates, the triplet of least scatter over all p2 hits, kept under maxScatterSeeding.
-// Timed: a pair's beam times agree within the time window, and the third hit's with the pair's
-// mean, on the pair's line (a few more operations and one mask per candidate).
-// Windowed (planes of window_min_hits or more, each module sorted by phi): the pair candidates come
-// from the P0 hits within N places of the vector's P1 phis (addNearestRanges), the third hits from
-// the P2 hits that can pass the scatter cut (widenByReach): the same triplets as the whole plane
-// gives.
 // The best triplet of each lane from its N pair candidates' best third hits: one chain would
 // have kept the first (j, k) in scan order (j, then k) at the smallest scatter: a later k wins
 // with a smaller scatter, or an equal one at a smaller j.
@@ -212,9 +204,8 @@ inline void storeBestTriplets(const s::Vf (&best)[N], const s::Vi (&bestJ)[N], c
 // whose windows are close: the pairs ordered by their window's middle in phi (a counting sort
 // on kPairPhiBins bins), those with a window wider than kWidePairWindow after the others (a
 // vector's union spans its pairs' middles and twice its widest), the ones that see every phi
-// last. Each lane keeps
-// its pair's least scatter at the lowest index of the hits it scans in order, which hold every
-// hit its cut can take: the same best as the vector of P1 hits would find.
+// last. Each lane keeps its pair's least scatter at the lowest index of the hits it scans in
+// order, which hold every hit its cut can take: the same best as the vector of P1 hits finds.
 inline constexpr int kPairPhiBins = 128;
 inline constexpr float kWidePairWindow = 0.1f;  // rad, half-width
 template <bool Timed>
@@ -291,6 +282,15 @@ inline void searchSortedPairs(const PlaneHits& p2, const TrackingParameters& par
   }
 }
 
+// Seeding core, one round: every hit of p1 with its N nearest p0 hits in phi as pair
+// candidates, the triplet of least scatter over all p2 hits, kept under maxScatterSeeding.
+// Timed: a pair's beam times agree within the time window, and the third hit's with the pair's
+// mean, on the pair's line (a few more operations and one mask per candidate).
+// Windowed (planes of window_min_hits or more, each module sorted by phi): the pair candidates come
+// from the P0 hits within N places of the vector's P1 phis (addNearestRanges); the pairs are then
+// staged with their third hits' windows (phiWindowOfReach: the P2 hits that can pass the scatter
+// cut) and searched ordered by those windows (searchSortedPairs): the same triplets as the whole
+// plane gives.
 template <int N, bool Timed, bool Windowed>
 void bestTriplets(const PlaneHits& p0, const PlaneHits& p1, const PlaneHits& p2, const TrackingParameters& params, SeedChoices& sc) {
   const s::Vf maxScatter = s::setF(params.maxScatterSeeding);
