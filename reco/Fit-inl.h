@@ -29,8 +29,8 @@
 
 VELOBENCH_BEGIN_TARGET(VELOBENCH_TARGET)
 namespace velobench::VELOBENCH_TARGET_NS {
-namespace fit {
 namespace s = ::velobench::simd::VELOBENCH_TARGET;
+namespace fit {
 
 // Both projections at once: their covariances start equal and see the same steps, so they stay
 // equal and are propagated once (the same operations as one filter per projection).
@@ -102,7 +102,6 @@ inline TrackState stateOf(const FitWorkspace::LaneBlock& block, int slot, int la
 }  // namespace fit
 
 inline void fitTracks(const EventHits& h, const TrackList& tracks, FitWorkspace& ws, std::vector<FittedTrack>& out) {
-  namespace s = ::velobench::simd::VELOBENCH_TARGET;
   constexpr int L = s::kLanes;
   const int nTracks = static_cast<int>(tracks.size());
   out.resize(tracks.size());

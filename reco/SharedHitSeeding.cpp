@@ -13,30 +13,27 @@ namespace velobench {
 
 namespace {
 
-// The hits of `f` plane by plane sorted by x into `out`, with each plane's z range.
+// The hits of `f` plane by plane sorted by x into `out`; each plane's z range and innermost radius
+// are f's (the same hits).
 void sortByX(const SelectedHits& f, SharedHitSeedWorkspace& ws) {
   SelectedHits& out = ws.byX;
   const std::size_t n = static_cast<std::size_t>(f.planeStart[kNumPlanes]);
   for (auto* v : {&out.x, &out.y, &out.z}) v->resize(n);
   out.hit.resize(n);
   out.planeStart = f.planeStart;
+  out.zMin = f.zMin, out.zMax = f.zMax, out.rMin = f.rMin;
   ws.order.resize(n);
   std::iota(ws.order.begin(), ws.order.end(), 0);
   for (int p = 0; p < kNumPlanes; ++p) {
     const auto begin = ws.order.begin() + f.planeStart[p], end = ws.order.begin() + f.planeStart[p + 1];
     std::sort(begin, end, [&](std::int32_t a, std::int32_t b) { return f.x[a] < f.x[b]; });
-    float lo = 1e30f, hi = -1e30f;
     for (auto k = f.planeStart[p]; k < f.planeStart[p + 1]; ++k) {
       const std::int32_t i = ws.order[k];
       out.x[k] = f.x[i];
       out.y[k] = f.y[i];
       out.z[k] = f.z[i];
       out.hit[k] = f.hit[i];
-      lo = std::min(lo, f.z[i]);
-      hi = std::max(hi, f.z[i]);
     }
-    ws.zMin[p] = lo;
-    ws.zMax[p] = hi;
     auto& start = ws.binStart[p];
     const std::int32_t first = f.planeStart[p], n = f.planeStart[p + 1] - first;
     std::int32_t k = 0;
@@ -103,11 +100,10 @@ int seedFromTrackFirstHits(const KernelSet& kernels, const EventHits& hits, cons
     for (std::int32_t ic = ws.firstStart[plane - 2]; ic < ws.firstStart[plane - 1]; ++ic) {
       const std::int32_t c = ws.firstByPlane[ic];
       const float cx = hits.x[c], cy = hits.y[c], cz = hits.z[c];
-      // The pair's slope is within the cut's reach (under 0.1 mm over 25 mm) of the slope c-b.
-      const float reach = maxSlope + 0.005f;
+      const float reach = sharedHitPairReach(params);
       std::int32_t jBegin = 0, jEnd = nb;
       if (windowed) {  // |cx - bx| <= reach |cz - bz| <= reach times the farthest z of plane p-1 (1 um of slack for rounding)
-        const float r = reach * std::max(std::abs(cz - ws.zMin[plane - 1]), std::abs(cz - ws.zMax[plane - 1])) + 1e-3f;
+        const float r = reach * std::max(std::abs(cz - f.zMin[plane - 1]), std::abs(cz - f.zMax[plane - 1])) + 1e-3f;
         std::tie(jBegin, jEnd) = xRange(ws, plane - 1, cx - r, cx + r);
       }
       const int passing = kernels.hitsWithinSlope(bx + jBegin, by + jBegin, bz + jBegin, jEnd - jBegin, cx, cy, cz, reach, ws.passingB.data());
@@ -119,7 +115,7 @@ int seedFromTrackFirstHits(const KernelSet& kernels, const EventHits& hits, cons
           // ax within bx + da (vx +- sqrt(cut)) / dc: linear in da = az - bz, so over the z range
           // of plane p its ends are at the range's ends (2 um of slack for rounding).
           const float dc = cz - bz[j], vx = cx - bx[j];
-          const float inv = 1.f / dc, lo = (ws.zMin[plane] - bz[j]) * inv, hi = (ws.zMax[plane] - bz[j]) * inv;
+          const float inv = 1.f / dc, lo = (f.zMin[plane] - bz[j]) * inv, hi = (f.zMax[plane] - bz[j]) * inv;
           const float e0 = lo * (vx - reachX), e1 = lo * (vx + reachX), e2 = hi * (vx - reachX), e3 = hi * (vx + reachX);
           std::tie(iBegin, iEnd) = xRange(ws, plane, bx[j] + std::min(std::min(e0, e1), std::min(e2, e3)) - 2e-3f,
                                           bx[j] + std::max(std::max(e0, e1), std::max(e2, e3)) + 2e-3f);

@@ -26,6 +26,10 @@
 
 namespace velobench {
 
+// The slope window of the free pair (c, b), from the track's first hit c: within the cut's reach
+// (under 0.1 mm over 25 mm) of the pair's own slope cut.
+inline float sharedHitPairReach(const TrackingParameters& params) { return params.sharedHitSeedMaxSlope + 0.005f; }
+
 // --search window uses the windows from this many free hits per plane on average.
 inline constexpr int kSharedHitWindowMinFree = 64;
 
@@ -49,7 +53,6 @@ struct SharedHitSeedWorkspace {
   static int xBinOf(float x) { return static_cast<int>(std::clamp((x - kXMin) * (1.f / kXBinWidth), 0.f, float(kXBins - 1))); }
   SelectedHits byX;
   std::vector<std::int32_t> order;
-  std::array<float, kNumPlanes> zMin{}, zMax{};
   std::array<std::array<std::int32_t, kXBins + 1>, kNumPlanes> binStart{};
 };
 

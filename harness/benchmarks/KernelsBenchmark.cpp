@@ -24,6 +24,7 @@
 #include "kernels/KernelSet.h"
 #include "reco/Clustering.h"
 #include "reco/Pipeline.h"
+#include "reco/SharedHitSeeding.h"
 #include "reco/TrackingBackend.h"
 
 using namespace velobench;
@@ -338,7 +339,7 @@ void sharedHitPairsBench(benchmark::State& state, Backend b) {
     tested = 0;
     for (int c = cBegin; c < cEnd; ++c) {
       const int passing = kernels.hitsWithinSlope(h.x.data() + bBegin, h.y.data() + bBegin, h.z.data() + bBegin, nb, h.x[c], h.y[c],
-                                                  h.z[c], params.sharedHitSeedMaxSlope + 0.005f, passingB.data());
+                                                  h.z[c], sharedHitPairReach(params), passingB.data());
       tested += nb + std::int64_t(passing) * na;
       for (int q = 0; q < passing; ++q) {
         const int j = bBegin + passingB[q];
