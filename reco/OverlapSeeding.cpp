@@ -1,6 +1,7 @@
 #include "reco/OverlapSeeding.h"
 
 #include <cmath>
+#include <utility>
 
 #include "reco/TrackTime.h"
 
@@ -17,11 +18,18 @@ int seedOverlapPairs(const KernelSet& kernels, const EventHits& hits, const Trac
   const float reach = std::sqrt(params.maxScatterOverlapSeed);
   for (int plane = 0; plane < kNumPlanes; ++plane) {
     const std::int32_t begin = f.planeStart[plane], end = f.planeStart[plane + 1];
-    // Free hits keep the module order: the plane's first module, then its second.
+    // The pairs: a hit a of the plane's first module (2 plane) with a hit b of its second. In hit
+    // order the first module's hits come first and b is any of the rest; in x order (--search
+    // window) b is one of the other module within a's x window.
     std::int32_t second = begin;
-    while (second < end && hits.module[f.hit[second]] == hits.module[f.hit[begin]]) ++second;
-    for (std::int32_t ia = begin; ia < second; ++ia) {
-      for (std::int32_t ib = second; ib < end; ++ib) {
+    if (!f.byX)
+      while (second < end && hits.module[f.hit[second]] == hits.module[f.hit[begin]]) ++second;
+    const int firstModule = f.byX ? 2 * plane : begin < end ? hits.module[f.hit[begin]] : 0;
+    for (std::int32_t ia = begin; ia < (f.byX ? end : second); ++ia) {
+      if (f.byX && hits.module[f.hit[ia]] != firstModule) continue;
+      const auto [bBegin, bEnd] = f.byX ? f.xRange(plane, f.x[ia] - window, f.x[ia] + window) : std::pair{second, end};
+      for (std::int32_t ib = bBegin; ib < bEnd; ++ib) {
+        if (f.byX && hits.module[f.hit[ib]] == firstModule) continue;
         if (std::abs(f.x[ib] - f.x[ia]) > window || std::abs(f.y[ib] - f.y[ia]) > window) continue;
         const float dz = f.z[ib] - f.z[ia];
         if (std::abs(dz) < 1.f) continue;  // the two modules of a plane are 12.5 mm apart
@@ -42,11 +50,11 @@ int seedOverlapPairs(const KernelSet& kernels, const EventHits& hits, const Trac
           if (other < 0 || other >= kNumPlanes) continue;
           const std::int32_t from = step > 0 ? down : up;
           if (!f.mayReach(other, hits.x[from], hits.y[from], hits.z[from], tx, ty, reach)) continue;
-          const std::int32_t ob = f.planeStart[other];
+          const auto [ob, oEnd] = f.xRangeOfLine(other, hits.x[from], hits.z[from], tx, reach);
           gate.t = timed ? f.t.data() + ob : nullptr;
-          const int j = kernels.closestHit(f.x.data() + ob, f.y.data() + ob, f.z.data() + ob, f.available.data() + ob,
-                                        f.planeStart[other + 1] - ob, hits.x[from], hits.y[from], hits.z[from], tx, ty,
-                                        params.maxScatterOverlapSeed, timed ? &gate : nullptr);
+          const int j = kernels.closestHit(f.x.data() + ob, f.y.data() + ob, f.z.data() + ob, f.available.data() + ob, oEnd - ob,
+                                        hits.x[from], hits.y[from], hits.z[from], tx, ty, params.maxScatterOverlapSeed,
+                                        timed ? &gate : nullptr);
           if (j < 0) continue;
           const std::int32_t c = f.hit[ob + j];
           const float ex = hits.x[from] + tx * (hits.z[c] - hits.z[from]) - hits.x[c];

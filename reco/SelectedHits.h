@@ -6,12 +6,18 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "reco/EventHits.h"
 #include "reco/Tracking.h"
 
 namespace velobench {
+
+// The x order pays from this many selected hits per plane on average: below, its counting sort
+// costs more than the scans it shortens (measured on the shared-hit seeds, then with a full sort by
+// x: K = 2 overlays, about 40 free hits per plane, 22% slower with it; README).
+inline constexpr int kXOrderMinHitsPerPlane = 64;
 
 struct SelectedHits {
   std::vector<float> x, y, z;
@@ -21,6 +27,35 @@ struct SelectedHits {
   std::array<std::int32_t, kNumPlanes + 1> planeStart{};
   // Per plane, of the hits kept: the z range and the least distance from the beam axis (mm).
   std::array<float, kNumPlanes> zMin{}, zMax{}, rMin{};
+  // With byX (select's xOrder, for --search window), each plane's hits are in fixed-width bins
+  // of x, in hit order within a bin: binStart[plane][k] is the first hit (relative to the
+  // plane's) of bin k or later, so the hits of an x window are found without a search.
+  // Without it, each plane keeps the hit order (module by module).
+  static constexpr int kXBins = 128;
+  static constexpr float kXBinWidth = 1.f, kXMin = -64.f;  // mm; the hits outside fall in the end bins
+  bool byX = false;
+  std::array<std::array<std::int32_t, kXBins + 1>, kNumPlanes> binStart{};
+
+  // Clamped as a float first (a NaN to bin 0), so that the conversion is defined; truncation is
+  // the floor for the values > 0 it converts.
+  static int xBinOf(float x) {
+    const float f = (x - kXMin) * (1.f / kXBinWidth);
+    return f > 0.f ? static_cast<int>(std::min(f, float(kXBins - 1))) : 0;
+  }
+
+  // [first, last) of the plane's hits that may have an x in [lo, hi]: with byX, those of the
+  // bins [lo, hi] touches (every hit within, and some beside); without, the whole plane.
+  std::pair<std::int32_t, std::int32_t> xRange(int plane, float lo, float hi) const {
+    if (!byX) return {planeStart[plane], planeStart[plane + 1]};
+    const auto& start = binStart[plane];
+    return {planeStart[plane] + start[xBinOf(lo)], planeStart[plane] + start[xBinOf(hi) + 1]};
+  }
+  // The same for the x a line through (x, y, z) with slope tx has over the plane's z range,
+  // within `reach` (mm; 1 um of slack for rounding): every hit within reach of the line.
+  std::pair<std::int32_t, std::int32_t> xRangeOfLine(int plane, float x, float z, float tx, float reach) const {
+    const float x0 = x + tx * (zMin[plane] - z), x1 = x + tx * (zMax[plane] - z), r = reach + 1e-3f;
+    return xRange(plane, std::min(x0, x1) - r, std::max(x0, x1) + r);
+  }
 
   // Whether a hit of the plane can lie within `reach` (mm) of the straight line through
   // (x, y, z) with slopes (tx, ty): not where the circle that holds the line's points over the
@@ -36,9 +71,10 @@ struct SelectedHits {
     return std::sqrt(xm * xm + ym * ym) + radius >= rMin[plane];
   }
 
-  // Keeps the hits h with keep(h), every one available.
+  // Keeps the hits h with keep(h), every one available; with xOrder, in bins of x (byX) where
+  // they are kXOrderMinHitsPerPlane per plane or more.
   template <typename Keep>
-  void select(const EventHits& hits, Keep keep) {
+  void select(const EventHits& hits, Keep keep, bool xOrder = false) {
     for (auto* v : {&x, &y, &z}) v->resize(hits.size());
     t.resize(hits.hasTimes() ? hits.size() : 0);
     hit.resize(hits.size());
@@ -55,6 +91,8 @@ struct SelectedHits {
       }
     }
     planeStart[kNumPlanes] = n;
+    byX = xOrder && n >= kXOrderMinHitsPerPlane * kNumPlanes;
+    if (byX) sortPlanesByXBin();
     for (int plane = 0; plane < kNumPlanes; ++plane) {
       float lo = 1e30f, hi = -1e30f, r2 = 1e30f;
       for (auto k = planeStart[plane]; k < planeStart[plane + 1]; ++k) {
@@ -68,6 +106,35 @@ struct SelectedHits {
       for (std::int32_t k = 0; k < n; ++k) t[k] = hits.t[hit[k]];
     available.assign(static_cast<std::size_t>(n), 1);
   }
+
+ private:
+  // Each plane's hits by x bin, a stable counting sort through the scratch columns.
+  void sortPlanesByXBin() {
+    const std::size_t n = static_cast<std::size_t>(planeStart[kNumPlanes]);
+    for (auto* v : {&m_x, &m_y, &m_z}) v->resize(n);
+    m_hit.resize(n);
+    m_bin.resize(n);
+    for (int plane = 0; plane < kNumPlanes; ++plane) {
+      auto& start = binStart[plane];
+      start.fill(0);
+      const std::int32_t first = planeStart[plane], last = planeStart[plane + 1];
+      for (std::int32_t k = first; k < last; ++k) ++start[(m_bin[k] = static_cast<std::uint8_t>(xBinOf(x[k]))) + 1];
+      for (int b = 0; b < kXBins; ++b) start[b + 1] += start[b];
+      auto fill = start;
+      for (std::int32_t k = first; k < last; ++k) {
+        const std::int32_t to = first + fill[m_bin[k]]++;
+        m_x[to] = x[k], m_y[to] = y[k], m_z[to] = z[k], m_hit[to] = hit[k];
+      }
+    }
+    // Only the first n are the selection's; the columns keep their size (every hit's).
+    std::copy(m_x.begin(), m_x.end(), x.begin());
+    std::copy(m_y.begin(), m_y.end(), y.begin());
+    std::copy(m_z.begin(), m_z.end(), z.begin());
+    std::copy(m_hit.begin(), m_hit.end(), hit.begin());
+  }
+  std::vector<float> m_x, m_y, m_z;
+  std::vector<std::int32_t> m_hit;
+  std::vector<std::uint8_t> m_bin;
 };
 
 // The hits on no track, collected once for the seeding steps that follow the tracking (overlap
@@ -77,10 +144,11 @@ struct FreeHits {
   std::vector<std::int32_t> available;  // per EventHits index: 1 while on no track
   SelectedHits byPlane;
 
-  void collect(const EventHits& hits, const TrackList& tracks) {
+  // xOrder: byPlane in bins of x (SelectedHits::select) for the window search.
+  void collect(const EventHits& hits, const TrackList& tracks, bool xOrder = false) {
     available.assign(hits.size(), 1);
     for (std::int32_t h : tracks.hits) available[h] = 0;
-    byPlane.select(hits, [&](std::int32_t h) { return available[h] != 0; });
+    byPlane.select(hits, [&](std::int32_t h) { return available[h] != 0; }, xOrder);
   }
 };
 

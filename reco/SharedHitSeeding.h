@@ -30,9 +30,6 @@ namespace velobench {
 // (under 0.1 mm over 25 mm) of the pair's own slope cut.
 inline float sharedHitPairReach(const TrackingParameters& params) { return params.sharedHitSeedMaxSlope + 0.005f; }
 
-// --search window uses the windows from this many free hits per plane on average.
-inline constexpr int kSharedHitWindowMinFree = 64;
-
 struct SharedHitSeedWorkspace {
   std::vector<std::int32_t> firstHit;      // of each track: its lowest-z hit
   std::vector<std::int32_t> firstByPlane;  // the same, by plane
@@ -41,23 +38,12 @@ struct SharedHitSeedWorkspace {
   std::vector<std::int32_t> passingB, passingA;
   std::vector<float> passingScatter;
   std::vector<ScoredTriplet> triplets;  // the last hit is the shared one
-  bool windowed = false;  // whether the last call searched by windows
-  // --search window: the free hits of each plane sorted by x (x, y, z, hit and planeStart used),
-  // with each plane's z range, and fixed-width bins in x over them: binStart[plane][k] is the
-  // first hit (relative to the plane's) of bin k or later, so a window's hits are found without a
-  // search.
-  static constexpr int kXBins = 128;
-  static constexpr float kXBinWidth = 1.f, kXMin = -64.f;  // mm; the hits outside fall in the end bins
-  // Clamped as a float first, so that no value is out of an int's range; truncation is the
-  // floor for the values >= 0 that it leaves unclamped.
-  static int xBinOf(float x) { return static_cast<int>(std::clamp((x - kXMin) * (1.f / kXBinWidth), 0.f, float(kXBins - 1))); }
-  SelectedHits byX;
-  std::vector<std::int32_t> order;
-  std::array<std::array<std::int32_t, kXBins + 1>, kNumPlanes> binStart{};
 };
 
 // `free` holds the hits on no track (FreeHits::collect, then cleared of those other steps took);
-// the hits taken are cleared from it.
+// the hits taken are cleared from it. Where its hits are in x order (--search window), each
+// search runs over the x range its cut allows: the same triplets (ties are broken by the hits,
+// not their order), fewer hits tested.
 int seedFromTrackFirstHits(const KernelSet& kernels, const EventHits& hits, const TrackingParameters& params, FreeHits& free,
                            SharedHitSeedWorkspace& ws, TrackList& tracks);
 

@@ -34,9 +34,18 @@ int mergeSplitTracks(const EventHits& hits, const TrackingParameters& params, Me
   ws.tail.resize(nTracks);
   ws.firstPlane.resize(nTracks);
   ws.lastPlane.resize(nTracks);
+  ws.bucket.resize(nTracks);
   ws.next.assign(nTracks, -1);
   ws.prev.assign(nTracks, -1);
-  ws.planeStart.assign(kNumPlanes + 1, 0);
+  // Tracks bucketed by the plane they start at, and in it by their head's slope dx/dz in bins
+  // twice as wide as the slope cut, so that a tail meets the heads of two bins at most.
+  constexpr int kSlopeBins = MergeWorkspace::kSlopeBins;
+  const float binWidth = 2.f * std::max(params.mergeMaxSlopeDifference, 1e-3f);
+  auto slopeBin = [&](float tx) {  // clamped as a float first (a NaN to bin 0)
+    const float f = tx / binWidth + 0.5f * kSlopeBins;
+    return f > 0.f ? static_cast<int>(std::min(f, float(kSlopeBins - 1))) : 0;
+  };
+  ws.bucketStart.assign(kNumPlanes * kSlopeBins + 1, 0);
   const bool timed = usesTimes(hits, params);
   ws.times.resize(timed ? nTracks : 0);
   for (int t = 0; t < nTracks; ++t) {
@@ -48,22 +57,24 @@ int mergeSplitTracks(const EventHits& hits, const TrackingParameters& params, Me
     ws.firstPlane[t] = planeOfModule(hits.module[h[0]]);
     ws.lastPlane[t] = planeOfModule(hits.module[h[n - 1]]);
     if (timed) ws.times[t] = trackTimeOf(hits, h, n);
-    ++ws.planeStart[ws.firstPlane[t] + 1];
+    ws.bucket[t] = ws.firstPlane[t] * kSlopeBins + slopeBin(ws.head[t].tx);
+    ++ws.bucketStart[ws.bucket[t] + 1];
   }
-  // Tracks bucketed by the plane they start at (counting sort).
-  for (int p = 0; p < kNumPlanes; ++p) ws.planeStart[p + 1] += ws.planeStart[p];
-  ws.byFirstPlane.resize(nTracks);
-  ws.fill.assign(ws.planeStart.begin(), ws.planeStart.end());
-  for (int t = 0; t < nTracks; ++t) ws.byFirstPlane[ws.fill[ws.firstPlane[t]]++] = t;
+  for (int k = 0; k < kNumPlanes * kSlopeBins; ++k) ws.bucketStart[k + 1] += ws.bucketStart[k];
+  ws.byBucket.resize(nTracks);
+  ws.fill.assign(ws.bucketStart.begin(), ws.bucketStart.end() - 1);
+  for (int t = 0; t < nTracks; ++t) ws.byBucket[ws.fill[ws.bucket[t]]++] = t;
   ws.pairs.clear();
   const float maxSlope2 = params.mergeMaxSlopeDifference * params.mergeMaxSlopeDifference;
   const float maxDist2 = params.mergeMaxDistance * params.mergeMaxDistance;
   for (int a = 0; a < nTracks; ++a) {
     const auto& ea = ws.tail[a];
     const int last = ws.lastPlane[a];
+    // The bins of the heads whose slope can be within the cut (the margin for rounding).
+    const int lo = slopeBin(ea.tx - params.mergeMaxSlopeDifference - 1e-6f), hi = slopeBin(ea.tx + params.mergeMaxSlopeDifference + 1e-6f);
     for (int p = last - 1; p >= std::max(0, last - 1 - params.mergeMaxPlaneGap); --p) {
-      for (auto i = ws.planeStart[p]; i < ws.planeStart[p + 1]; ++i) {
-        const int b = ws.byFirstPlane[i];
+      for (auto i = ws.bucketStart[p * kSlopeBins + lo]; i < ws.bucketStart[p * kSlopeBins + hi + 1]; ++i) {
+        const int b = ws.byBucket[i];
         const auto& eb = ws.head[b];
         const float dtx = ea.tx - eb.tx, dty = ea.ty - eb.ty;
         if (dtx * dtx + dty * dty > maxSlope2) continue;
@@ -78,7 +89,8 @@ int mergeSplitTracks(const EventHits& hits, const TrackingParameters& params, Me
   }
   if (ws.pairs.empty()) return 0;
   std::sort(ws.pairs.begin(), ws.pairs.end(), [](const auto& l, const auto& r) {
-    return l.distance != r.distance ? l.distance < r.distance : l.upstream < r.upstream;
+    if (l.distance != r.distance) return l.distance < r.distance;
+    return l.upstream != r.upstream ? l.upstream < r.upstream : l.downstream < r.downstream;
   });
   int joins = 0;
   for (const auto& pr : ws.pairs) {
@@ -136,11 +148,11 @@ int growEnd(const KernelSet& kernels, const EventHits& hits, const TrackingParam
       ++skipped;
       continue;
     }
-    const std::int32_t begin = c.planeStart[plane];
+    // Whole, or with --search window the x range within reach of the line.
+    const auto [begin, end] = c.xRangeOfLine(plane, hits.x[a], hits.z[a], tx, reach);
     gate.t = timed ? c.t.data() + begin : nullptr;
-    const int j = kernels.closestHit(c.x.data() + begin, c.y.data() + begin, c.z.data() + begin, c.available.data() + begin,
-                                  c.planeStart[plane + 1] - begin, hits.x[a], hits.y[a], hits.z[a], tx, ty, params.maxScatterExtending,
-                                  timed ? &gate : nullptr);
+    const int j = kernels.closestHit(c.x.data() + begin, c.y.data() + begin, c.z.data() + begin, c.available.data() + begin, end - begin,
+                                  hits.x[a], hits.y[a], hits.z[a], tx, ty, params.maxScatterExtending, timed ? &gate : nullptr);
     if (j < 0) {
       ++skipped;
       continue;
@@ -187,10 +199,13 @@ int extendTrackEnds(const KernelSet& kernels, const EventHits& hits, const Track
   }
   // Free hits, and those of 3-hit tracks, may be taken.
   // (Without a branch: a free hit is as likely as not, and mispredicted it cost more than the copy.)
-  ws.takeable.select(hits, [&](std::int32_t h) {
-    const std::int32_t o = ws.owner[h];
-    return (o < 0) | (ws.length[std::max(o, 0)] == 3);
-  });
+  ws.takeable.select(
+      hits,
+      [&](std::int32_t h) {
+        const std::int32_t o = ws.owner[h];
+        return (o < 0) | (ws.length[std::max(o, 0)] == 3);
+      },
+      params.search == Search::Window);
   // Longest first, ties in track order: a counting sort on the length (capped; order among
   // the longest does not matter), which allocates nothing once warm.
   constexpr int kLengthBuckets = 64;

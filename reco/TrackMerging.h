@@ -31,8 +31,10 @@ struct MergeWorkspace {
   };
   std::vector<End> head, tail;  // head: the first hits in traversal order (largest z), tail: the last
   std::vector<TrackTime> times;  // with hit times (reco/TrackTime.h)
-  std::vector<std::int32_t> firstPlane, lastPlane, next, prev, byFirstPlane;
-  std::vector<std::int32_t> planeStart;
+  std::vector<std::int32_t> firstPlane, lastPlane, next, prev;
+  // The joining's candidates: tracks by (first plane, slope bin of the head), a counting sort.
+  static constexpr int kSlopeBins = 64;
+  std::vector<std::int32_t> bucket, byBucket, bucketStart;
   std::vector<Pair> pairs;
   TrackList merged;
   // End extension: the track of every hit (-1: free), tracks longest first, the added hits as

@@ -1,9 +1,13 @@
 // Overlap seeds (reco/OverlapSeeding.h) on hand-made inputs.
 #include <gtest/gtest.h>
 
-#include "tests/EveryBackend.h"
-#include "tests/reco/TrackingFixtures.h"
+#include "events/EventFile.h"
+#include "events/PileupMix.h"
 #include "reco/OverlapSeeding.h"
+#include "reco/Pipeline.h"
+#include "tests/EveryBackend.h"
+#include "tests/TestData.h"
+#include "tests/reco/TrackingFixtures.h"
 
 using namespace velobench;
 using namespace velobench::test;
@@ -50,4 +54,37 @@ TEST_P(EveryBackend, OverlapSeedsMakeThreeHitTracksFromAPairInOnePlane) {
   ASSERT_EQ(tracks.size(), 2u);
   const std::vector<std::int32_t> expected = {hitAt(22, 1.f + 0.01f * 275.f), hitAt(21, 1.f + 0.01f * 262.5f), hitAt(20, 1.f + 0.01f * 250.f)};
   EXPECT_EQ(std::vector<std::int32_t>(tracks.hits.begin() + tracks.offset[1], tracks.hits.end()), expected);
+}
+
+TEST_P(EveryBackend, OverlapSeedsInXOrderAreTheSameOnOverlaidEvents) {
+  // Bundled events overlaid 4 at a time, tracked without overlap seeds; then the seeds of the
+  // free hits in hit order (every pair of the plane's two modules, the whole next plane) and in x
+  // order (--search window: the pair's x window, the x range within reach of the line). The x
+  // ranges hold every hit the cuts can take and ties are broken by the hits, so the tracks must
+  // be the same, track for track.
+  SensorOffsetMap offsets;
+  const auto events = mixPileup(loadEvents(dataPath("bsphiphi.vpev"), dataPath("velo_geometry.bin"), 24, &offsets), 4);
+  const auto geometry = VeloGeometry::load(dataPath("velo_geometry.bin")).withSensorOffsets(offsets);
+  PipelineConfig config;
+  config.backend = GetParam();
+  config.params.overlapSeeds = false;
+  Reconstruction reco(geometry, config);
+  int seeds = 0, xOrdered = 0;
+  for (const auto& ev : events) {
+    reco.run(ev);
+    TrackList inHitOrder = reco.tracks(), inXOrder = reco.tracks();
+    TrackingParameters params;
+    OverlapSeedWorkspace ws;
+    FreeHits free;
+    free.collect(reco.hits(), inHitOrder);
+    const int n = seedOverlapPairs(kernels(), reco.hits(), params, free, ws, inHitOrder);
+    free.collect(reco.hits(), inXOrder, true);
+    xOrdered += free.byPlane.byX;
+    EXPECT_EQ(seedOverlapPairs(kernels(), reco.hits(), params, free, ws, inXOrder), n);
+    EXPECT_EQ(inHitOrder.hits, inXOrder.hits);
+    EXPECT_EQ(inHitOrder.scatter, inXOrder.scatter);
+    seeds += n;
+  }
+  EXPECT_GT(seeds, 50);     // enough seeds for the comparison to mean something
+  EXPECT_GT(xOrdered, 3);   // and the x order was used
 }

@@ -2,9 +2,12 @@
 // spares the closest-hit search a plane no hit of which the line can reach.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "events/EventFile.h"
+#include "events/PileupMix.h"
 #include "kernels/KernelSet.h"
 #include "kernels/simd/Backend.h"
 #include "reco/Pipeline.h"
@@ -73,4 +76,64 @@ TEST(SelectedHits, WhereNoHitIsInReachTheClosestHitSearchFindsNone) {
   EXPECT_GT(lines, 10000u);
   EXPECT_GT(refused, lines / 10);
   RecordProperty("refused", std::to_string(refused) + " of " + std::to_string(lines));
+}
+
+TEST(SelectedHits, InXOrderEachPlaneHoldsTheSameHitsAndAnXRangeEveryHitInIt) {
+  // Bundled events overlaid 4 at a time (about 280 hits per plane): the selection in x order is
+  // each plane's hits permuted, by x bin and in hit order within one; the x range of a window
+  // holds every hit whose x is in it, and that of a line every hit within the reach of it.
+  SensorOffsetMap offsets;
+  const auto events = mixPileup(loadEvents(dataPath("bsphiphi.vpev"), dataPath("velo_geometry.bin"), 8, &offsets), 4);
+  const auto geometry = VeloGeometry::load(dataPath("velo_geometry.bin")).withSensorOffsets(offsets);
+  Reconstruction reco(geometry, PipelineConfig{});
+  std::size_t windows = 0, inWindows = 0;
+  for (const auto& ev : events) {
+    reco.run(ev);
+    const EventHits& h = reco.hits();
+    auto keep = [](std::int32_t hit) { return hit % 3 != 0; };
+    SelectedHits inHitOrder, inXOrder;
+    inHitOrder.select(h, keep);
+    inXOrder.select(h, keep, true);
+    ASSERT_FALSE(inHitOrder.byX);
+    ASSERT_TRUE(inXOrder.byX);
+    ASSERT_EQ(inHitOrder.planeStart, inXOrder.planeStart);
+    for (int p = 0; p < kNumPlanes; ++p) {
+      const std::int32_t begin = inXOrder.planeStart[p], end = inXOrder.planeStart[p + 1];
+      std::vector<std::int32_t> a(inHitOrder.hit.begin() + begin, inHitOrder.hit.begin() + end);
+      std::vector<std::int32_t> b(inXOrder.hit.begin() + begin, inXOrder.hit.begin() + end);
+      for (std::int32_t k = begin + 1; k < end; ++k) {
+        const int binBefore = SelectedHits::xBinOf(inXOrder.x[k - 1]), bin = SelectedHits::xBinOf(inXOrder.x[k]);
+        ASSERT_TRUE(binBefore < bin || (binBefore == bin && inXOrder.hit[k - 1] < inXOrder.hit[k]));
+      }
+      for (std::int32_t k = begin; k < end; ++k) {
+        ASSERT_EQ(inXOrder.x[k], h.x[inXOrder.hit[k]]);
+        ASSERT_EQ(inXOrder.z[k], h.z[inXOrder.hit[k]]);
+      }
+      std::sort(b.begin(), b.end());
+      ASSERT_EQ(a, b);
+      // Windows around each tenth hit; lines through it at a slope of 0.1 from z - 30 mm.
+      for (std::int32_t k = begin; k < end; k += 10) {
+        const float lo = inXOrder.x[k] - 0.7f, hi = inXOrder.x[k] + 2.2f;
+        const auto [first, last] = inXOrder.xRange(p, lo, hi);
+        const float z0 = inXOrder.z[k] - 30.f, x0 = inXOrder.x[k] - 3.f, reach = 0.3f;
+        const auto [lineFirst, lineLast] = inXOrder.xRangeOfLine(p, x0, z0, 0.1f, reach);
+        ++windows;
+        for (std::int32_t i = begin; i < end; ++i) {
+          const bool inside = inXOrder.x[i] >= lo && inXOrder.x[i] <= hi;
+          inWindows += inside;
+          if (inside) {
+            ASSERT_TRUE(i >= first && i < last);
+          }
+          if (std::abs(x0 + 0.1f * (inXOrder.z[i] - z0) - inXOrder.x[i]) < reach) {
+            ASSERT_TRUE(i >= lineFirst && i < lineLast);
+          }
+        }
+        ASSERT_LT(last - first, end - begin);  // and not the whole plane
+      }
+    }
+    EXPECT_EQ(inHitOrder.zMin, inXOrder.zMin);
+    EXPECT_EQ(inHitOrder.rMin, inXOrder.rMin);
+  }
+  EXPECT_GT(windows, 500u);
+  EXPECT_GT(inWindows, 5 * windows);
 }

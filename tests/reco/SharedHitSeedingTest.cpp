@@ -61,9 +61,9 @@ TEST_P(EveryBackend, SharedHitSeedsOfTheWindowSearchAreTheSameOnOverlaidEvents) 
     free.collect(reco.hits(), all);
     const int n = seedFromTrackFirstHits(kernels(), reco.hits(), params, free, ws, all);
     params.search = Search::Window;
-    free.collect(reco.hits(), windowed);
+    free.collect(reco.hits(), windowed, true);
+    windowedEvents += free.byPlane.byX;
     EXPECT_EQ(seedFromTrackFirstHits(kernels(), reco.hits(), params, free, ws, windowed), n);
-    windowedEvents += ws.windowed;
     EXPECT_EQ(all.hits, windowed.hits);
     EXPECT_EQ(all.scatter, windowed.scatter);
     seeds += n;

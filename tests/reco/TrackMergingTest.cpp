@@ -1,9 +1,13 @@
 // Joining of split tracks and the extension of track ends (reco/TrackMerging.h).
 #include <gtest/gtest.h>
 
-#include "tests/EveryBackend.h"
-#include "tests/reco/TrackingFixtures.h"
+#include "events/EventFile.h"
+#include "events/PileupMix.h"
+#include "reco/Pipeline.h"
 #include "reco/TrackMerging.h"
+#include "tests/EveryBackend.h"
+#include "tests/TestData.h"
+#include "tests/reco/TrackingFixtures.h"
 
 using namespace velobench;
 using namespace velobench::test;
@@ -39,6 +43,63 @@ TEST(TrackMerging, JoinsTheSegmentsOfOneLineAndNothingElse) {
   params.mergeSegments = false;
   EXPECT_EQ(mergeSplitTracks(ev.hits, params, ws, again), 0);
   EXPECT_EQ(tracksOf(again), before);
+}
+
+TEST(TrackMerging, SegmentsWhoseSlopesFallInNeighbouringBinsAreJoined) {
+  // The heads are binned by slope (bins 2 x 0.004 wide, edges at multiples of 0.008). Three pairs
+  // of lines meet at the middle of the gap between planes 18 and 17: the upstream segment's slope
+  // 0.0062 and the downstream's 0.0098 (0.0036 apart, the head in the bin above): joined; 0.0021
+  // and -0.0015 (the bin below): joined; -0.0049 and -0.0090 (0.0041 apart): not joined.
+  constexpr float zGap = 25.f * 17.5f;
+  auto through = [&](float x, float tx, float y) { return std::array<float, 4>{x - tx * zGap, tx, y, 0.f}; };
+  const LineEvent ev({through(5.f, 0.0062f, 0.f), through(5.f, 0.0098f, 0.f), through(-5.f, 0.0021f, 10.f), through(-5.f, -0.0015f, 10.f),
+                      through(3.f, -0.0049f, -10.f), through(3.f, -0.0090f, -10.f)});
+  TrackList tracks;
+  for (int line = 0; line < 6; line += 2) {
+    addTrack(tracks, ev.segment(line, 25, 18));
+    addTrack(tracks, ev.segment(line + 1, 17, 10));
+  }
+  TrackingParameters params;
+  MergeWorkspace ws;
+  EXPECT_EQ(mergeSplitTracks(ev.hits, params, ws, tracks), 2);
+  auto joined = [&](int line) {
+    auto hits = ev.segment(line, 25, 18);
+    for (std::int32_t h : ev.segment(line + 1, 17, 10)) hits.push_back(h);
+    return hits;
+  };
+  auto expected = std::vector<std::vector<std::int32_t>>{joined(0), joined(2), ev.segment(4, 25, 18), ev.segment(5, 17, 10)};
+  std::sort(expected.begin(), expected.end());
+  EXPECT_EQ(tracksOf(tracks), expected);
+}
+
+TEST_P(EveryBackend, TrackEndsGrowTheSameWithTheHitsInXOrder) {
+  // Bundled events overlaid 4 at a time, tracked without the end extension; then the ends grown
+  // over the takeable hits in hit order (whole planes) and in x order (--search window: the x
+  // range within reach of the line): the ranges hold every hit the cut can take, so the tracks
+  // must be the same.
+  SensorOffsetMap offsets;
+  const auto events = mixPileup(loadEvents(dataPath("bsphiphi.vpev"), dataPath("velo_geometry.bin"), 24, &offsets), 4);
+  const auto geometry = VeloGeometry::load(dataPath("velo_geometry.bin")).withSensorOffsets(offsets);
+  PipelineConfig config;
+  config.backend = GetParam();
+  config.params.extendEnds = false;
+  Reconstruction reco(geometry, config);
+  int added = 0, xOrdered = 0;
+  for (const auto& ev : events) {
+    reco.run(ev);
+    TrackList inHitOrder = reco.tracks(), inXOrder = reco.tracks();
+    TrackingParameters params;
+    MergeWorkspace ws;
+    params.search = Search::All;
+    const int n = extendTrackEnds(kernels(), reco.hits(), params, ws, inHitOrder);
+    params.search = Search::Window;
+    EXPECT_EQ(extendTrackEnds(kernels(), reco.hits(), params, ws, inXOrder), n);
+    xOrdered += ws.takeable.byX;
+    EXPECT_EQ(inHitOrder.hits, inXOrder.hits);
+    added += n;
+  }
+  EXPECT_GT(added, 100);   // enough hits for the comparison to mean something
+  EXPECT_GT(xOrdered, 3);  // and the x order was used
 }
 
 TEST_P(EveryBackend, TrackEndsGrowBothWaysAndDissolveTheThreeHitTrackTheyTakeFrom) {
