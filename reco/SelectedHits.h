@@ -68,7 +68,8 @@ struct SelectedHits {
     const float dz = 0.5f * (zMin[plane] + zMax[plane]) - z;
     const float xm = x + tx * dz, ym = y + ty * dz;
     const float radius = std::sqrt(tx * tx + ty * ty) * 0.5f * (zMax[plane] - zMin[plane]) + reach + 1e-3f;
-    return std::sqrt(xm * xm + ym * ym) + radius >= rMin[plane];
+    const float inner = rMin[plane] - radius;  // |m| + radius >= rMin, without a second root
+    return inner <= 0.f || xm * xm + ym * ym >= inner * inner;
   }
 
   // Keeps the hits h with keep(h), every one available; with xOrder, in bins of x (byX) where

@@ -139,9 +139,9 @@ int growEnd(const KernelSet& kernels, const EventHits& hits, const TrackingParam
   }
   int count = 0;
   const float reach = std::sqrt(params.maxScatterExtending);
+  float tx = (hits.x[a] - hits.x[b]) / (hits.z[a] - hits.z[b]), ty = (hits.y[a] - hits.y[b]) / (hits.z[a] - hits.z[b]);
   for (int plane = planeOfModule(hits.module[a]) + step, skipped = 0; plane >= 0 && plane < kNumPlanes && skipped <= params.maxSkippedPlanes;
        plane += step) {
-    const float tx = (hits.x[a] - hits.x[b]) / (hits.z[a] - hits.z[b]), ty = (hits.y[a] - hits.y[b]) / (hits.z[a] - hits.z[b]);
     // The search runs over the plane's hits that may be taken (compacted once per event).
     auto& c = ws.takeable;
     if (!c.mayReach(plane, hits.x[a], hits.y[a], hits.z[a], tx, ty, reach)) {
@@ -169,6 +169,7 @@ int growEnd(const KernelSet& kernels, const EventHits& hits, const TrackingParam
     ++count;
     b = a;
     a = taken;
+    tx = (hits.x[a] - hits.x[b]) / (hits.z[a] - hits.z[b]), ty = (hits.y[a] - hits.y[b]) / (hits.z[a] - hits.z[b]);
     skipped = 0;
   }
   return count;
