@@ -13,6 +13,7 @@
 #include "kernels/CompressStore-inl.h"
 #include "kernels/FastAtan2-inl.h"
 #include "kernels/NearestPhi-inl.h"
+#include "kernels/SortedBounds.h"
 #include "kernels/simd/TargetRegion.h"
 #include "kernels/simd/Wrappers.h"
 
@@ -101,8 +102,8 @@ struct PhiRanges {
 inline void addPhiRanges(PhiRanges& r, const PlaneHits& p, int from, int to, float lo, float hi) {
   constexpr float kPi = 3.14159265f, kTwoPi = 6.28318531f;
   const float* phi = p.phi.get();
-  auto lower = [&](float v) { return static_cast<int>(std::lower_bound(phi + from, phi + to, v) - phi); };
-  auto upper = [&](float v) { return static_cast<int>(std::upper_bound(phi + from, phi + to, v) - phi); };
+  auto lower = [&](float v) { return from + static_cast<int>(firstNotBelow(phi + from, to - from, v)); };
+  auto upper = [&](float v) { return from + static_cast<int>(firstAbove(phi + from, to - from, v)); };
   if (!(hi - lo < kTwoPi)) {
     r.add(from, to);
   } else if (lo < -kPi) {
@@ -122,8 +123,8 @@ inline void addPhiRanges(PhiRanges& r, const PlaneHits& p, int from, int to, flo
 // index order, as the whole scan meets them.
 inline void addNearestRanges(PhiRanges& r, const PlaneHits& p, int from, int to, float lo, float hi, int n) {
   const float* phi = p.phi.get();
-  int b = static_cast<int>(std::lower_bound(phi + from, phi + to, lo) - phi) - n;
-  int e = static_cast<int>(std::upper_bound(phi + from, phi + to, hi) - phi) + n;
+  int b = from + static_cast<int>(firstNotBelow(phi + from, to - from, lo)) - n;
+  int e = from + static_cast<int>(firstAbove(phi + from, to - from, hi)) + n;
   if (!(lo <= hi) || e - b >= to - from) {
     r.add(from, to);
     return;
@@ -136,9 +137,16 @@ inline void addNearestRanges(PhiRanges& r, const PlaneHits& p, int from, int to,
   r.add(to - tail, to);
 }
 
-// A plane is searched with windows when it holds params.windowMinHits hits or more (below, the
-// sort by phi and the windows cost more than the scan saves), and is then loaded sorted by phi.
+// A plane is searched with windows by the seeding when it holds params.windowMinHits hits or
+// more, by the extension from params.extensionWindowMinHits (below, the sort by phi and the
+// windows cost more than the scan saves; the extension's windows, one per vector of candidates
+// and module, pay from more hits than the seeding's sorted pairs); it is loaded sorted by phi
+// from the lower of the two.
 inline bool searchedByWindows(int hitsInPlane, const TrackingParameters& params) { return hitsInPlane >= params.windowMinHits; }
+inline bool extendedByWindows(int hitsInPlane, const TrackingParameters& params) { return hitsInPlane >= params.extensionWindowMinHits; }
+inline bool loadedByPhi(int hitsInPlane, const TrackingParameters& params) {
+  return searchedByWindows(hitsInPlane, params) || extendedByWindows(hitsInPlane, params);
+}
 
 // The union over a vector's lanes of the phis a hit may have: lo > hi while no lane is in.
 struct PhiWindow {
@@ -521,7 +529,7 @@ void bestHitIn(const PlaneHits& plane, int begin, int end, s::Vf x1, s::Vf y1, s
 // (shareExtensionHits). Candidates that found no hit are kept while they have skipped at most
 // maxSkippedPlanes planes; beyond that they are finished (more than three hits, or three under
 // maxScatter3Hits) or dropped.
-// Windowed (a plane of window_min_hits or more, each module sorted by phi): each vector of
+// Windowed (a plane of extension_window_min_hits or more, each module sorted by phi): each vector of
 // candidates searches only the hits of its lanes' phi window per module, from the reach of the
 // larger of the extension and overlap cuts (widenByReach), so the same hits are chosen. The
 // union over a vector's lanes is narrow because the traversal puts the candidates in phi order
@@ -556,7 +564,7 @@ void extendCandidates(Candidates& in, PlaneHits& plane, const TrackingParameters
       frame = {s::loadF(in.zBeam.get() + i, tail, s::setF(0.f)), s::loadF(in.flightPerZ.get() + i, tail, s::setF(0.f))};
     }
     BestHit a{s::setF(1e30f), s::setI(0)}, b{s::setF(1e30f), s::setI(0)};
-    if (Windowed && searchedByWindows(plane.n, params)) {
+    if (Windowed && extendedByWindows(plane.n, params)) {
       for (int m = 0; m < 2; ++m) {
         PhiWindow w;
         widenByReach(w, tail, x1, y1, z1, tx, ty, plane.zMin[m], plane.zMax[m], reach, plane.rMin[m]);
@@ -724,7 +732,7 @@ void findTracksWith(const EventHits& hits, const TrackingParameters& params, Tra
   auto load = [&](int plane, PlaneHits& p) {
     // A plane too small for the windows is loaded as it is (it never grows, so none of the
     // windowed paths, which need the phi order, meets it).
-    if (Windowed && searchedByWindows(int(hits.planePrefix[plane + 1] - hits.planePrefix[plane]), params)) loadPlaneByPhi(hits, plane, p, ws.planeOrder, ws.phiSort);
+    if (Windowed && loadedByPhi(int(hits.planePrefix[plane + 1] - hits.planePrefix[plane]), params)) loadPlaneByPhi(hits, plane, p, ws.planeOrder, ws.phiSort);
     else loadPlane(hits, plane, p);
   };
   load(kNumPlanes - 1, ws.planes[0]);
@@ -744,7 +752,7 @@ void findTracksWith(const EventHits& hits, const TrackingParameters& params, Tra
     seedTriplets<N, Timed, Windowed>(*p0, *p1, *p2, params, ws, *cur);
     ws.seedingTicks += __rdtsc() - t1;
     // The next plane extended with windows: the candidates in phi order for narrow ones.
-    if (Windowed && plane > 0 && cur->n > 4 * s::kLanes && searchedByWindows(int(hits.planePrefix[plane] - hits.planePrefix[plane - 1]), params)) {
+    if (Windowed && plane > 0 && cur->n > 4 * s::kLanes && extendedByWindows(int(hits.planePrefix[plane] - hits.planePrefix[plane - 1]), params)) {
       sortCandidatesByPhi<Timed>(*cur, *nxt, ws);
       std::swap(cur, nxt);
     }

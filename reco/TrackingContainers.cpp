@@ -98,26 +98,32 @@ void setZRange(PlaneHits& p) {
   }
 }
 
-void sortPhiKeys(std::vector<PhiKey>& keys, std::size_t begin, std::size_t end, float keyMin, float keyMax, PhiSortBuffers& b) {
+void sortPhiKeys(std::vector<PhiKey>& keys, std::size_t begin, std::size_t end, PhiSortBuffers& b) {
   const std::size_t n = end - begin;
   if (n < 2) return;
-  const std::size_t buckets = std::max<std::size_t>(1, n / 4);
-  const float scale = static_cast<float>(buckets) / (keyMax - keyMin);
+  float keyMin = 1e30f, keyMax = -1e30f;  // of the keys that are numbers
+  for (std::size_t i = begin; i < end; ++i) {
+    keyMin = keys[i].phi < keyMin ? keys[i].phi : keyMin;
+    keyMax = keys[i].phi > keyMax ? keys[i].phi : keyMax;
+  }
+  const std::size_t buckets = keyMax > keyMin ? 2 * n : 1;
+  const float scale = buckets > 1 ? static_cast<float>(buckets) / (keyMax - keyMin) : 0.f;
   auto bucketOf = [&](float key) {
     const float f = (key - keyMin) * scale;
-    return f <= 0.f ? std::size_t(0) : std::min(buckets - 1, static_cast<std::size_t>(f));  // NaN goes first
+    return f > 0.f ? static_cast<std::size_t>(std::min(f, static_cast<float>(buckets - 1))) : std::size_t(0);  // NaN goes first
   };
   b.bucketStart.assign(buckets + 1, 0);
-  for (std::size_t i = begin; i < end; ++i) ++b.bucketStart[bucketOf(keys[i].phi) + 1];
+  b.bucket.resize(n);
+  for (std::size_t i = 0; i < n; ++i) ++b.bucketStart[(b.bucket[i] = static_cast<std::int32_t>(bucketOf(keys[begin + i].phi))) + 1];
   for (std::size_t k = 0; k < buckets; ++k) b.bucketStart[k + 1] += b.bucketStart[k];
   b.sorted.resize(n);
-  for (std::size_t i = begin; i < end; ++i) b.sorted[static_cast<std::size_t>(b.bucketStart[bucketOf(keys[i].phi)]++)] = keys[i];
-  // The buckets keep the input order (stable), the insertion sort finishes each by (phi, hit).
-  auto less = [](const PhiKey& l, const PhiKey& r) { return l.phi != r.phi ? l.phi < r.phi : l.hit < r.hit; };
+  for (std::size_t i = 0; i < n; ++i) b.sorted[static_cast<std::size_t>(b.bucketStart[b.bucket[i]]++)] = keys[begin + i];
+  // The buckets keep the input order (stable), and so does the insertion sort that finishes each
+  // by phi: equal phis stay in the input's order, which is the hits' (loadPlaneByPhi).
   for (std::size_t i = 1; i < n; ++i) {
     const PhiKey v = b.sorted[i];
     std::size_t j = i;
-    for (; j > 0 && less(v, b.sorted[j - 1]); --j) b.sorted[j] = b.sorted[j - 1];
+    for (; j > 0 && v.phi < b.sorted[j - 1].phi; --j) b.sorted[j] = b.sorted[j - 1];
     b.sorted[j] = v;
   }
   std::copy(b.sorted.begin(), b.sorted.end(), keys.begin() + static_cast<std::ptrdiff_t>(begin));
@@ -131,9 +137,8 @@ void loadPlaneByPhi(const EventHits& h, int plane, PlaneHits& p, std::vector<Phi
   // every backend loads the same.
   int split = 0;
   while (split < n && h.module[begin + split] == h.module[begin]) ++split;
-  constexpr float kPi = 3.14159275f;  // the fast atan2 reaches +-3.14159274
-  sortPhiKeys(order, 0, static_cast<std::size_t>(split), -kPi, kPi, sort);
-  sortPhiKeys(order, static_cast<std::size_t>(split), static_cast<std::size_t>(n), -kPi, kPi, sort);
+  sortPhiKeys(order, 0, static_cast<std::size_t>(split), sort);
+  sortPhiKeys(order, static_cast<std::size_t>(split), static_cast<std::size_t>(n), sort);
   p.reserve(static_cast<std::size_t>(n));
   const bool timed = h.hasTimes();
   for (int i = 0; i < n; ++i) {

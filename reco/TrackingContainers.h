@@ -44,14 +44,17 @@ struct PhiKey {
   float phi;
   std::int32_t hit;
 };
-// Sorts keys[begin, end) by (phi, hit), keys in [keyMin, keyMax): a counting sort into buckets,
-// then an insertion sort within each, linear in the count where the keys spread (std::sort's
-// n log n compares cost more than the windows save on planes of a few hundred hits).
+// Sorts keys[begin, end) by phi, equal phis in their input order (stable): a counting sort into
+// twice as many buckets as keys over the keys' own range (a module sees half the circle), then an
+// insertion sort that finishes each bucket, linear in the count where the keys spread (std::sort's
+// n log n compares cost more than the windows save on planes of a few hundred hits; with a
+// quarter as many buckets as keys over the whole circle, the insertion's moves and mispredicted
+// exits cost as much as the rest).
 struct PhiSortBuffers {
   std::vector<PhiKey> sorted;
-  std::vector<std::int32_t> bucketStart;
+  std::vector<std::int32_t> bucketStart, bucket;
 };
-void sortPhiKeys(std::vector<PhiKey>& keys, std::size_t begin, std::size_t end, float keyMin, float keyMax, PhiSortBuffers& b);
+void sortPhiKeys(std::vector<PhiKey>& keys, std::size_t begin, std::size_t end, PhiSortBuffers& b);
 
 // Hit lists of every candidate ever made in the event, kMaxTrackHits per row.
 struct TrackPool {

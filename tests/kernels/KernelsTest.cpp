@@ -10,6 +10,7 @@
 #include "kernels/CandidateCounts.h"
 #include "kernels/KernelSet.h"
 #include "kernels/PaddedArray.h"
+#include "kernels/SortedBounds.h"
 #include "tests/EveryBackend.h"
 #include "tests/TestData.h"
 
@@ -231,5 +232,20 @@ TEST_P(EveryBackend, SharedHitPairSearchesKeepTheHitsTheirCutsPass) {
     // The ones built on the line are exactly the ones kept.
     for (int i : near) EXPECT_EQ(i % 3, 0) << "n " << n << " hit " << i;
     EXPECT_EQ(near.size(), std::size_t((n + 2) / 3)) << "n " << n;
+  }
+}
+
+TEST(SortedBounds, AreStdLowerAndUpperBoundOnSortedArraysWithTies) {
+  // Sorted arrays of every length to 70 with runs of equal values, searched for every value in
+  // them, between them and beyond both ends.
+  std::mt19937 rng(7);
+  for (int n = 0; n <= 70; ++n) {
+    std::vector<float> a(static_cast<std::size_t>(n));
+    for (auto& v : a) v = float(std::uniform_int_distribution<int>(0, n / 2 + 1)(rng)) * 0.5f - 3.f;
+    std::sort(a.begin(), a.end());
+    for (float v = -5.f; v <= float(n) * 0.25f + 3.f; v += 0.25f) {
+      ASSERT_EQ(firstNotBelow(a.data(), n, v), std::lower_bound(a.begin(), a.end(), v) - a.begin()) << n << " " << v;
+      ASSERT_EQ(firstAbove(a.data(), n, v), std::upper_bound(a.begin(), a.end(), v) - a.begin()) << n << " " << v;
+    }
   }
 }

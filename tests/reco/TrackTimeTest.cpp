@@ -80,7 +80,8 @@ Outcome reconstruct(Times mode, Backend b, HitSource hits, float window, Search 
   config.hits = hits;
   config.params.timeWindow = window;
   config.params.search = search;
-  config.params.windowMinHits = 128;  // windows on most planes of these overlays (about 270 hits each)
+  // Windows on most planes of these overlays (about 270 hits each), in the seeding and the extension.
+  config.params.windowMinHits = config.params.extensionWindowMinHits = 128;
   return test::reconstructAll(s.geometry, config, events);
 }
 double velo(const ValidationResult& r) { return 100 * r.cut[int(Category::Velo)].efficiency(); }

@@ -40,13 +40,15 @@ const Sample& bundledEvents(int pileupMix) {
   return pileupMix == 4 ? mixed : plain;
 }
 
-// windowMinHits 128: windows on most planes of the overlays (about 270 hits each).
-Outcome reconstruct(Backend b, Search search, int pileupMix = 4, int windowMinHits = 128) {
+// Windows from 128 hits in the seeding and the extension: on most planes of the overlays (about
+// 270 hits each).
+Outcome reconstruct(Backend b, Search search, int pileupMix = 4, int windowMinHits = 128, int extensionWindowMinHits = 128) {
   const Sample& s = bundledEvents(pileupMix);
   PipelineConfig config;
   config.backend = b;
   config.params.search = search;
   config.params.windowMinHits = windowMinHits;
+  config.params.extensionWindowMinHits = extensionWindowMinHits;
   return test::reconstructAll(s.geometry, config, s.events);
 }
 }  // namespace
@@ -72,11 +74,11 @@ TEST_P(EveryBackend, TheWindowSearchGivesThePapersSearchsTracks) {
 // the default --window-min-hits, and too few free hits for the shared-hit windows) it runs the
 // paper's scans themselves, so its tracks are the paper's to the last one, order included.
 TEST_P(EveryBackend, TheDefaultWindowSearchIsThePapersSearchAtMinimumBias) {
-  const int defaultMinHits = TrackingParameters{}.windowMinHits;
-  EXPECT_EQ(TrackingParameters{}.search, Search::Window);
+  const TrackingParameters defaults;
+  EXPECT_EQ(defaults.search, Search::Window);
   EXPECT_EQ(trackingPreset("paper").search, Search::All);
-  const auto all = reconstruct(GetParam(), Search::All, 1, defaultMinHits);
-  const auto window = reconstruct(GetParam(), Search::Window, 1, defaultMinHits);
+  const auto all = reconstruct(GetParam(), Search::All, 1, defaults.windowMinHits, defaults.extensionWindowMinHits);
+  const auto window = reconstruct(GetParam(), Search::Window, 1, defaults.windowMinHits, defaults.extensionWindowMinHits);
   EXPECT_GT(all.physics.tracks, 2000u);
   EXPECT_EQ(test::differingTracks(all.tracks, window.tracks), 0u);
   EXPECT_EQ(window.physics.tracks, all.physics.tracks);
