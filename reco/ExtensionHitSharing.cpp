@@ -4,8 +4,32 @@
 #include <cmath>
 
 #include "events/FlightTime.h"
+#include "reco/PhiRanges.h"
 
 namespace velobench {
+
+namespace {
+// The phis [lo, hi] a hit within `reach` (mm) of the line through (x, y, z) with slopes (tx, ty)
+// can have at a z in [zMin, zMax]: the angle under which the circle holding the line's segment
+// there and the reach is seen from the beam axis, around the segment's middle, with a margin for
+// the hits' fast atan2 (as the backends' phiWindowOfReach, in scalar). [-10, 10] where the beam
+// axis is within reach; false where the circle lies inside the module's innermost hit (rMin).
+bool phiWindowOfLine(float x, float y, float z, float tx, float ty, float zMin, float zMax, float reach, float rMin, float& lo, float& hi) {
+  const float dz = 0.5f * (zMin + zMax) - z;
+  const float xm = x + tx * dz, ym = y + ty * dz;
+  const float radius = std::sqrt(tx * tx + ty * ty) * 0.5f * (zMax - zMin) + reach * 1.001f + 1e-4f;
+  const float r2 = xm * xm + ym * ym;
+  const float inner = rMin - 1e-3f - radius;
+  if (inner > 0.f && r2 < inner * inner) return false;
+  if (!(r2 > radius * radius)) {
+    lo = -10.f, hi = 10.f;
+    return true;
+  }
+  const float centre = std::atan2(ym, xm), half = std::atan2(radius, std::sqrt(r2 - radius * radius)) + 1e-3f;
+  lo = centre - half, hi = centre + half;
+  return true;
+}
+}  // namespace
 
 void shareExtensionHits(const Candidates& in, PlaneHits& plane, float maxScatter, float maxScatterOverlap, ExtensionChoices& c,
                         float timeWindow) {
@@ -36,20 +60,36 @@ void shareExtensionHits(const Candidates& in, PlaneHits& plane, float maxScatter
   std::sort(c.order.begin(), c.order.end(), [&](std::int32_t a, std::int32_t b) {
     return c.best[a] != c.best[b] ? c.best[a] < c.best[b] : a < b;
   });
+  const int split = firstOfSecondModule(plane);
+  const float reach = std::sqrt(maxScatter);
   for (const std::int32_t i : c.order) {
     const float tx = (in.x1[i] - in.x0[i]) / (in.z1[i] - in.z0[i]), ty = (in.y1[i] - in.y0[i]) / (in.z1[i] - in.z0[i]);
     float best = maxScatter;
     std::int32_t bestJ = -1;
     const TrackTime time{in.zBeam[i], in.flightPerZ[i], in.t[i]};
-    for (int j = 0; j < plane.n; ++j) {
-      if (plane.used[j]) continue;
-      if (timeWindow > 0 && !(std::abs(time.beamTime(plane.z[j], plane.t[j]) - time.t) < timeWindow)) continue;
-      const float dz = plane.z[j] - in.z1[i];
-      const float dx = tx * dz + (in.x1[i] - plane.x[j]), dy = ty * dz + (in.y1[i] - plane.y[j]);
-      const float scatter = dx * dx + dy * dy;
-      if (scatter < best) {
-        best = scatter;
-        bestJ = j;
+    // The plane's hits in index order, or on a plane sorted by phi those of each module's phi
+    // window of the cut's reach (the same hits in the same order, less the ones out of reach).
+    PhiRanges r;
+    if (plane.byPhi) {
+      for (int m = 0; m < 2; ++m) {
+        float lo, hi;
+        if (phiWindowOfLine(in.x1[i], in.y1[i], in.z1[i], tx, ty, plane.zMin[m], plane.zMax[m], reach, plane.rMin[m], lo, hi))
+          addPhiRanges(r, plane, m ? split : 0, m ? plane.n : split, lo, hi);
+      }
+    } else {
+      r.add(0, plane.n);
+    }
+    for (int q = 0; q < r.count; ++q) {
+      for (int j = r.begin[q]; j < r.end[q]; ++j) {
+        if (plane.used[j]) continue;
+        if (timeWindow > 0 && !(std::abs(time.beamTime(plane.z[j], plane.t[j]) - time.t) < timeWindow)) continue;
+        const float dz = plane.z[j] - in.z1[i];
+        const float dx = tx * dz + (in.x1[i] - plane.x[j]), dy = ty * dz + (in.y1[i] - plane.y[j]);
+        const float scatter = dx * dx + dy * dy;
+        if (scatter < best) {
+          best = scatter;
+          bestJ = j;
+        }
       }
     }
     c.other[i] = kNoHitScatter;  // its overlap hit went with the choice it lost

@@ -80,6 +80,7 @@ void loadPlane(const EventHits& h, int plane, PlaneHits& p) {
   if (h.hasTimes())
     for (int i = 0; i < n; ++i) p.t[i] = h.t[begin + i];
   p.n = n;
+  p.byPhi = false;
 }
 
 void setZRange(PlaneHits& p) {
@@ -152,6 +153,7 @@ void loadPlaneByPhi(const EventHits& h, int plane, PlaneHits& p, std::vector<Phi
     if (timed) p.t[i] = h.t[k];
   }
   p.n = n;
+  p.byPhi = true;
   setZRange(p);
 }
 

@@ -23,6 +23,7 @@ struct PlaneHits {
   PaddedArray<std::int32_t> module;  // hits are ordered by module: the plane's first module, then its second
   PaddedArray<std::int32_t> used; // scratch flags of the step in progress, 0 outside it
   int n = 0;
+  bool byPhi = false;  // each module's hits sorted by phi (loadPlaneByPhi), with the ranges below
   float zMin[2] = {0, 0}, zMax[2] = {0, 0};  // z range of each module's hits as loaded (the window search)
   float rMin[2] = {0, 0};  // mm, the least distance of each module's hits from the beam axis, as loaded (the window search)
   void reserve(std::size_t cap);

@@ -32,6 +32,7 @@ add_executable(velobench_tests
   reco/TrackTimeTest.cpp
   reco/TrackingTest.cpp
   reco/TrackingWindowSearchTest.cpp
+  reco/ExtensionHitSharingTest.cpp
   reco/TrackMergingTest.cpp
   topology/BindingTest.cpp
   topology/PlacementTest.cpp
