@@ -76,9 +76,14 @@ inline LaneTimeFrame laneTimeFrame(s::Vf x, s::Vf y, s::Vf z, s::Vf tx, s::Vf ty
 // more, by the extension from params.extensionWindowMinHits (below, the sort by phi and the
 // windows cost more than the scan saves; the extension's windows, one per vector of candidates
 // and module, pay from more hits than the seeding's sorted pairs); it is loaded sorted by phi
-// from the lower of the two.
-inline bool searchedByWindows(int hitsInPlane, const TrackingParameters& params) { return hitsInPlane >= params.windowMinHits; }
-inline bool extendedByWindows(int hitsInPlane, const TrackingParameters& params) { return hitsInPlane >= params.extensionWindowMinHits; }
+// from the lower of the two. Both are given for 16 lanes: a backend of fewer scans a plane with
+// more vectors, so the same sort pays from fewer hits, in proportion down to 8 lanes (measured,
+// docs/tuning.md; below 8 the same as 8, so that minimum bias keeps the paper's scans).
+inline int windowThreshold(int minHitsFor16Lanes) { return minHitsFor16Lanes * std::max(s::kLanes, 8) / 16; }
+inline bool searchedByWindows(int hitsInPlane, const TrackingParameters& params) { return hitsInPlane >= windowThreshold(params.windowMinHits); }
+inline bool extendedByWindows(int hitsInPlane, const TrackingParameters& params) {
+  return hitsInPlane >= windowThreshold(params.extensionWindowMinHits);
+}
 inline bool loadedByPhi(int hitsInPlane, const TrackingParameters& params) {
   return searchedByWindows(hitsInPlane, params) || extendedByWindows(hitsInPlane, params);
 }
