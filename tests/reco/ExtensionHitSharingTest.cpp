@@ -6,24 +6,20 @@
 #include <cmath>
 #include <vector>
 
-#include "events/EventFile.h"
-#include "events/PileupMix.h"
 #include "reco/ExtensionHitSharing.h"
 #include "reco/Pipeline.h"
 #include "reco/Tracking.h"
-#include "tests/TestData.h"
+#include "tests/BundledSample.h"
 
 using namespace velobench;
-using velobench::test::dataPath;
+using velobench::test::bundledSample;
 
 TEST(ExtensionHitSharing, OnAPlaneSortedByPhiTheLosersTakeTheSameHitsAsOverTheWholePlane) {
   // The densest plane away from z = 0 of bundled events overlaid 4 at a time, loaded sorted by
   // phi; two candidates on lines from the origin aimed 0.05 mm beside every third hit, so that
   // one of each pair loses it. With a 2 mm reach (4 mm^2) the losers find other hits, over the
   // whole plane in index order and over the phi windows: the same hit for each, the same flags.
-  SensorOffsetMap offsets;
-  const auto events = mixPileup(loadEvents(dataPath("bsphiphi.vpev"), dataPath("velo_geometry.bin"), 12, &offsets), 4);
-  const auto geometry = VeloGeometry::load(dataPath("velo_geometry.bin")).withSensorOffsets(offsets);
+  const auto [events, geometry] = bundledSample("bsphiphi.vpev", 12, 4);
   Reconstruction reco(geometry, PipelineConfig{});
   constexpr float kMaxScatter = 4.f;
   std::vector<PhiKey> order;

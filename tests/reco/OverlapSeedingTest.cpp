@@ -1,12 +1,10 @@
 // Overlap seeds (reco/OverlapSeeding.h) on hand-made inputs.
 #include <gtest/gtest.h>
 
-#include "events/EventFile.h"
-#include "events/PileupMix.h"
 #include "reco/OverlapSeeding.h"
 #include "reco/Pipeline.h"
+#include "tests/BundledSample.h"
 #include "tests/EveryBackend.h"
-#include "tests/TestData.h"
 #include "tests/reco/TrackingFixtures.h"
 
 using namespace velobench;
@@ -62,16 +60,8 @@ TEST_P(EveryBackend, OverlapSeedsInXOrderAreTheSameOnOverlaidEvents) {
   // order (--search window: the pair's x window, the x range within reach of the line). The x
   // ranges hold every hit the cuts can take and ties are broken by the hits, so the tracks must
   // be the same, track for track.
-  SensorOffsetMap offsets;
-  const auto events = mixPileup(loadEvents(dataPath("bsphiphi.vpev"), dataPath("velo_geometry.bin"), 24, &offsets), 4);
-  const auto geometry = VeloGeometry::load(dataPath("velo_geometry.bin")).withSensorOffsets(offsets);
-  PipelineConfig config;
-  config.backend = GetParam();
-  config.params.overlapSeeds = false;
-  Reconstruction reco(geometry, config);
   int seeds = 0, xOrdered = 0;
-  for (const auto& ev : events) {
-    reco.run(ev);
+  onOverlaidEvents(GetParam(), [](TrackingParameters& p) { p.overlapSeeds = false; }, [&](const Reconstruction& reco) {
     TrackList inHitOrder = reco.tracks(), inXOrder = reco.tracks();
     TrackingParameters params;
     OverlapSeedWorkspace ws;
@@ -84,7 +74,7 @@ TEST_P(EveryBackend, OverlapSeedsInXOrderAreTheSameOnOverlaidEvents) {
     EXPECT_EQ(inHitOrder.hits, inXOrder.hits);
     EXPECT_EQ(inHitOrder.scatter, inXOrder.scatter);
     seeds += n;
-  }
+  });
   EXPECT_GT(seeds, 50);     // enough seeds for the comparison to mean something
   EXPECT_GT(xOrdered, 3);   // and the x order was used
 }

@@ -12,9 +12,11 @@
 #include "kernels/simd/Backend.h"
 #include "reco/Pipeline.h"
 #include "reco/SelectedHits.h"
+#include "tests/BundledSample.h"
 #include "tests/TestData.h"
 
 using namespace velobench;
+using velobench::test::bundledSample;
 using velobench::test::dataPath;
 
 TEST(SelectedHits, ALinePastTheBeamAxisReachesNoHitAndOneThroughAHitDoes) {
@@ -82,9 +84,7 @@ TEST(SelectedHits, InXOrderEachPlaneHoldsTheSameHitsAndAnXRangeEveryHitInIt) {
   // Bundled events overlaid 4 at a time (about 280 hits per plane): the selection in x order is
   // each plane's hits permuted, by x bin and in hit order within one; the x range of a window
   // holds every hit whose x is in it, and that of a line every hit within the reach of it.
-  SensorOffsetMap offsets;
-  const auto events = mixPileup(loadEvents(dataPath("bsphiphi.vpev"), dataPath("velo_geometry.bin"), 8, &offsets), 4);
-  const auto geometry = VeloGeometry::load(dataPath("velo_geometry.bin")).withSensorOffsets(offsets);
+  const auto [events, geometry] = bundledSample("bsphiphi.vpev", 8, 4);
   Reconstruction reco(geometry, PipelineConfig{});
   std::size_t windows = 0, inWindows = 0;
   for (const auto& ev : events) {

@@ -1,11 +1,9 @@
 // Shared-hit seeds (reco/SharedHitSeeding.h) on hand-made inputs.
 #include <gtest/gtest.h>
 
-#include "events/EventFile.h"
-#include "events/PileupMix.h"
 #include "reco/Pipeline.h"
+#include "tests/BundledSample.h"
 #include "tests/EveryBackend.h"
-#include "tests/TestData.h"
 #include "tests/reco/TrackingFixtures.h"
 #include "reco/SharedHitSeeding.h"
 
@@ -44,16 +42,8 @@ TEST_P(EveryBackend, SharedHitSeedsOfTheWindowSearchAreTheSameOnOverlaidEvents) 
   // Bundled events overlaid 4 at a time, tracked without shared-hit seeds; then the seeds of the
   // free hits from both searches: the x windows are bounds the cuts imply, and ties are broken by
   // hit indices, so the tracks must be the same, track for track.
-  SensorOffsetMap offsets;
-  const auto events = mixPileup(loadEvents(dataPath("bsphiphi.vpev"), dataPath("velo_geometry.bin"), 24, &offsets), 4);
-  const auto geometry = VeloGeometry::load(dataPath("velo_geometry.bin")).withSensorOffsets(offsets);
-  PipelineConfig config;
-  config.backend = GetParam();
-  config.params.sharedHitSeeds = false;
-  Reconstruction reco(geometry, config);
   int seeds = 0, windowedEvents = 0;
-  for (const auto& ev : events) {
-    reco.run(ev);
+  onOverlaidEvents(GetParam(), [](TrackingParameters& p) { p.sharedHitSeeds = false; }, [&](const Reconstruction& reco) {
     TrackList all = reco.tracks(), windowed = reco.tracks();
     TrackingParameters params;
     SharedHitSeedWorkspace ws;
@@ -67,7 +57,7 @@ TEST_P(EveryBackend, SharedHitSeedsOfTheWindowSearchAreTheSameOnOverlaidEvents) 
     EXPECT_EQ(all.hits, windowed.hits);
     EXPECT_EQ(all.scatter, windowed.scatter);
     seeds += n;
-  }
+  });
   EXPECT_GT(seeds, 100);  // enough seeds for the comparison to mean something
   EXPECT_GT(windowedEvents, 3);  // and the windows were used
 }

@@ -1,12 +1,10 @@
 // Joining of split tracks and the extension of track ends (reco/TrackMerging.h).
 #include <gtest/gtest.h>
 
-#include "events/EventFile.h"
-#include "events/PileupMix.h"
 #include "reco/Pipeline.h"
 #include "reco/TrackMerging.h"
+#include "tests/BundledSample.h"
 #include "tests/EveryBackend.h"
-#include "tests/TestData.h"
 #include "tests/reco/TrackingFixtures.h"
 
 using namespace velobench;
@@ -77,16 +75,8 @@ TEST_P(EveryBackend, TrackEndsGrowTheSameWithTheHitsInXOrder) {
   // over the takeable hits in hit order (whole planes) and in x order (--search window: the x
   // range within reach of the line): the ranges hold every hit the cut can take, so the tracks
   // must be the same.
-  SensorOffsetMap offsets;
-  const auto events = mixPileup(loadEvents(dataPath("bsphiphi.vpev"), dataPath("velo_geometry.bin"), 24, &offsets), 4);
-  const auto geometry = VeloGeometry::load(dataPath("velo_geometry.bin")).withSensorOffsets(offsets);
-  PipelineConfig config;
-  config.backend = GetParam();
-  config.params.extendEnds = false;
-  Reconstruction reco(geometry, config);
   int added = 0, xOrdered = 0;
-  for (const auto& ev : events) {
-    reco.run(ev);
+  onOverlaidEvents(GetParam(), [](TrackingParameters& p) { p.extendEnds = false; }, [&](const Reconstruction& reco) {
     TrackList inHitOrder = reco.tracks(), inXOrder = reco.tracks();
     TrackingParameters params;
     MergeWorkspace ws;
@@ -97,7 +87,7 @@ TEST_P(EveryBackend, TrackEndsGrowTheSameWithTheHitsInXOrder) {
     xOrdered += ws.takeable.byX;
     EXPECT_EQ(inHitOrder.hits, inXOrder.hits);
     added += n;
-  }
+  });
   EXPECT_GT(added, 100);   // enough hits for the comparison to mean something
   EXPECT_GT(xOrdered, 3);  // and the x order was used
 }
