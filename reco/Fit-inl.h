@@ -132,8 +132,13 @@ inline void fitTracks(const EventHits& h, const TrackList& tracks, FitWorkspace&
         block.upX[at] = ux, block.upY[at] = uy, block.upZ[at] = uz;
         block.downX[at] = dx, block.downY[at] = dy, block.downZ[at] = dz;
       }
-      // Hits are in traversal order (decreasing z). The end nearer the beam line is the origin.
-      if (n >= 2) backward[l] = std::hypot(h.x[hits[0]], h.y[hits[0]]) < std::hypot(h.x[hits[n - 1]], h.y[hits[n - 1]]);
+      // Hits are in traversal order (decreasing z). The end nearer the beam line is the origin
+      // (compared as squared radii: the same order, without hypot's careful scaling).
+      if (n >= 2) {
+        const float first = h.x[hits[0]] * h.x[hits[0]] + h.y[hits[0]] * h.y[hits[0]];
+        const float last = h.x[hits[n - 1]] * h.x[hits[n - 1]] + h.y[hits[n - 1]] * h.y[hits[n - 1]];
+        backward[l] = first < last;
+      }
     }
     const s::Vi len = s::loadI(length);
     fit::Filter2D up = fit::startAt(block.upX.data(), block.upY.data(), block.upZ.data());
