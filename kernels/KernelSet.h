@@ -57,12 +57,14 @@ struct KernelSet {
   // |y[j] - fromY| at most maxSlope |z[j] - fromZ|; returns how many. out needs n + kSlack.
   int (*hitsWithinSlope)(const float* x, const float* y, const float* z, int n, float fromX, float fromY, float fromZ, float maxSlope,
                          std::int32_t* out);
-  // linesPassingNear: of the n hits a, those whose straight line from b = (bx, by, bz) passes
-  // within sqrt(maxScatter) of c = (cx, cy, cz) at c's z, with |dx| and |dy| from b at most
-  // maxSlope |dz|: their indices in order and the squared distances; returns how many. Both
-  // outputs need n + kSlack.
-  int (*linesPassingNear)(const float* x, const float* y, const float* z, int n, float bx, float by, float bz, float cx, float cy,
-                          float cz, float maxSlope, float maxScatter, std::int32_t* outIndex, float* outScatter);
+  // linesPassingNearEach: for each of nb hits b (b[q] indexes x, y, z) and its range of hits a
+  // [aBegin[q], aEnd[q]), the hits a whose straight line from b passes within sqrt(maxScatter)
+  // of c = (cx, cy, cz) at c's z, with |dx| and |dy| from b at most maxSlope |dz|: b's and a's
+  // indices and the squared distance of each such pair, by b in order, then by a; returns how
+  // many. The outputs need the ranges' summed length + kSlack.
+  int (*linesPassingNearEach)(const float* x, const float* y, const float* z, const std::int32_t* b, const std::int32_t* aBegin,
+                              const std::int32_t* aEnd, int nb, float cx, float cy, float cz, float maxSlope, float maxScatter,
+                              std::int32_t* outB, std::int32_t* outA, float* outScatter);
 };
 
 const KernelSet& kernelSet(Backend b);

@@ -37,8 +37,7 @@ int seedFromTrackFirstHits(const KernelSet& kernels, const EventHits& hits, cons
   // there are fewer first hits than free ones. Both searches are the backend's
   // (kernels/SharedHitPairs-inl.h): few hits pass either.
   ws.passingB.resize(hits.size() + kSlack);
-  ws.passingA.resize(hits.size() + kSlack);
-  ws.passingScatter.resize(hits.size() + kSlack);
+  for (auto* v : {&ws.pairB, &ws.aBegin, &ws.aEnd}) v->resize(hits.size());
   const float reach = sharedHitPairReach(params);
   for (int plane = 2; plane < kNumPlanes; ++plane) {
     if (f.planeStart[plane + 1] == f.planeStart[plane] || f.planeStart[plane] == f.planeStart[plane - 1]) continue;
@@ -50,24 +49,35 @@ int seedFromTrackFirstHits(const KernelSet& kernels, const EventHits& hits, cons
       const auto [jBegin, jEnd] = f.xRange(plane - 1, cx - r, cx + r);
       const int passing = kernels.hitsWithinSlope(f.x.data() + jBegin, f.y.data() + jBegin, f.z.data() + jBegin, jEnd - jBegin, cx, cy, cz,
                                                   reach, ws.passingB.data());
+      // The x part of the cut, (vx da - ux dc)^2 < cut da^2 with v = c - b, u = a - b, puts ax
+      // within bx + da (vx +- sqrt(cut)) / dc: linear in da = az - bz, so over the z range of
+      // plane p its ends are at the range's ends (2 um of slack for rounding).
+      std::size_t tested = 0;
       for (int q = 0; q < passing; ++q) {
         const std::int32_t j = jBegin + ws.passingB[q];
-        const float bx = f.x[j], by = f.y[j], bz = f.z[j];
-        // The x part of the cut, (vx da - ux dc)^2 < cut da^2 with v = c - b, u = a - b, puts ax
-        // within bx + da (vx +- sqrt(cut)) / dc: linear in da = az - bz, so over the z range of
-        // plane p its ends are at the range's ends (2 um of slack for rounding).
+        const float bx = f.x[j], bz = f.z[j];
         const float dc = cz - bz, vx = cx - bx;
         const float inv = 1.f / dc, lo = (f.zMin[plane] - bz) * inv, hi = (f.zMax[plane] - bz) * inv;
         const float e0 = lo * (vx - reachX), e1 = lo * (vx + reachX), e2 = hi * (vx - reachX), e3 = hi * (vx + reachX);
         const auto [iBegin, iEnd] = f.xRange(plane, bx + std::min(std::min(e0, e1), std::min(e2, e3)) - 2e-3f,
                                              bx + std::max(std::max(e0, e1), std::max(e2, e3)) + 2e-3f);
-        const int near = kernels.linesPassingNear(f.x.data() + iBegin, f.y.data() + iBegin, f.z.data() + iBegin, iEnd - iBegin, bx, by, bz,
-                                                  cx, cy, cz, maxSlope, cut, ws.passingA.data(), ws.passingScatter.data());
-        for (int q2 = 0; q2 < near; ++q2) {
-          const std::int32_t triplet[3] = {f.hit[iBegin + ws.passingA[q2]], f.hit[j], c};
-          if (timed && !timesAgree(hits, triplet, params.timeWindow)) continue;
-          ws.triplets.push_back({ws.passingScatter[q2], {triplet[0], triplet[1], triplet[2]}});
-        }
+        ws.pairB[q] = j;
+        ws.aBegin[q] = iBegin;
+        ws.aEnd[q] = iEnd;
+        tested += std::size_t(iEnd - iBegin);
+      }
+      if (ws.passingA.size() < tested + kSlack) {
+        ws.passingA.resize(tested + kSlack);
+        ws.passingPairB.resize(tested + kSlack);
+        ws.passingScatter.resize(tested + kSlack);
+      }
+      const int near = kernels.linesPassingNearEach(f.x.data(), f.y.data(), f.z.data(), ws.pairB.data(), ws.aBegin.data(), ws.aEnd.data(),
+                                                    passing, cx, cy, cz, maxSlope, cut, ws.passingPairB.data(), ws.passingA.data(),
+                                                    ws.passingScatter.data());
+      for (int q = 0; q < near; ++q) {
+        const std::int32_t triplet[3] = {f.hit[ws.passingA[q]], f.hit[ws.passingPairB[q]], c};
+        if (timed && !timesAgree(hits, triplet, params.timeWindow)) continue;
+        ws.triplets.push_back({ws.passingScatter[q], {triplet[0], triplet[1], triplet[2]}});
       }
     }
   }

@@ -34,8 +34,10 @@ struct SharedHitSeedWorkspace {
   std::vector<std::int32_t> firstHit;      // of each track: its lowest-z hit
   std::vector<std::int32_t> firstByPlane;  // the same, by plane
   std::array<std::int32_t, kNumPlanes + 1> firstStart{};
-  // The searches' output (KernelSet::hitsWithinSlope, linesPassingNear), with kSlack.
-  std::vector<std::int32_t> passingB, passingA;
+  // The searches' input and output (KernelSet::hitsWithinSlope, linesPassingNearEach), the
+  // output with kSlack: the hits b of one c and each one's range of hits a, the pairs kept.
+  std::vector<std::int32_t> passingB, pairB, aBegin, aEnd;
+  std::vector<std::int32_t> passingPairB, passingA;
   std::vector<float> passingScatter;
   std::vector<ScoredTriplet> triplets;  // the last hit is the shared one
 };

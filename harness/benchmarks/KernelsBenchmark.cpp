@@ -331,8 +331,10 @@ void sharedHitPairsBench(benchmark::State& state, Backend b) {
   const int aBegin = int(h.planePrefix[in.plane + 1]), na = int(h.planePrefix[in.plane + 2]) - aBegin;
   const int cBegin = int(h.planePrefix[in.plane - 1]), cEnd = int(h.planePrefix[in.plane]);
   const TrackingParameters params;
-  std::vector<std::int32_t> passingB(std::size_t(nb) + kSlack), passingA(std::size_t(na) + kSlack);
-  std::vector<float> scatter(std::size_t(na) + kSlack);
+  const auto lanesOf = [nb](std::int32_t v) { return std::vector<std::int32_t>(std::size_t(nb), v); };
+  std::vector<std::int32_t> passingB(std::size_t(nb) + kSlack), pairB = lanesOf(0), aBegins = lanesOf(aBegin), aEnds = lanesOf(aBegin + na);
+  std::vector<std::int32_t> outB(std::size_t(nb) * std::size_t(na) + kSlack), outA(outB.size());
+  std::vector<float> scatter(outB.size());
   const auto& kernels = kernelSet(b);
   std::int64_t tested = 0;
   for (auto _ : state) {
@@ -341,12 +343,10 @@ void sharedHitPairsBench(benchmark::State& state, Backend b) {
       const int passing = kernels.hitsWithinSlope(h.x.data() + bBegin, h.y.data() + bBegin, h.z.data() + bBegin, nb, h.x[c], h.y[c],
                                                   h.z[c], sharedHitPairReach(params), passingB.data());
       tested += nb + std::int64_t(passing) * na;
-      for (int q = 0; q < passing; ++q) {
-        const int j = bBegin + passingB[q];
-        benchmark::DoNotOptimize(kernels.linesPassingNear(h.x.data() + aBegin, h.y.data() + aBegin, h.z.data() + aBegin, na, h.x[j], h.y[j],
-                                                          h.z[j], h.x[c], h.y[c], h.z[c], params.sharedHitSeedMaxSlope,
-                                                          params.maxScatterSharedHitSeed, passingA.data(), scatter.data()));
-      }
+      for (int q = 0; q < passing; ++q) pairB[std::size_t(q)] = bBegin + passingB[std::size_t(q)];
+      benchmark::DoNotOptimize(kernels.linesPassingNearEach(h.x.data(), h.y.data(), h.z.data(), pairB.data(), aBegins.data(), aEnds.data(),
+                                                            passing, h.x[c], h.y[c], h.z[c], params.sharedHitSeedMaxSlope,
+                                                            params.maxScatterSharedHitSeed, outB.data(), outA.data(), scatter.data()));
     }
   }
   perItem(state, tested);

@@ -213,8 +213,8 @@ TEST_P(EveryBackend, SharedHitPairSearchesKeepTheHitsTheirCutsPass) {
       ax[i] = bx + (cx - bx) * along + miss * along;
       ay[i] = by + (cy - by) * along;
     }
-    std::vector<std::int32_t> index(n + kSlack), near;
-    std::vector<float> scatter(n + kSlack), nearScatter;
+    std::vector<std::int32_t> near;
+    std::vector<float> nearScatter;
     for (int i = 0; i < n; ++i) {
       const float da = az[i] - bz, dc = cz - bz, ux = ax[i] - bx, uy = ay[i] - by;
       const float ex = (cx - bx) * da - ux * dc, ey = (cy - by) * da - uy * dc, r = slope * std::abs(da);
@@ -223,12 +223,30 @@ TEST_P(EveryBackend, SharedHitPairSearchesKeepTheHitsTheirCutsPass) {
         nearScatter.push_back((ex * ex + ey * ey) / (da * da));
       }
     }
-    const int m = kernels().linesPassingNear(ax.data(), ay.data(), az.data(), n, bx, by, bz, cx, cy, cz, slope, cut, index.data(),
-                                             scatter.data());
-    EXPECT_EQ(std::vector<std::int32_t>(index.begin(), index.begin() + m), near) << "n " << n;
+    // b after the hits a in one set of arrays, three times: over every a, over the last third,
+    // over none; the kept pairs are the plain loop's, by b, then by a.
+    ax.push_back(bx), ay.push_back(by), az.push_back(bz);
+    const std::int32_t b[3] = {n, n, n}, aBegin[3] = {0, 2 * n / 3, n / 2}, aEnd[3] = {n, n, n / 2};
+    std::vector<std::int32_t> expectedB, expectedA;
+    std::vector<float> expectedScatter;
+    for (int q = 0; q < 3; ++q)
+      for (std::size_t k = 0; k < near.size(); ++k)
+        if (near[k] >= aBegin[q] && near[k] < aEnd[q]) {
+          expectedB.push_back(b[q]);
+          expectedA.push_back(near[k]);
+          expectedScatter.push_back(nearScatter[k]);
+        }
+    const std::size_t tested = std::size_t(n + n - 2 * n / 3);
+    std::vector<std::int32_t> outB(tested + kSlack), outA(tested + kSlack);
+    std::vector<float> scatter(tested + kSlack);
+    const int m = kernels().linesPassingNearEach(ax.data(), ay.data(), az.data(), b, aBegin, aEnd, 3, cx, cy, cz, slope, cut, outB.data(),
+                                                 outA.data(), scatter.data());
+    EXPECT_EQ(std::vector<std::int32_t>(outA.begin(), outA.begin() + m), expectedA) << "n " << n;
+    EXPECT_EQ(std::vector<std::int32_t>(outB.begin(), outB.begin() + m), expectedB) << "n " << n;
     // The backends with FMA fuse the products into the differences, which cancel to a 30th: the
     // last bits differ.
-    for (int q = 0; q < std::min(m, int(near.size())); ++q) EXPECT_NEAR(scatter[q], nearScatter[q], 1e-5f * cut) << "n " << n;
+    for (int q = 0; q < std::min(m, int(expectedScatter.size())); ++q)
+      EXPECT_NEAR(scatter[q], expectedScatter[q], 1e-5f * cut) << "n " << n;
     // The ones built on the line are exactly the ones kept.
     for (int i : near) EXPECT_EQ(i % 3, 0) << "n " << n << " hit " << i;
     EXPECT_EQ(near.size(), std::size_t((n + 2) / 3)) << "n " << n;
