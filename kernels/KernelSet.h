@@ -52,6 +52,10 @@ struct KernelSet {
   // gate (nullptr for none) only the hits it lets through count.
   int (*closestHit)(const float* x, const float* y, const float* z, const std::int32_t* available, int n, float fromX,
                     float fromY, float fromZ, float tx, float ty, float maxScatter, const TimeGate* gate);
+  // The overlap seeds' pair search (reco/OverlapSeeding.cpp, kernels/HitsInBox-inl.h): the
+  // indices j in [0, n), in order, of the hits with |x[j] - cx| and |y[j] - cy| at most half;
+  // returns how many. out needs n + kSlack.
+  int (*hitsInBox)(const float* x, const float* y, int n, float cx, float cy, float half, std::int32_t* out);
   // The shared-hit seeds' searches (reco/SharedHitSeeding.cpp, kernels/SharedHitPairs-inl.h).
   // hitsWithinSlope: the indices j in [0, n), in order, of the hits with |x[j] - fromX| and
   // |y[j] - fromY| at most maxSlope |z[j] - fromZ|; returns how many. out needs n + kSlack.

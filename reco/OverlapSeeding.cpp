@@ -3,6 +3,7 @@
 #include <cmath>
 #include <utility>
 
+#include "kernels/PaddedArray.h"
 #include "reco/TrackTime.h"
 
 namespace velobench {
@@ -16,6 +17,7 @@ int seedOverlapPairs(const KernelSet& kernels, const EventHits& hits, const Trac
   const float window = params.overlapSeedWindow;
   const bool timed = usesTimes(hits, params);
   const float reach = std::sqrt(params.maxScatterOverlapSeed);
+  ws.inWindow.resize(f.x.size() + kSlack);
   for (int plane = 0; plane < kNumPlanes; ++plane) {
     const std::int32_t begin = f.planeStart[plane], end = f.planeStart[plane + 1];
     // The pairs: a hit a of the plane's first module (2 plane) with a hit b of its second. In hit
@@ -28,9 +30,11 @@ int seedOverlapPairs(const KernelSet& kernels, const EventHits& hits, const Trac
     for (std::int32_t ia = begin; ia < (f.byX ? end : second); ++ia) {
       if (f.byX && hits.module[f.hit[ia]] != firstModule) continue;
       const auto [bBegin, bEnd] = f.byX ? f.xRange(plane, f.x[ia] - window, f.x[ia] + window) : std::pair{second, end};
-      for (std::int32_t ib = bBegin; ib < bEnd; ++ib) {
+      // The window first, in lanes: one in 20 of the x range's hits is within it in y too.
+      const int inWindow = kernels.hitsInBox(f.x.data() + bBegin, f.y.data() + bBegin, bEnd - bBegin, f.x[ia], f.y[ia], window, ws.inWindow.data());
+      for (int q = 0; q < inWindow; ++q) {
+        const std::int32_t ib = bBegin + ws.inWindow[q];
         if (f.byX && hits.module[f.hit[ib]] == firstModule) continue;
-        if (std::abs(f.x[ib] - f.x[ia]) > window || std::abs(f.y[ib] - f.y[ia]) > window) continue;
         const float dz = f.z[ib] - f.z[ia];
         if (std::abs(dz) < 1.f) continue;  // the two modules of a plane are 12.5 mm apart
         const std::int32_t a = f.hit[ia], b = f.hit[ib];

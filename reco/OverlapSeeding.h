@@ -25,6 +25,7 @@
 namespace velobench {
 
 struct OverlapSeedWorkspace {
+  std::vector<std::int32_t> inWindow;  // KernelSet::hitsInBox's output, with kSlack
   std::vector<ScoredTriplet> triplets;
 };
 

@@ -320,6 +320,22 @@ void closestHitBench(benchmark::State& state, Backend b) {
   perItem(state, std::int64_t(fromEnd - fromBegin) * n);
 }
 
+// --- overlap pairs --------------------------------------------------------------------------
+// The overlap seeds' pair search with every hit of the busiest plane as the first hit, over the
+// whole plane (the pipeline searches the free hits of an x range); items are the hits tested.
+void overlapPairsBench(benchmark::State& state, Backend b) {
+  auto& in = inputs();
+  const auto& h = in.hits;
+  const int begin = int(h.planePrefix[in.plane]), n = int(h.planePrefix[in.plane + 1]) - begin;
+  const TrackingParameters params;
+  std::vector<std::int32_t> out(std::size_t(n) + kSlack);
+  const auto& kernels = kernelSet(b);
+  for (auto _ : state)
+    for (int a = begin; a < begin + n; ++a)
+      benchmark::DoNotOptimize(kernels.hitsInBox(h.x.data() + begin, h.y.data() + begin, n, h.x[a], h.y[a], params.overlapSeedWindow, out.data()));
+  perItem(state, std::int64_t(n) * n);
+}
+
 // --- shared-hit pairs ------------------------------------------------------------------------
 // The shared-hit seeds' two searches with every hit of the plane before the busiest as the shared
 // first hit c, the busiest plane's hits as b and the next plane's as a (the pipeline runs them on
@@ -493,6 +509,7 @@ int main(int argc, char** argv) {
       benchmark::RegisterBenchmark(("seeding/" + name + "/N:" + std::to_string(n)).c_str(), seedBench, b, n);
     benchmark::RegisterBenchmark(("extending/" + name).c_str(), extendBench, b);
     benchmark::RegisterBenchmark(("closest_hit/" + name).c_str(), closestHitBench, b);
+    benchmark::RegisterBenchmark(("overlap_pairs/" + name).c_str(), overlapPairsBench, b);
     benchmark::RegisterBenchmark(("shared_hit_pairs/" + name).c_str(), sharedHitPairsBench, b);
   }
   benchmark::RegisterBenchmark("compress/peer/std_copy_if", compressCopyIf);

@@ -3,6 +3,7 @@
 #include "kernels/ClosestHit-inl.h"
 #include "kernels/CompressStore-inl.h"
 #include "kernels/FastAtan2-inl.h"
+#include "kernels/HitsInBox-inl.h"
 #include "kernels/KernelSet.h"
 #include "kernels/NearestPhi-inl.h"
 #include "kernels/SharedHitPairs-inl.h"
@@ -21,6 +22,7 @@ const KernelSet VELOBENCH_CAT(kKernels_, VELOBENCH_TARGET) = {
     &VELOBENCH_TARGET_NS::nearestPhi,
     &VELOBENCH_TARGET_NS::atan2Array,
     &VELOBENCH_TARGET_NS::closestHit,
+    &VELOBENCH_TARGET_NS::hitsInBox,
     &VELOBENCH_TARGET_NS::hitsWithinSlope,
     &VELOBENCH_TARGET_NS::linesPassingNearEach,
 };

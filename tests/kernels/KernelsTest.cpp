@@ -178,6 +178,27 @@ TEST_P(EveryBackend, ClosestHitIsTheBruteForceClosestAvailableWithTiesToTheLowes
   }
 }
 
+TEST_P(EveryBackend, BoxSearchKeepsTheHitsWithinTheWindowInBothXAndY) {
+  // Hits on a 0.25 mm grid around the centre, so that some lie exactly on the window's edges
+  // (kept: the overlap pairs' cut is |dx| <= window); sizes around every backend's lane count.
+  const float cx = 1.f, cy = -2.f, half = 1.f;
+  for (int n : {0, 1, 7, 15, 16, 17, 33, 64, 101}) {
+    std::vector<float> x(n), y(n);
+    for (int i = 0; i < n; ++i) x[i] = cx + 0.25f * float(i % 11 - 5), y[i] = cy + 0.25f * float(i % 7 - 3) * (i % 2 ? 1.f : 2.f);
+    std::vector<std::int32_t> out(n + kSlack), expected;
+    for (int j = 0; j < n; ++j)
+      if (std::abs(x[j] - cx) <= half && std::abs(y[j] - cy) <= half) expected.push_back(j);
+    const int k = kernels().hitsInBox(x.data(), y.data(), n, cx, cy, half, out.data());
+    EXPECT_EQ(std::vector<std::int32_t>(out.begin(), out.begin() + k), expected) << "n " << n;
+    if (n >= 33) {  // the plain loop itself: the edges kept, each cut failing alone
+      const auto kept = [&](int j) { return std::find(expected.begin(), expected.end(), j) != expected.end(); };
+      EXPECT_TRUE(kept(12)) << "dx -1, dy +1 mm: on both edges";
+      EXPECT_FALSE(kept(6)) << "dx 0.25, dy 1.5 mm";
+      EXPECT_FALSE(kept(10)) << "dx 1.25, dy 0 mm";
+    }
+  }
+}
+
 TEST_P(EveryBackend, SharedHitPairSearchesKeepTheHitsTheirCutsPass) {
   // Free hits spread over a plane at z = 50 mm (b) or 75 mm (a), c at the origin's side of them
   // (z = 25 mm); the plain loops below are the cuts as reco/SharedHitSeeding.h states them. Sizes
