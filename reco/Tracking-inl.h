@@ -603,20 +603,27 @@ void extendCandidates(Candidates& in, PlaneHits& plane, const TrackingParameters
   removeUsedHits<Timed>(plane);
 }
 
-// The candidates in the order of the phi of their last hit, into `out` (a counting sort into
-// kCandidatePhiBins bins, stable within each): for the windowed extension, whose windows are the
-// union over a vector's lanes. A track from the beam line keeps its phi, so one sort per plane
-// keeps the order nearly right for the next plane too; new seeds are what it puts in place.
+// The candidates in the order of the phi where their lines reach zNext, the next plane's z (mm),
+// into `out` (a counting sort into kCandidatePhiBins bins, stable within each): for the windowed
+// extension, whose windows are the union over a vector's lanes, centred where the lanes' lines
+// cross the plane. By the phi of the last hit instead (which a track from the beam line keeps),
+// the candidates that do not come from it (most are random combinations at K = 8 overlays)
+// spread a fifth of the vectors over more than 3 rad, and those scanned 70% of the hits.
 inline constexpr int kCandidatePhiBins = 256;
 template <bool Timed>
-void sortCandidatesByPhi(const Candidates& in, Candidates& out, TrackingWorkspace& ws) {
+void sortCandidatesByPhi(const Candidates& in, float zNext, Candidates& out, TrackingWorkspace& ws) {
   constexpr float kPi = 3.14159265f;
   const std::size_t n = static_cast<std::size_t>(in.n);
   ws.candidatePhi.resize(n + s::kLanes);
   ws.candidateBin.resize(n);
   for (int i = 0; i < in.n; i += s::kLanes) {
     const s::Mask tail = s::firstN(in.n - i);
-    s::storeF(ws.candidatePhi.data() + i, tail, fastAtan2(s::loadF(in.y1.get() + i, tail, s::setF(0.f)), s::loadF(in.x1.get() + i, tail, s::setF(1.f))));
+    const s::Vf x0 = s::loadF(in.x0.get() + i, tail, s::setF(0.f)), y0 = s::loadF(in.y0.get() + i, tail, s::setF(0.f));
+    const s::Vf z0 = s::loadF(in.z0.get() + i, tail, s::setF(0.f));
+    const s::Vf x1 = s::loadF(in.x1.get() + i, tail, s::setF(1.f)), y1 = s::loadF(in.y1.get() + i, tail, s::setF(0.f));
+    const s::Vf z1 = s::loadF(in.z1.get() + i, tail, s::setF(1.f));
+    const s::Vf along = (s::setF(zNext) - z1) / (z1 - z0);
+    s::storeF(ws.candidatePhi.data() + i, tail, fastAtan2(s::fmadd(y1 - y0, along, y1), s::fmadd(x1 - x0, along, x1)));
   }
   ws.binStart.assign(kCandidatePhiBins + 1, 0);
   for (std::size_t i = 0; i < n; ++i) {
@@ -693,7 +700,7 @@ void findTracksWith(const EventHits& hits, const TrackingParameters& params, Tra
     ws.seedingTicks += __rdtsc() - t1;
     // The next plane extended with windows: the candidates in phi order for narrow ones.
     if (Windowed && plane > 0 && cur->n > 4 * s::kLanes && extendedByWindows(int(hits.planePrefix[plane] - hits.planePrefix[plane - 1]), params)) {
-      sortCandidatesByPhi<Timed>(*cur, *nxt, ws);
+      sortCandidatesByPhi<Timed>(*cur, hits.z[hits.planePrefix[plane - 1]], *nxt, ws);
       std::swap(cur, nxt);
     }
     // Pointer rotation: the plane that leaves the window is refilled next.
