@@ -88,13 +88,16 @@ void setZRange(PlaneHits& p) {
   while (split < p.n && p.module[split] == p.module[0]) ++split;
   for (int m = 0; m < 2; ++m) {
     const int begin = m ? split : 0, end = m ? p.n : split;
-    p.zMin[m] = p.zMax[m] = begin < end ? p.z[begin] : 0.f;
-    float r2 = 1e30f;
+    // In locals: the members may alias the columns, so updating them stored and reloaded each
+    // one per hit (2 ns a hit at K = 8 overlays).
+    float zMin = begin < end ? p.z[begin] : 0.f, zMax = zMin, r2 = 1e30f;
     for (int i = begin; i < end; ++i) {
-      p.zMin[m] = std::min(p.zMin[m], p.z[i]);
-      p.zMax[m] = std::max(p.zMax[m], p.z[i]);
+      zMin = std::min(zMin, p.z[i]);
+      zMax = std::max(zMax, p.z[i]);
       r2 = std::min(r2, p.x[i] * p.x[i] + p.y[i] * p.y[i]);
     }
+    p.zMin[m] = zMin;
+    p.zMax[m] = zMax;
     p.rMin[m] = begin < end ? std::sqrt(r2) : 0.f;
   }
 }
