@@ -1,6 +1,7 @@
 // The pair search of the overlap seeds (reco/OverlapSeeding.cpp), per backend (see
 // KernelSet::hitsInBox): of a plane's hits in an x range, those within a square window of one hit.
-// Lanes are hits; the few that pass (about one in 20 at K = 8 overlays) are compress-stored.
+// Lanes are hits; the few that pass are compress-stored (at K = 8 overlays, 0.4 pairs per first
+// hit, from an x range of 29.5 hits of both modules).
 #include <cstdint>
 
 #include "kernels/KernelSet.h"
@@ -28,7 +29,8 @@ inline int hitsInBox(const float* x, const float* y, int n, float cx, float cy, 
   int k = 0;
   for (int j = 0; j < n; j += s::kLanes) {
     const s::Mask tail = s::firstN(n - j);
-    const s::Mask pass = tail & (s::absF(s::loadF(x + j, tail, s::setF(0.f)) - vx) <= h) & (s::absF(s::loadF(y + j, tail, s::setF(0.f)) - vy) <= h);
+    const s::Vf dx = s::loadF(x + j, tail, s::setF(0.f)) - vx, dy = s::loadF(y + j, tail, s::setF(0.f)) - vy;
+    const s::Mask pass = tail & (s::absF(dx) <= h) & (s::absF(dy) <= h);
     if (s::none(pass)) continue;
     k += s::compressStore(out + k, pass, s::iota() + s::setI(j));
   }

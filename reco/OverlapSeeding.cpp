@@ -30,8 +30,10 @@ int seedOverlapPairs(const KernelSet& kernels, const EventHits& hits, const Trac
     for (std::int32_t ia = begin; ia < (f.byX ? end : second); ++ia) {
       if (f.byX && hits.module[f.hit[ia]] != firstModule) continue;
       const auto [bBegin, bEnd] = f.byX ? f.xRange(plane, f.x[ia] - window, f.x[ia] + window) : std::pair{second, end};
-      // The window first, in lanes: one in 20 of the x range's hits is within it in y too.
-      const int inWindow = kernels.hitsInBox(f.x.data() + bBegin, f.y.data() + bBegin, bEnd - bBegin, f.x[ia], f.y[ia], window, ws.inWindow.data());
+      // The window first, in lanes: at K = 8 overlays 0.4 of the x range's 29.5 hits pass it and
+      // lie in the other module.
+      const int inWindow =
+          kernels.hitsInBox(f.x.data() + bBegin, f.y.data() + bBegin, bEnd - bBegin, f.x[ia], f.y[ia], window, ws.inWindow.data());
       for (int q = 0; q < inWindow; ++q) {
         const std::int32_t ib = bBegin + ws.inWindow[q];
         if (f.byX && hits.module[f.hit[ib]] == firstModule) continue;

@@ -332,7 +332,8 @@ void overlapPairsBench(benchmark::State& state, Backend b) {
   const auto& kernels = kernelSet(b);
   for (auto _ : state)
     for (int a = begin; a < begin + n; ++a)
-      benchmark::DoNotOptimize(kernels.hitsInBox(h.x.data() + begin, h.y.data() + begin, n, h.x[a], h.y[a], params.overlapSeedWindow, out.data()));
+      benchmark::DoNotOptimize(
+          kernels.hitsInBox(h.x.data() + begin, h.y.data() + begin, n, h.x[a], h.y[a], params.overlapSeedWindow, out.data()));
   perItem(state, std::int64_t(n) * n);
 }
 
