@@ -244,10 +244,10 @@ TEST_P(EveryBackend, SharedHitPairSearchesKeepTheHitsTheirCutsPass) {
         nearScatter.push_back((ex * ex + ey * ey) / (da * da));
       }
     }
-    // b after the hits a in one set of arrays, three times: over every a, over the last third,
-    // over none; the kept pairs are the plain loop's, by b, then by a.
-    ax.push_back(bx), ay.push_back(by), az.push_back(bz);
-    const std::int32_t b[3] = {n, n, n}, aBegin[3] = {0, 2 * n / 3, n / 2}, aEnd[3] = {n, n, n / 2};
+    // Three copies of b after the hits a in one set of arrays, over every a, over the last third,
+    // over none; the kept pairs are the plain loop's, by b, then by a, each with its own b.
+    for (int q = 0; q < 3; ++q) ax.push_back(bx), ay.push_back(by), az.push_back(bz);
+    const std::int32_t b[3] = {n, n + 1, n + 2}, aBegin[3] = {0, 2 * n / 3, n / 2}, aEnd[3] = {n, n, n / 2};
     std::vector<std::int32_t> expectedB, expectedA;
     std::vector<float> expectedScatter;
     for (int q = 0; q < 3; ++q)
