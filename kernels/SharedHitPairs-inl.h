@@ -42,7 +42,7 @@ inline int hitsWithinSlope(const float* x, const float* y, const float* z, int n
 
 // With u = a - b and v = c - b in (x, y), da and dc their z offsets: c's offset from the line ab
 // at c's z is (v da - u dc) / da, tested before dividing. One call takes every b of one c: a
-// call per pair cost more than its few hits' tests (about 5 per pair at K = 8 overlays).
+// call per pair cost more than its few hits' tests (about 6 per pair at K = 8 overlays).
 inline int linesPassingNearEach(const float* x, const float* y, const float* z, const std::int32_t* b, const std::int32_t* aBegin,
                                 const std::int32_t* aEnd, int nb, float cx, float cy, float cz, float maxSlope, float maxScatter,
                                 std::int32_t* outB, std::int32_t* outA, float* outScatter) {

@@ -134,11 +134,8 @@ inline void fitTracks(const EventHits& h, const TrackList& tracks, FitWorkspace&
       }
       // Hits are in traversal order (decreasing z). The end nearer the beam line is the origin
       // (compared as squared radii: the same order, without hypot's careful scaling).
-      if (n >= 2) {
-        const float first = h.x[hits[0]] * h.x[hits[0]] + h.y[hits[0]] * h.y[hits[0]];
-        const float last = h.x[hits[n - 1]] * h.x[hits[n - 1]] + h.y[hits[n - 1]] * h.y[hits[n - 1]];
-        backward[l] = first < last;
-      }
+      const auto radius2 = [&](std::int32_t k) { return h.x[k] * h.x[k] + h.y[k] * h.y[k]; };
+      if (n >= 2) backward[l] = radius2(hits[0]) < radius2(hits[n - 1]);
     }
     const s::Vi len = s::loadI(length);
     fit::Filter2D up = fit::startAt(block.upX.data(), block.upY.data(), block.upZ.data());
