@@ -257,7 +257,7 @@ void bestTriplets(const PlaneHits& p0, const PlaneHits& p1, const PlaneHits& p2,
     const s::Vf phi1 = s::loadF(p1.phi.get() + i, tail, s::setF(0.f));
     PhiCandidates<N> cand;
     if (Windowed && searchedByWindows(p0.n, params)) {
-      cand = noPhiCandidates<N>();
+      cand = noPhiCandidates<N>(p0.n);
       PhiWindow w;
       w.add(tail, phi1, phi1);
       const int split0 = firstOfSecondModule(p0);

@@ -53,6 +53,10 @@ inline Vf maxF(Vf a, Vf b) { return {_mm256_max_ps(b.v, a.v)}; }
 inline Vf absF(Vf a) { return {_mm256_andnot_ps(_mm256_set1_ps(-0.0f), a.v)}; }
 inline Vf sqrtF(Vf a) { return {_mm256_sqrt_ps(a.v)}; }
 inline Vi operator+(Vi a, Vi b) { return {_mm256_add_epi32(a.v, b.v)}; }
+inline Vi bitsOf(Vf a) { return {_mm256_castps_si256(a.v)}; }
+inline Vf floatOf(Vi a) { return {_mm256_castsi256_ps(a.v)}; }
+inline Vi operator&(Vi a, Vi b) { return {_mm256_and_si256(a.v, b.v)}; }
+inline Vi operator|(Vi a, Vi b) { return {_mm256_or_si256(a.v, b.v)}; }
 
 inline Mask operator<(Vf a, Vf b) { return {_mm256_cmp_ps(a.v, b.v, _CMP_LT_OQ)}; }
 inline Mask operator<=(Vf a, Vf b) { return {_mm256_cmp_ps(a.v, b.v, _CMP_LE_OQ)}; }

@@ -8,4 +8,8 @@
 #define VB_MASK __mmask8
 #define VB_IOTA _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7)
 #define VB_GATHER(base, idx) _mm256_i32gather_ps(base, idx, 4)
+#define VB_BITS_OF(a) _mm256_castps_si256(a)
+#define VB_FLOAT_OF(a) _mm256_castsi256_ps(a)
+#define VB_AND_BITS(a, b) _mm256_and_si256(a, b)
+#define VB_OR_BITS(a, b) _mm256_or_si256(a, b)
 #include "kernels/simd/AvxMasked-inl.h"

@@ -52,6 +52,10 @@ inline Vf maxF(Vf a, Vf b) { return {VB_I(_max_ps)(b.v, a.v)}; }
 inline Vf absF(Vf a) { return {VB_I(_andnot_ps)(VB_I(_set1_ps)(-0.0f), a.v)}; }
 inline Vf sqrtF(Vf a) { return {VB_I(_sqrt_ps)(a.v)}; }
 inline Vi operator+(Vi a, Vi b) { return {VB_I(_add_epi32)(a.v, b.v)}; }
+inline Vi bitsOf(Vf a) { return {VB_BITS_OF(a.v)}; }
+inline Vf floatOf(Vi a) { return {VB_FLOAT_OF(a.v)}; }
+inline Vi operator&(Vi a, Vi b) { return {VB_AND_BITS(a.v, b.v)}; }
+inline Vi operator|(Vi a, Vi b) { return {VB_OR_BITS(a.v, b.v)}; }
 
 inline Mask operator<(Vf a, Vf b) { return {VB_I(_cmp_ps_mask)(a.v, b.v, _CMP_LT_OQ)}; }
 inline Mask operator<=(Vf a, Vf b) { return {VB_I(_cmp_ps_mask)(a.v, b.v, _CMP_LE_OQ)}; }
@@ -121,6 +125,10 @@ VELOBENCH_END_TARGET()
 #undef VB_CAT2
 #undef VB_NS
 #undef VB_PREFIX
+#undef VB_BITS_OF
+#undef VB_FLOAT_OF
+#undef VB_AND_BITS
+#undef VB_OR_BITS
 #undef VB_LANES
 #undef VB_FLOAT
 #undef VB_INT

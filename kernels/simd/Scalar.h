@@ -1,6 +1,7 @@
 #pragma once
 // Scalar backend: one lane, the same interface as every other SIMD wrapper; the kernels are
 // written once against it and compiled once per backend.
+#include <bit>
 #include <cmath>
 #include <cstdint>
 
@@ -40,6 +41,11 @@ inline Vf maxF(Vf a, Vf b) { return {a.v < b.v ? b.v : a.v}; }
 inline Vf absF(Vf a) { return {std::fabs(a.v)}; }
 inline Vf sqrtF(Vf a) { return {std::sqrt(a.v)}; }
 inline Vi operator+(Vi a, Vi b) { return {a.v + b.v}; }
+// The bits of a float as an integer and back (sort keys that carry an index in their low bits).
+inline Vi bitsOf(Vf a) { return {std::bit_cast<std::int32_t>(a.v)}; }
+inline Vf floatOf(Vi a) { return {std::bit_cast<float>(a.v)}; }
+inline Vi operator&(Vi a, Vi b) { return {a.v & b.v}; }
+inline Vi operator|(Vi a, Vi b) { return {a.v | b.v}; }
 
 inline Mask operator<(Vf a, Vf b) { return {a.v < b.v}; }
 inline Mask operator<=(Vf a, Vf b) { return {a.v <= b.v}; }

@@ -80,6 +80,10 @@ inline Vf maxF(Vf a, Vf b) { return {_mm_max_ps(b.v, a.v)}; }
 inline Vf absF(Vf a) { return {_mm_andnot_ps(_mm_set1_ps(-0.0f), a.v)}; }
 inline Vf sqrtF(Vf a) { return {_mm_sqrt_ps(a.v)}; }
 inline Vi operator+(Vi a, Vi b) { return {_mm_add_epi32(a.v, b.v)}; }
+inline Vi bitsOf(Vf a) { return {_mm_castps_si128(a.v)}; }
+inline Vf floatOf(Vi a) { return {_mm_castsi128_ps(a.v)}; }
+inline Vi operator&(Vi a, Vi b) { return {_mm_and_si128(a.v, b.v)}; }
+inline Vi operator|(Vi a, Vi b) { return {_mm_or_si128(a.v, b.v)}; }
 
 inline Mask operator<(Vf a, Vf b) { return {_mm_cmplt_ps(a.v, b.v)}; }
 inline Mask operator<=(Vf a, Vf b) { return {_mm_cmple_ps(a.v, b.v)}; }

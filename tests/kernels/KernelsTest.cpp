@@ -111,6 +111,27 @@ TEST_P(EveryBackend, NearestPhiMatchesBruteForceForEveryN) {
   }
 }
 
+// The kernel orders by keys that keep the distance to 2^-13 of itself (10 index bits for these
+// 1,000 hits): distances closer than that (here 2^-18 apart) go to the lower index, farther ones
+// by distance, exact ties to the lower index; fewer hits than N leave -1.
+TEST_P(EveryBackend, NearestPhiTiesGoToTheLowerIndexAndMissingOnesAreMinusOne) {
+  // Distances exact in floats: 2^-7 and 2^-6 from phi1 = 0.5, and 2^-7 plus one ulp of phi.
+  const float phi1 = 0.5f;
+  const int n0 = 1000;
+  std::vector<float> p0(n0, -2.5f);  // all far
+  std::vector<float> p1(1 + kSlack, phi1);
+  p0[900] = 0.5078125f;                              // nearest: 2^-7
+  p0[100] = std::nextafter(0.4921875f, 0.f);         // 2^-7 + 2^-25: within the key's resolution, so first
+  p0[50] = 0.515625f;                                // 2^-6
+  p0[700] = 0.484375f;                               // 2^-6 exactly too: after 50
+  std::vector<std::int32_t> out(4);
+  kernels().nearestPhi(4, p1.data(), 1, p0.data(), n0, out.data());
+  EXPECT_EQ(out, (std::vector<std::int32_t>{100, 900, 50, 700}));
+  std::vector<std::int32_t> few(4);
+  kernels().nearestPhi(4, p1.data(), 1, p0.data(), 2, few.data());
+  EXPECT_EQ(few, (std::vector<std::int32_t>{0, 1, -1, -1}));
+}
+
 TEST_P(EveryBackend, FastAtan2MaximumErrorOverTheFullRange) {
   std::vector<float> y, x;
   for (int i = 0; i < 20000; ++i) {
