@@ -155,6 +155,11 @@ inline void storeBestTriplets(const s::Vf (&best)[N], const s::Vi (&bestJ)[N], c
 // last. Each lane keeps its pair's least scatter at the lowest index of the hits it scans in
 // order, which hold every hit its cut can take: the same best as the vector of P1 hits finds.
 inline constexpr int kPairPhiBins = 128;
+// The pairs bestTriplets searches as the vector of P1 hits (rad): windows within this of the
+// vector's P1 phis, and vectors of P1 hits that span at most kMaxDirectP1Span. Measured at K = 8
+// overlays, seeding time against staging every pair: 0.99 with (0.05, 0.5), half the pairs
+// searched here; 0.93-0.95 from (0.1, 1) to (0.2, 2) and with no span limit; 1.02 with (0.03, 0.3).
+inline constexpr float kDirectPairMargin = 0.2f, kMaxDirectP1Span = 2.f;
 inline constexpr float kWidePairWindow = 0.1f;  // rad, half-width
 template <bool Timed>
 inline void searchSortedPairs(const PlaneHits& p2, const TrackingParameters& params, SeedPairs& pairs) {
@@ -249,18 +254,20 @@ void bestTriplets(const PlaneHits& p0, const PlaneHits& p1, const PlaneHits& p2,
     sc.pairs.reserve(std::size_t(N) * std::size_t(p1.n));
     sc.pairs.n = 0;
   }
+  const bool p0ByWindows = Windowed && searchedByWindows(p0.n, params);
+  const int split0 = p0ByWindows ? firstOfSecondModule(p0) : 0, split2 = pairsSorted ? firstOfSecondModule(p2) : 0;
   for (int i = 0; i < p1.n; i += s::kLanes) {
     const s::Mask tail = s::firstN(p1.n - i);
     const s::Vf x1 = s::loadF(p1.x.get() + i, tail, s::setF(0.f));
     const s::Vf y1 = s::loadF(p1.y.get() + i, tail, s::setF(0.f));
     const s::Vf z1 = s::loadF(p1.z.get() + i, tail, s::setF(0.f));
     const s::Vf phi1 = s::loadF(p1.phi.get() + i, tail, s::setF(0.f));
+    PhiWindow span1;  // of the vector's P1 hits
+    span1.add(tail, phi1, phi1);
     PhiCandidates<N> cand;
-    if (Windowed && searchedByWindows(p0.n, params)) {
+    if (p0ByWindows) {
       cand = noPhiCandidates<N>(p0.n);
-      PhiWindow w;
-      w.add(tail, phi1, phi1);
-      const int split0 = firstOfSecondModule(p0);
+      const PhiWindow& w = span1;
       PhiRanges r;
       addNearestRanges(r, p0, 0, split0, w.lo, w.hi, N);
       addNearestRanges(r, p0, split0, p0.n, w.lo, w.hi, N);
@@ -288,9 +295,47 @@ void bestTriplets(const PlaneHits& p0, const PlaneHits& p1, const PlaneHits& p2,
         tPair[k] = (b0 + b1) * s::setF(0.5f);
       }
     }
+    // The best third hit per pair candidate k over the P2 hits [begin, end), in index order, each
+    // k its own chain of compares (one chain through every k was bound by the compare's latency);
+    // storeBestTriplets merges the k in the scan's order.
+    s::Vf best[N];
+    s::Vi bestJ[N];
+    for (int k = 0; k < N; ++k) {
+      best[k] = s::setF(1e30f);
+      bestJ[k] = s::setI(0);
+    }
+    auto scanThirds = [&](const s::Mask (&use)[N], int begin, int end) {
+      for (int j = begin; j < end; ++j) {
+        const s::Vf x2 = s::setF(p2.x[j]), y2 = s::setF(p2.y[j]), dz2 = s::setF(p2.z[j]) - z1;
+        const s::Vf ex = x1 - x2, ey = y1 - y2;
+        [[maybe_unused]] s::Vf t2 = s::setF(0.f), z2 = s::setF(0.f);
+        if constexpr (Timed) {
+          t2 = s::setF(p2.t[j]);
+          z2 = s::setF(p2.z[j]);
+        }
+        const s::Vi jv = s::setI(j);
+        for (int k = 0; k < N; ++k) {
+          const s::Vf dx = s::fmadd(tx[k], dz2, ex), dy = s::fmadd(ty[k], dz2, ey);
+          const s::Vf scatter = s::fmadd(dx, dx, dy * dy);
+          s::Mask better = use[k] & (scatter < best[k]);
+          if constexpr (Timed) better = better & (s::absF(t2 - frame[k].timeAt(z2, tPair[k])) < window);
+          best[k] = s::select(better, scatter, best[k]);
+          bestJ[k] = s::select(better, jv, bestJ[k]);
+        }
+      }
+    };
     if (pairsSorted) {
       SeedPairs& pairs = sc.pairs;
       const float reach = std::sqrt(params.maxScatterSeeding);
+      // Searched here, as the vector of P1 hits: the pairs whose windows lie within
+      // kDirectPairMargin of the vector's P1 phis (the P1 hits are in phi order, and a line
+      // through two hits nearest in phi keeps its phi), over the union of their windows; the
+      // others (wide windows, lines that turn in phi) are staged and searched by
+      // searchSortedPairs among pairs of close windows.
+      const bool direct = span1.hi - span1.lo <= kMaxDirectP1Span;
+      const s::Vf directLo = s::setF(span1.lo - kDirectPairMargin), directHi = s::setF(span1.hi + kDirectPairMargin);
+      s::Mask searchHere[N];
+      PhiWindow here[2];
       for (int k = 0; k < N; ++k) {
         const LanePhiWindow w0 = phiWindowOfReach(x1, y1, z1, tx[k], ty[k], p2.zMin[0], p2.zMax[0], reach, p2.rMin[0]);
         const LanePhiWindow w1 = phiWindowOfReach(x1, y1, z1, tx[k], ty[k], p2.zMin[1], p2.zMax[1], reach, p2.rMin[1]);
@@ -298,56 +343,45 @@ void bestTriplets(const PlaneHits& p0, const PlaneHits& p1, const PlaneHits& p2,
         // windows: lines that head for the beam axis): not searched; in one module, that module
         // not searched (a negative half).
         valid[k] = s::andNot(w0.none & w1.none, valid[k]);
+        const s::Vf lo0 = w0.centre - w0.half, hi0 = w0.centre + w0.half, lo1 = w1.centre - w1.half, hi1 = w1.centre + w1.half;
+        const s::Mask within0 = w0.none | ((directLo <= lo0) & (hi0 <= directHi));
+        const s::Mask within1 = w1.none | ((directLo <= lo1) & (hi1 <= directHi));
+        searchHere[k] = direct ? valid[k] & within0 & within1 : s::firstN(0);
+        here[0].add(s::andNot(w0.none, searchHere[k]), lo0, hi0);
+        here[1].add(s::andNot(w1.none, searchHere[k]), lo1, hi1);
+        const s::Mask staged = s::andNot(searchHere[k], valid[k]);
         const s::Vf half0 = s::select(w0.none, s::setF(-1.f), w0.half), half1 = s::select(w1.none, s::setF(-1.f), w1.half);
         const int at = pairs.n;
-        s::compressStore(pairs.x1.get() + at, valid[k], x1);
-        s::compressStore(pairs.y1.get() + at, valid[k], y1);
-        s::compressStore(pairs.z1.get() + at, valid[k], z1);
-        s::compressStore(pairs.tx.get() + at, valid[k], tx[k]);
-        s::compressStore(pairs.ty.get() + at, valid[k], ty[k]);
-        s::compressStore(pairs.centre0.get() + at, valid[k], w0.centre);
-        s::compressStore(pairs.half0.get() + at, valid[k], half0);
-        s::compressStore(pairs.centre1.get() + at, valid[k], w1.centre);
-        s::compressStore(pairs.half1.get() + at, valid[k], half1);
+        s::compressStore(pairs.x1.get() + at, staged, x1);
+        s::compressStore(pairs.y1.get() + at, staged, y1);
+        s::compressStore(pairs.z1.get() + at, staged, z1);
+        s::compressStore(pairs.tx.get() + at, staged, tx[k]);
+        s::compressStore(pairs.ty.get() + at, staged, ty[k]);
+        s::compressStore(pairs.centre0.get() + at, staged, w0.centre);
+        s::compressStore(pairs.half0.get() + at, staged, half0);
+        s::compressStore(pairs.centre1.get() + at, staged, w1.centre);
+        s::compressStore(pairs.half1.get() + at, staged, half1);
         if constexpr (Timed) {
-          s::compressStore(pairs.zBeam.get() + at, valid[k], frame[k].zBeam);
-          s::compressStore(pairs.flightPerZ.get() + at, valid[k], frame[k].flightPerZ);
-          s::compressStore(pairs.tPair.get() + at, valid[k], tPair[k]);
+          s::compressStore(pairs.zBeam.get() + at, staged, frame[k].zBeam);
+          s::compressStore(pairs.flightPerZ.get() + at, staged, frame[k].flightPerZ);
+          s::compressStore(pairs.tPair.get() + at, staged, tPair[k]);
         }
         const int slot = k * p1.n + i;
-        pairs.n += s::compressStore(pairs.slot.get() + at, valid[k], s::iota() + s::setI(slot));
+        pairs.n += s::compressStore(pairs.slot.get() + at, staged, s::iota() + s::setI(slot));
         s::storeI(pairs.p0.get() + slot, tail, cand.index[k]);
-        s::storeF(pairs.bestScatter.get() + slot, tail, s::setF(1e30f));
-        s::storeI(pairs.bestJ.get() + slot, tail, s::setI(0));
       }
-      continue;  // searched and merged below, when every pair is staged
-    }
-    // The best third hit per pair candidate k, each its own chain of compares (one chain through
-    // every k was bound by the compare's latency), then the k merged in the scan's order.
-    s::Vf best[N];
-    s::Vi bestJ[N];
-    for (int k = 0; k < N; ++k) {
-      best[k] = s::setF(1e30f);
-      bestJ[k] = s::setI(0);
-    }
-    for (int j = 0; j < p2.n; ++j) {
-      const s::Vf x2 = s::setF(p2.x[j]), y2 = s::setF(p2.y[j]), dz2 = s::setF(p2.z[j]) - z1;
-      const s::Vf ex = x1 - x2, ey = y1 - y2;
-      [[maybe_unused]] s::Vf t2 = s::setF(0.f), z2 = s::setF(0.f);
-      if constexpr (Timed) {
-        t2 = s::setF(p2.t[j]);
-        z2 = s::setF(p2.z[j]);
-      }
-      const s::Vi jv = s::setI(j);
+      PhiRanges thirds;
+      for (int m = 0; m < 2; ++m)
+        if (here[m].lo <= here[m].hi) addPhiRanges(thirds, p2, m ? split2 : 0, m ? p2.n : split2, here[m].lo, here[m].hi);
+      for (int q = 0; q < thirds.count; ++q) scanThirds(searchHere, thirds.begin[q], thirds.end[q]);
       for (int k = 0; k < N; ++k) {
-        const s::Vf dx = s::fmadd(tx[k], dz2, ex), dy = s::fmadd(ty[k], dz2, ey);
-        const s::Vf scatter = s::fmadd(dx, dx, dy * dy);
-        s::Mask better = valid[k] & (scatter < best[k]);
-        if constexpr (Timed) better = better & (s::absF(t2 - frame[k].timeAt(z2, tPair[k])) < window);
-        best[k] = s::select(better, scatter, best[k]);
-        bestJ[k] = s::select(better, jv, bestJ[k]);
+        const int slot = k * p1.n + i;
+        s::storeF(pairs.bestScatter.get() + slot, tail, best[k]);
+        s::storeI(pairs.bestJ.get() + slot, tail, bestJ[k]);
       }
+      continue;  // the staged ones searched below, and all merged, when every pair is staged
     }
+    scanThirds(valid, 0, p2.n);
     storeBestTriplets<N>(best, bestJ, cand.index, tail, maxScatter, sc, i);
   }
   if (pairsSorted) {
