@@ -91,7 +91,7 @@ inline bool loadedByPhi(int hitsInPlane, const TrackingParameters& params) {
 // The union over a vector's lanes of the phis a hit may have: lo > hi while no lane is in.
 struct PhiWindow {
   float lo = 1e30f, hi = -1e30f;
-  void add(s::Mask valid, s::Vf low, s::Vf high) {
+  [[gnu::always_inline]] void add(s::Mask valid, s::Vf low, s::Vf high) {
     lo = std::min(lo, s::hmin(s::select(valid, low, s::setF(1e30f))));
     hi = std::max(hi, -s::hmin(s::select(valid, s::setF(0.f) - high, s::setF(1e30f))));
   }

@@ -77,7 +77,30 @@ inline Mask firstN(int n) {
 }
 
 // A reduction off the hot paths: through memory keeps one definition for all widths.
-inline float hmin(Vf a) { alignas(64) float t[kLanes]; storeF(t, a); float r = t[0]; for (int i = 1; i < kLanes; ++i) r = t[i] < r ? t[i] : r; return r; }
+// By halves in registers (through memory it was a store and a chain of kLanes - 1 compares). The
+// zero-masked forms: GCC 12's unmasked shuffles and extracts take an undefined operand that
+// -Wuninitialized reports.
+#if VB_LANES == 16
+inline float hmin(Vf a) {
+  constexpr __mmask16 all = 0xFFFF;
+  __m512 m = _mm512_maskz_min_ps(all, a.v, _mm512_maskz_shuffle_f32x4(all, a.v, a.v, _MM_SHUFFLE(1, 0, 3, 2)));
+  m = _mm512_maskz_min_ps(all, m, _mm512_maskz_shuffle_f32x4(all, m, m, _MM_SHUFFLE(2, 3, 0, 1)));
+  m = _mm512_maskz_min_ps(all, m, _mm512_maskz_permute_ps(all, m, _MM_SHUFFLE(1, 0, 3, 2)));
+  m = _mm512_maskz_min_ps(all, m, _mm512_maskz_permute_ps(all, m, _MM_SHUFFLE(2, 3, 0, 1)));
+  return _mm512_cvtss_f32(m);
+}
+#elif VB_LANES == 8
+inline float hmin(Vf a) {
+  __m128 q = _mm_min_ps(_mm256_castps256_ps128(a.v), _mm256_extractf128_ps(a.v, 1));
+  q = _mm_min_ps(q, _mm_movehl_ps(q, q));
+  return _mm_cvtss_f32(_mm_min_ss(q, _mm_shuffle_ps(q, q, 1)));
+}
+#else
+inline float hmin(Vf a) {
+  const __m128 q = _mm_min_ps(a.v, _mm_movehl_ps(a.v, a.v));
+  return _mm_cvtss_f32(_mm_min_ss(q, _mm_shuffle_ps(q, q, 1)));
+}
+#endif
 
 // Compress-store, every form worth comparing (velobench-kernels measures each on CompressStore-inl.h):
 // vcompressps straight to memory (microcoded, slow on AMD Zen 4);
