@@ -53,7 +53,7 @@ int mergeSplitTracks(const EventHits& hits, const TrackingParameters& params, Me
     const int n = static_cast<int>(tracks.offset[t + 1] - tracks.offset[t]);
     const int k = std::min(n, kEndHits);
     ws.head[t] = fitEnd(hits, h, k);
-    ws.tail[t] = fitEnd(hits, h + n - k, k);
+    ws.tail[t] = n > k ? fitEnd(hits, h + n - k, k) : ws.head[t];  // a track of kEndHits or fewer is its own two ends
     ws.firstPlane[t] = planeOfModule(hits.module[h[0]]);
     ws.lastPlane[t] = planeOfModule(hits.module[h[n - 1]]);
     if (timed) ws.times[t] = trackTimeOf(hits, h, n);
