@@ -34,7 +34,7 @@ namespace velobench {
   X(float, maxScatterSharedHitSeed, max_scatter_shared_hit_seed, 0.005f, "mm^2", "the shared first hit's squared distance to the pair's line") \
   X(float, timeWindow,              time_window,                 0.1f,   "ns", "4D tracking: largest difference of a hit's beam time (its time less the flight from the beam line) from its track's, 0 for none; used only where the hits have times (Upgrade 2)") \
   X(int,   windowMinHits,           window_min_hits,             192,    "hits", "--search window: the seeding searches a plane of fewer hits whole (below, its sort by phi and the windows cost more than they save); for 16 lanes, scaled down to 8 (measured, docs/tuning.md)") \
-  X(int,   extensionWindowMinHits,  extension_window_min_hits,   384,    "hits", "--search window: the extension searches a plane of fewer hits whole (its windows pay from more hits than the seeding's); for 16 lanes, scaled down to 8 (measured, docs/tuning.md)") \
+  X(int,   extensionWindowMinHits,  extension_window_min_hits,   256,    "hits", "--search window: the extension searches a plane of fewer hits whole (its windows pay from more hits than the seeding's); for 16 lanes, scaled down to 8 (measured, docs/tuning.md)") \
   X(float, sbpPhiWindow,            sbp_phi_window,              20.0f,  "deg", "Search by Pair: phi window of a seed pair and of the extension search (sbp-fast: 3)") \
   X(float, sbpMaxSlope,             sbp_max_slope,               0.4f,   "", "Search by Pair: largest slopes dx/dz and dy/dz (absolute) of a seed (acceptance)") \
   X(float, sbpMaxR2Beam,            sbp_max_r2_beam,             0.0f,   "mm^2", "Search by Pair speed flag: largest squared distance of a seed's line to the beam axis, 0 for none (sbp-fast: 25)") \
