@@ -240,15 +240,16 @@ inline void searchSortedPairs(const PlaneHits& p2, const TrackingParameters& par
 // Timed: a pair's beam times agree within the time window, and the third hit's with the pair's
 // mean, on the pair's line (a few more operations and one mask per candidate).
 // Windowed (planes of window_min_hits or more, each module sorted by phi): the pair candidates come
-// from the P0 hits within N places of the vector's P1 phis (addNearestRanges); the pairs are then
-// staged with their third hits' windows (phiWindowOfReach: the P2 hits that can pass the scatter
-// cut) and searched ordered by those windows (searchSortedPairs): the same triplets as the whole
-// plane gives.
+// from the P0 hits within N places of the vector's P1 phis (addNearestRanges); each pair's third
+// hits lie in its window (phiWindowOfReach: the P2 hits that can pass the scatter cut). The pairs
+// whose windows lie near the vector's P1 phis are searched by the vector over the union of their
+// windows, the others staged and searched ordered by their windows (searchSortedPairs): the same
+// triplets as the whole plane gives.
 template <int N, bool Timed, bool Windowed>
 void bestTriplets(const PlaneHits& p0, const PlaneHits& p1, const PlaneHits& p2, const TrackingParameters& params, SeedChoices& sc) {
   const s::Vf maxScatter = s::setF(params.maxScatterSeeding);
   const s::Vf window = s::setF(params.timeWindow);
-  // P2 searched by windows: the pairs are staged and searched after, ordered by their windows.
+  // P2 searched by windows: the pairs near their P1 phis here, the others staged (searchSortedPairs).
   const bool pairsSorted = Windowed && searchedByWindows(p2.n, params);
   if (pairsSorted) {
     sc.pairs.reserve(std::size_t(N) * std::size_t(p1.n));
@@ -262,15 +263,14 @@ void bestTriplets(const PlaneHits& p0, const PlaneHits& p1, const PlaneHits& p2,
     const s::Vf y1 = s::loadF(p1.y.get() + i, tail, s::setF(0.f));
     const s::Vf z1 = s::loadF(p1.z.get() + i, tail, s::setF(0.f));
     const s::Vf phi1 = s::loadF(p1.phi.get() + i, tail, s::setF(0.f));
-    PhiWindow span1;  // of the vector's P1 hits
-    span1.add(tail, phi1, phi1);
+    PhiWindow span1;  // of the vector's P1 hits, for the windows only
+    if (p0ByWindows || pairsSorted) span1.add(tail, phi1, phi1);
     PhiCandidates<N> cand;
     if (p0ByWindows) {
       cand = noPhiCandidates<N>(p0.n);
-      const PhiWindow& w = span1;
       PhiRanges r;
-      addNearestRanges(r, p0, 0, split0, w.lo, w.hi, N);
-      addNearestRanges(r, p0, split0, p0.n, w.lo, w.hi, N);
+      addNearestRanges(r, p0, 0, split0, span1.lo, span1.hi, N);
+      addNearestRanges(r, p0, split0, p0.n, span1.lo, span1.hi, N);
       for (int q = 0; q < r.count; ++q) nearestInPhiOver(cand, phi1, p0.phi.get(), r.begin[q], r.end[q]);
     } else {
       cand = nearestInPhi<N>(phi1, p0.phi.get(), p0.n);
