@@ -57,10 +57,12 @@ struct KernelSet {
   // returns how many. out needs n + kSlack.
   int (*hitsInBox)(const float* x, const float* y, int n, float cx, float cy, float half, std::int32_t* out);
   // The shared-hit seeds' searches (reco/SharedHitSeeding.cpp, kernels/SharedHitPairs-inl.h).
-  // hitsWithinSlope: the indices j in [0, n), in order, of the hits with |x[j] - fromX| and
-  // |y[j] - fromY| at most maxSlope |z[j] - fromZ|; returns how many. out needs n + kSlack.
-  int (*hitsWithinSlope)(const float* x, const float* y, const float* z, int n, float fromX, float fromY, float fromZ, float maxSlope,
-                         std::int32_t* out);
+  // hitsInCone: the indices j in [0, n), in order, of the hits whose slopes from
+  // (fromX, fromY, fromZ), dx/dz and dy/dz, are within halfX of slopeX and halfY of slopeY:
+  // |x[j] - fromX - slopeX dz| <= halfX |dz| and the same in y, dz = z[j] - fromZ (tested before
+  // dividing); returns how many. out needs n + kSlack.
+  int (*hitsInCone)(const float* x, const float* y, const float* z, int n, float fromX, float fromY, float fromZ, float slopeX, float slopeY,
+                    float halfX, float halfY, std::int32_t* out);
   // linesPassingNearEach: for each of nb hits b (b[q] indexes x, y, z) and its range of hits a
   // [aBegin[q], aEnd[q]), the hits a whose straight line from b passes within sqrt(maxScatter)
   // of c = (cx, cy, cz) at c's z, with |dx| and |dy| from b at most maxSlope |dz|: b's and a's

@@ -1,5 +1,5 @@
 // The two searches of the shared-hit seeds (reco/SharedHitSeeding.cpp), per backend (see
-// KernelSet::hitsWithinSlope and KernelSet::linesPassingNearEach): a track's first hit c against
+// KernelSet::hitsInCone and KernelSet::linesPassingNearEach): a track's first hit c against
 // the free hits b of the next plane, then the pairs (c, b) against the free hits a of the plane after.
 // Lanes are hits; the few that pass are compress-stored. Where the backend has FMA the compiler
 // fuses the products into the sums, so the scatters differ from the scalar and SSE backends' in
@@ -26,15 +26,16 @@ VELOBENCH_BEGIN_TARGET(VELOBENCH_TARGET)
 namespace velobench::VELOBENCH_TARGET_NS {
 namespace s = ::velobench::simd::VELOBENCH_TARGET;
 
-inline int hitsWithinSlope(const float* x, const float* y, const float* z, int n, float fromX, float fromY, float fromZ, float maxSlope,
-                           std::int32_t* out) {
-  const s::Vf fx = s::setF(fromX), fy = s::setF(fromY), fz = s::setF(fromZ), slope = s::setF(maxSlope);
+inline int hitsInCone(const float* x, const float* y, const float* z, int n, float fromX, float fromY, float fromZ, float slopeX, float slopeY,
+                      float halfX, float halfY, std::int32_t* out) {
+  const s::Vf fx = s::setF(fromX), fy = s::setF(fromY), fz = s::setF(fromZ), sx = s::setF(slopeX), sy = s::setF(slopeY);
+  const s::Vf wx = s::setF(halfX), wy = s::setF(halfY);
   int k = 0;
   for (int j = 0; j < n; j += s::kLanes) {
     const s::Mask tail = s::firstN(n - j);
-    const s::Vf r = slope * s::absF(fz - s::loadF(z + j, tail, s::setF(0.f)));
-    const s::Mask pass = tail & (s::absF(fx - s::loadF(x + j, tail, s::setF(0.f))) <= r) &
-                         (s::absF(fy - s::loadF(y + j, tail, s::setF(0.f))) <= r);
+    const s::Vf dz = s::loadF(z + j, tail, s::setF(0.f)) - fz, adz = s::absF(dz);
+    const s::Vf dx = s::loadF(x + j, tail, s::setF(0.f)) - fx, dy = s::loadF(y + j, tail, s::setF(0.f)) - fy;
+    const s::Mask pass = tail & (s::absF(dx - sx * dz) <= wx * adz) & (s::absF(dy - sy * dz) <= wy * adz);
     k += s::compressStore(out + k, pass, s::iota() + s::setI(j));
   }
   return k;

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <utility>
 
 #include "events/Geometry.h"
 #include "kernels/PaddedArray.h"
@@ -9,24 +11,49 @@
 
 namespace velobench {
 
+namespace {
+constexpr float kNoSlope = std::numeric_limits<float>::quiet_NaN();  // a track without a second z
+
+// [lo, hi]: the slopes within reach of 0 and, unless the track's slope is kNoSlope or the opening
+// is 0 (none), within the opening of it; lo > hi where none is.
+std::pair<float, float> slopeInterval(float trackSlope, float reach, float opening) {
+  if (!(opening > 0.f) || std::isnan(trackSlope)) return {-reach, reach};
+  return {std::max(-reach, trackSlope - opening), std::min(reach, trackSlope + opening)};
+}
+}  // namespace
+
 int seedFromTrackFirstHits(const KernelSet& kernels, const EventHits& hits, const TrackingParameters& params, FreeHits& free, SharedHitSeedWorkspace& ws,
                            TrackList& tracks) {
   if (!params.sharedHitSeeds) return 0;
-  // The first hit of every track, by plane (a counting sort).
+  // The first hit of every track and the slopes to its next hit in z (the track's first segment),
+  // by plane (a counting sort).
   ws.firstStart.fill(0);
   ws.firstHit.resize(tracks.size());
+  ws.firstTx.resize(tracks.size());
+  ws.firstTy.resize(tracks.size());
   for (std::size_t t = 0; t < tracks.size(); ++t) {
     std::int32_t first = tracks.hits[tracks.offset[t]];
     for (auto k = tracks.offset[t]; k < tracks.offset[t + 1]; ++k)
       if (hits.z[tracks.hits[k]] < hits.z[first]) first = tracks.hits[k];
+    std::int32_t second = -1;  // the lowest hit more than 1 mm above the first (not its overlap partner)
+    for (auto k = tracks.offset[t]; k < tracks.offset[t + 1]; ++k) {
+      const std::int32_t h = tracks.hits[k];
+      if (hits.z[h] > hits.z[first] + 1.f && (second < 0 || hits.z[h] < hits.z[second])) second = h;
+    }
     ws.firstHit[t] = first;
+    ws.firstTx[t] = ws.firstTy[t] = kNoSlope;
+    if (second >= 0) {
+      const float dz = hits.z[second] - hits.z[first];
+      ws.firstTx[t] = (hits.x[second] - hits.x[first]) / dz;
+      ws.firstTy[t] = (hits.y[second] - hits.y[first]) / dz;
+    }
     ++ws.firstStart[planeOfModule(hits.module[first]) + 1];
   }
   for (int p = 0; p < kNumPlanes; ++p) ws.firstStart[p + 1] += ws.firstStart[p];
   ws.firstByPlane.resize(tracks.size());
   {
     auto next = ws.firstStart;
-    for (std::int32_t h : ws.firstHit) ws.firstByPlane[next[planeOfModule(hits.module[h])]++] = h;
+    for (std::size_t t = 0; t < tracks.size(); ++t) ws.firstByPlane[next[planeOfModule(hits.module[ws.firstHit[t]])]++] = std::int32_t(t);
   }
   auto& available = free.available;  // may hold hits taken since: the take below checks them
   const SelectedHits& f = free.byPlane;
@@ -38,17 +65,25 @@ int seedFromTrackFirstHits(const KernelSet& kernels, const EventHits& hits, cons
   // (kernels/SharedHitPairs-inl.h): few hits pass either.
   ws.passingB.resize(hits.size() + kSlack);
   for (auto* v : {&ws.pairB, &ws.aBegin, &ws.aEnd}) v->resize(hits.size());
-  const float reach = sharedHitPairReach(params);
+  const float reach = sharedHitPairReach(params), opening = params.sharedHitSeedMaxOpening;
   for (int plane = 2; plane < kNumPlanes; ++plane) {
     if (f.planeStart[plane + 1] == f.planeStart[plane] || f.planeStart[plane] == f.planeStart[plane - 1]) continue;
     for (std::int32_t ic = ws.firstStart[plane - 2]; ic < ws.firstStart[plane - 1]; ++ic) {
-      const std::int32_t c = ws.firstByPlane[ic];
+      const std::int32_t track = ws.firstByPlane[ic], c = ws.firstHit[track];
       const float cx = hits.x[c], cy = hits.y[c], cz = hits.z[c];
-      // |cx - bx| <= reach |cz - bz| <= reach times the farthest z of plane p-1 (1 um of slack for rounding).
-      const float r = reach * std::max(std::abs(cz - f.zMin[plane - 1]), std::abs(cz - f.zMax[plane - 1])) + 1e-3f;
-      const auto [jBegin, jEnd] = f.xRange(plane - 1, cx - r, cx + r);
-      const int passing = kernels.hitsWithinSlope(f.x.data() + jBegin, f.y.data() + jBegin, f.z.data() + jBegin, jEnd - jBegin, cx, cy, cz,
-                                                  reach, ws.passingB.data());
+      // The slopes from c that b may have: within the pair's reach of 0, and within the opening of
+      // the track's first segment.
+      const auto [loX, hiX] = slopeInterval(ws.firstTx[track], reach, opening);
+      const auto [loY, hiY] = slopeInterval(ws.firstTy[track], reach, opening);
+      if (!(loX <= hiX && loY <= hiY)) continue;
+      const float mx = 0.5f * (loX + hiX), my = 0.5f * (loY + hiY), wx = 0.5f * (hiX - loX), wy = 0.5f * (hiY - loY);
+      // Those slopes over the z range of plane p-1 (and 0, so that either sign of dz is covered):
+      // the x range of b (1 um of slack for rounding).
+      const float d0 = f.zMin[plane - 1] - cz, d1 = f.zMax[plane - 1] - cz;
+      const float e0 = loX * d0, e1 = hiX * d0, e2 = loX * d1, e3 = hiX * d1;
+      const auto [jBegin, jEnd] = f.xRange(plane - 1, cx + std::min({0.f, e0, e1, e2, e3}) - 1e-3f, cx + std::max({0.f, e0, e1, e2, e3}) + 1e-3f);
+      const int passing = kernels.hitsInCone(f.x.data() + jBegin, f.y.data() + jBegin, f.z.data() + jBegin, jEnd - jBegin, cx, cy, cz, mx,
+                                             my, wx, wy, ws.passingB.data());
       // The x part of the cut, (vx da - ux dc)^2 < cut da^2 with v = c - b, u = a - b, puts ax
       // within bx + da (vx +- sqrt(cut)) / dc: linear in da = az - bz, so over the z range of
       // plane p its ends are at the range's ends (2 um of slack for rounding).

@@ -11,8 +11,13 @@
 // that is where two particles from one vertex part. The scatter cut is far under the other 3-hit
 // tracks' (0.005 against 0.018 mm^2) because a free pair meets some track's first hit by chance
 // more often than a seed's three free hits line up; the measurements behind each choice are in
-// docs/tuning.md. Triplets are taken in increasing scatter while a and b are free; one first hit
-// may be shared by several. Returns the number of tracks added.
+// docs/tuning.md. The pair's slopes from c must also lie within sharedHitSeedMaxOpening (0.15) of
+// those of the track's first segment (its first two hits in z): the partners this step finds open
+// that little from the track (at 0.1 one From B particle of the 500 shared Bs->phi phi events is
+// lost with --hits mc, at 0.15 none), while the cone of the slope cut alone holds ever more free
+// hits as the occupancy grows (the pairs tested were a fifth of the tracking's cost at K = 8).
+// Triplets are taken in increasing scatter while a and b are free; one first hit may be shared by
+// several. Returns the number of tracks added.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -32,9 +37,10 @@ inline float sharedHitPairReach(const TrackingParameters& params) { return param
 
 struct SharedHitSeedWorkspace {
   std::vector<std::int32_t> firstHit;      // of each track: its lowest-z hit
-  std::vector<std::int32_t> firstByPlane;  // the same, by plane
+  std::vector<float> firstTx, firstTy;     // of each track: the slopes from that hit to its next in z
+  std::vector<std::int32_t> firstByPlane;  // the tracks, by the plane of their first hit
   std::array<std::int32_t, kNumPlanes + 1> firstStart{};
-  // The searches' input and output (KernelSet::hitsWithinSlope, linesPassingNearEach), the
+  // The searches' input and output (KernelSet::hitsInCone, linesPassingNearEach), the
   // output with kSlack: the hits b of one c and each one's range of hits a, the pairs kept.
   std::vector<std::int32_t> passingB, pairB, aBegin, aEnd;
   std::vector<std::int32_t> passingPairB, passingA;

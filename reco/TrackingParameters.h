@@ -32,6 +32,7 @@ namespace velobench {
   X(bool,  sharedHitSeeds,          shared_hit_seeds,            true,   "", "3-hit tracks from a free pair and a track's first hit (SharedHitSeeding.h)") \
   X(float, sharedHitSeedMaxSlope,   shared_hit_seed_max_slope,   0.2f,   "", "largest slopes dx/dz and dy/dz (absolute) of the free pair of a shared-hit seed") \
   X(float, maxScatterSharedHitSeed, max_scatter_shared_hit_seed, 0.005f, "mm^2", "the shared first hit's squared distance to the pair's line") \
+  X(float, sharedHitSeedMaxOpening, shared_hit_seed_max_opening, 0.15f,  "", "largest difference of the slopes dx/dz and dy/dz from a shared-hit seed's first hit to its second from those of the track's first two hits, 0 for none") \
   X(float, timeWindow,              time_window,                 0.1f,   "ns", "4D tracking: largest difference of a hit's beam time (its time less the flight from the beam line) from its track's, 0 for none; used only where the hits have times (Upgrade 2)") \
   X(int,   windowMinHits,           window_min_hits,             192,    "hits", "--search window: the seeding searches a plane of fewer hits whole (below, its sort by phi and the windows cost more than they save); for 16 lanes, scaled down to 8 (measured, docs/tuning.md)") \
   X(int,   extensionWindowMinHits,  extension_window_min_hits,   256,    "hits", "--search window: the extension searches a plane of fewer hits whole (its windows pay from more hits than the seeding's); for 16 lanes, scaled down to 8 (measured, docs/tuning.md)") \

@@ -357,8 +357,9 @@ void sharedHitPairsBench(benchmark::State& state, Backend b) {
   for (auto _ : state) {
     tested = 0;
     for (int c = cBegin; c < cEnd; ++c) {
-      const int passing = kernels.hitsWithinSlope(h.x.data() + bBegin, h.y.data() + bBegin, h.z.data() + bBegin, nb, h.x[c], h.y[c],
-                                                  h.z[c], sharedHitPairReach(params), passingB.data());
+      const float reach = sharedHitPairReach(params);
+      const int passing = kernels.hitsInCone(h.x.data() + bBegin, h.y.data() + bBegin, h.z.data() + bBegin, nb, h.x[c], h.y[c], h.z[c],
+                                             0.f, 0.f, reach, reach, passingB.data());
       tested += nb + std::int64_t(passing) * na;
       for (int q = 0; q < passing; ++q) pairB[std::size_t(q)] = bBegin + passingB[std::size_t(q)];
       benchmark::DoNotOptimize(kernels.linesPassingNearEach(h.x.data(), h.y.data(), h.z.data(), pairB.data(), aBegins.data(), aEnds.data(),

@@ -23,7 +23,7 @@ const KernelSet VELOBENCH_CAT(kKernels_, VELOBENCH_TARGET) = {
     &VELOBENCH_TARGET_NS::atan2Array,
     &VELOBENCH_TARGET_NS::closestHit,
     &VELOBENCH_TARGET_NS::hitsInBox,
-    &VELOBENCH_TARGET_NS::hitsWithinSlope,
+    &VELOBENCH_TARGET_NS::hitsInCone,
     &VELOBENCH_TARGET_NS::linesPassingNearEach,
 };
 }  // namespace velobench

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numeric>
 #include <random>
@@ -231,15 +232,21 @@ TEST_P(EveryBackend, SharedHitPairSearchesKeepTheHitsTheirCutsPass) {
     std::vector<float> x(n), y(n), z(n);
     for (int i = 0; i < n; ++i) x[i] = cx + spread(rng), y[i] = cy + spread(rng), z[i] = 50.f + zJitter(rng);
     std::vector<std::int32_t> out(n + kSlack), expected;
-    for (int j = 0; j < n; ++j) {
-      const float r = slope * std::abs(cz - z[j]);
-      if (std::abs(cx - x[j]) <= r && std::abs(cy - y[j]) <= r) expected.push_back(j);
-    }
-    const int k = kernels().hitsWithinSlope(x.data(), y.data(), z.data(), n, cx, cy, cz, slope, out.data());
-    EXPECT_EQ(std::vector<std::int32_t>(out.begin(), out.begin() + k), expected) << "n " << n;
-    if (n >= 17) {  // the cut both met and failed
-      EXPECT_GT(expected.size(), 0u) << "n " << n;
-      EXPECT_LT(expected.size(), std::size_t(n)) << "n " << n;
+    // The cone of slopes dx/dz in [0.05, 0.2] and dy/dz in [-0.15, 0.05] (a track of slopes 0.15,
+    // -0.05 and an opening of 0.1, cut at 0.2), tested as slopes; then the symmetric cone of the
+    // slope cut alone.
+    for (const auto [sx, sy, wx, wy] : {std::array<float, 4>{0.125f, -0.05f, 0.075f, 0.1f}, std::array<float, 4>{0.f, 0.f, slope, slope}}) {
+      expected.clear();
+      for (int j = 0; j < n; ++j) {
+        const float tx = (x[j] - cx) / (z[j] - cz), ty = (y[j] - cy) / (z[j] - cz);
+        if (tx >= sx - wx && tx <= sx + wx && ty >= sy - wy && ty <= sy + wy) expected.push_back(j);
+      }
+      const int k = kernels().hitsInCone(x.data(), y.data(), z.data(), n, cx, cy, cz, sx, sy, wx, wy, out.data());
+      EXPECT_EQ(std::vector<std::int32_t>(out.begin(), out.begin() + k), expected) << "n " << n << " cone " << sx << " " << sy;
+      if (n >= 31) {  // the cut both met and failed
+        EXPECT_GT(expected.size(), 0u) << "n " << n;
+        EXPECT_LT(expected.size(), std::size_t(n)) << "n " << n;
+      }
     }
 
     // Plane a: every third hit on the line from b through c (off it by up to 0.06 mm at c's z,

@@ -38,26 +38,56 @@ TEST_P(EveryBackend, SharedHitSeedsPairFreeHitsWithTheFirstHitOfATrack) {
   EXPECT_EQ(tracksOf(tracks), expected);
 }
 
+TEST_P(EveryBackend, SharedHitSeedsOpenFromTheTrackWithinTheOpening) {
+  // Track A (line 0) leaves its first hit with slopes (0.05, 0.02); line 1 with (0.01, -0.01),
+  // 0.04 and 0.03 from A's, line 2 with (-0.02, 0.03), 0.07 and 0.01 from A's.
+  const LineEvent ev({{{1.f, 0.05f, 0.f, 0.02f}}, {{11.f, 0.01f, 7.5f, -0.01f}}, {{18.5f, -0.02f, -2.5f, 0.03f}}});
+  TrackList base;
+  addTrack(base, ev.segment(0, 25, 10));
+  for (int line : {1, 2}) {
+    addTrack(base, ev.segment(line, 25, 13));
+    addTrack(base, ev.segment(line, 10, 0));
+  }
+  TrackingParameters params;
+  SharedHitSeedWorkspace ws;
+  FreeHits free;
+  for (const auto& [opening, seeded] : std::vector<std::pair<float, std::vector<int>>>{{0.f, {1, 2}}, {0.08f, {1, 2}}, {0.05f, {1}}, {0.02f, {}}}) {
+    TrackList tracks = base;
+    free.collect(ev.hits, tracks);
+    params.sharedHitSeedMaxOpening = opening;
+    EXPECT_EQ(seedFromTrackFirstHits(kernels(), ev.hits, params, free, ws, tracks), int(seeded.size())) << "opening " << opening;
+    std::vector<std::vector<std::int32_t>> expected = tracksOf(base);
+    for (int line : seeded) expected.push_back({ev.at.at({line, 12}), ev.at.at({line, 11}), ev.at.at({0, 10})});
+    std::sort(expected.begin(), expected.end());
+    EXPECT_EQ(tracksOf(tracks), expected) << "opening " << opening;
+  }
+}
+
 TEST_P(EveryBackend, SharedHitSeedsOfTheWindowSearchAreTheSameOnOverlaidEvents) {
   // Bundled events overlaid 4 at a time, tracked without shared-hit seeds; then the seeds of the
   // free hits from both searches: the x windows are bounds the cuts imply, and ties are broken by
   // hit indices, so the tracks must be the same, track for track.
-  int seeds = 0, windowedEvents = 0;
-  onOverlaidEvents(GetParam(), [](TrackingParameters& p) { p.sharedHitSeeds = false; }, [&](const Reconstruction& reco) {
-    TrackList all = reco.tracks(), windowed = reco.tracks();
-    TrackingParameters params;
-    SharedHitSeedWorkspace ws;
-    FreeHits free;
-    free.collect(reco.hits(), all);
-    const int n = seedFromTrackFirstHits(kernels(), reco.hits(), params, free, ws, all);
-    params.search = Search::Window;
-    free.collect(reco.hits(), windowed, true);
-    windowedEvents += free.byPlane.byX;
-    EXPECT_EQ(seedFromTrackFirstHits(kernels(), reco.hits(), params, free, ws, windowed), n);
-    EXPECT_EQ(all.hits, windowed.hits);
-    EXPECT_EQ(all.scatter, windowed.scatter);
-    seeds += n;
-  });
-  EXPECT_GT(seeds, 100);  // enough seeds for the comparison to mean something
+  // With the default opening from the track and with none (the cone of the slope cut alone).
+  int seeds = 0, seedsWithoutOpening = 0, windowedEvents = 0;
+  for (const float opening : {TrackingParameters{}.sharedHitSeedMaxOpening, 0.f}) {
+    onOverlaidEvents(GetParam(), [](TrackingParameters& p) { p.sharedHitSeeds = false; }, [&](const Reconstruction& reco) {
+      TrackList all = reco.tracks(), windowed = reco.tracks();
+      TrackingParameters params;
+      params.sharedHitSeedMaxOpening = opening;
+      SharedHitSeedWorkspace ws;
+      FreeHits free;
+      free.collect(reco.hits(), all);
+      const int n = seedFromTrackFirstHits(kernels(), reco.hits(), params, free, ws, all);
+      params.search = Search::Window;
+      free.collect(reco.hits(), windowed, true);
+      windowedEvents += free.byPlane.byX;
+      EXPECT_EQ(seedFromTrackFirstHits(kernels(), reco.hits(), params, free, ws, windowed), n);
+      EXPECT_EQ(all.hits, windowed.hits);
+      EXPECT_EQ(all.scatter, windowed.scatter);
+      (opening > 0.f ? seeds : seedsWithoutOpening) += n;
+    });
+  }
+  EXPECT_GT(seeds, 50);  // enough seeds for the comparison to mean something
+  EXPECT_GT(seedsWithoutOpening, seeds);  // and the opening took some
   EXPECT_GT(windowedEvents, 3);  // and the windows were used
 }
