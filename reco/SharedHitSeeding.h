@@ -15,7 +15,7 @@
 // those of the track's first segment (its first two hits in z): the partners this step finds open
 // that little from the track (at 0.1 one From B particle of the 500 shared Bs->phi phi events is
 // lost with --hits mc, at 0.15 none), while the cone of the slope cut alone holds ever more free
-// hits as the occupancy grows (the pairs tested were a fifth of the tracking's cost at K = 8).
+// hits as the occupancy grows (with the step off, the time per event at K = 8 fell by a tenth).
 // Triplets are taken in increasing scatter while a and b are free; one first hit may be shared by
 // several. Returns the number of tracks added.
 #include <algorithm>
