@@ -13,7 +13,7 @@
 // more often than a seed's three free hits line up; the measurements behind each choice are in
 // docs/tuning.md. The pair's slopes from c must also lie within sharedHitSeedMaxOpening (0.15) of
 // those of the track's first segment (its first two hits in z): the partners this step finds open
-// that little from the track (at 0.1 one From B particle of the 500 shared Bs->phi phi events is
+// that little from the track (at 0.1 two From B particles of the 500 shared Bs->phi phi events are
 // lost with --hits mc, at 0.15 none), while the cone of the slope cut alone holds ever more free
 // hits as the occupancy grows (with the step off, the time per event at K = 8 fell by a tenth).
 // Triplets are taken in increasing scatter while a and b are free; one first hit may be shared by
