@@ -353,11 +353,11 @@ void sharedHitPairsBench(benchmark::State& state, Backend b) {
   std::vector<std::int32_t> outB(std::size_t(nb) * std::size_t(na) + kSlack), outA(outB.size());
   std::vector<float> scatter(outB.size());
   const auto& kernels = kernelSet(b);
+  const float reach = sharedHitPairReach(params);  // the symmetric cone of the slope cut alone
   std::int64_t tested = 0;
   for (auto _ : state) {
     tested = 0;
     for (int c = cBegin; c < cEnd; ++c) {
-      const float reach = sharedHitPairReach(params);
       const int passing = kernels.hitsInCone(h.x.data() + bBegin, h.y.data() + bBegin, h.z.data() + bBegin, nb, h.x[c], h.y[c], h.z[c],
                                              0.f, 0.f, reach, reach, passingB.data());
       tested += nb + std::int64_t(passing) * na;

@@ -76,9 +76,9 @@ inline Mask firstN(int n) {
   return {VB_MASK(n >= kLanes ? kFullMask : (n <= 0 ? 0u : (1u << n) - 1u))};
 }
 
-// The horizontal minimum (the window searches' unions), by halves in registers (through memory it was a store and a chain of kLanes - 1 compares). The
-// zero-masked forms: GCC 12's unmasked shuffles and extracts take an undefined operand that
-// -Wuninitialized reports.
+// The horizontal minimum (the window searches' unions), by halves in registers (through memory it
+// was a store and a chain of kLanes - 1 compares). The zero-masked forms: GCC 12's unmasked
+// shuffles and extracts take an undefined operand that -Wuninitialized reports.
 #if VB_LANES == 16
 inline float hmin(Vf a) {
   constexpr __mmask16 all = 0xFFFF;
