@@ -497,7 +497,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "velobench-kernels: VELOBENCH_BACKEND=%s is not used: every backend is measured (--benchmark_filter picks)\n", env);
   for (Backend b : kAllBackends) {
     if (!cpuSupports(b)) {
-      std::printf("skipping backend %s: not supported by this CPU\n", backendName(b));
+      std::printf("skipping backend %s: this CPU lacks %s\n", backendName(b), missingCpuFeatures(b).c_str());
       continue;
     }
     const std::string name = backendName(b);

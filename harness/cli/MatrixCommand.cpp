@@ -214,7 +214,7 @@ void addMatrixCommand(CLI::App& app, Common& common) {
                 cell["config"]["time_window"] = c.timeWindow.empty() ? double(trackingPreset(o.preset).timeWindow) : double(std::stof(c.timeWindow));
                 if (!cpuSupports(*parseBackend(backend))) {
                   cell["status"] = "skipped";
-                  cell["reason"] = "this CPU lacks " + std::string(backendInfo(*parseBackend(backend)).isa);
+                  cell["reason"] = "this CPU lacks " + missingCpuFeatures(*parseBackend(backend));
                 } else {
                   try {
                     cell["plan"] = toJson(planPlacement(machine, {bind, p, t, o.smt}));

@@ -38,6 +38,8 @@ bool scalarAutoVectorised();
 
 // Whether this CPU (and OS) has every feature of the backend's isa; cpuid is read once.
 bool cpuSupports(Backend b);
+// The features of the backend's isa this CPU lacks, comma-separated ("" when it runs).
+std::string missingCpuFeatures(Backend b);
 
 struct BackendChoice {
   Backend requested;

@@ -73,13 +73,15 @@ std::string backendCompileFlags(Backend b) {
 
 bool scalarAutoVectorised() { return VELOBENCH_SCALAR_AUTOVEC_ON != 0; }
 
-bool cpuSupports(Backend b) {
+std::string missingCpuFeatures(Backend b) {
   std::stringstream isa(backendInfo(b).isa);
-  std::string feature;
+  std::string feature, missing;
   while (std::getline(isa, feature, ','))
-    if (!cpuFeatures().has(feature)) return false;
-  return true;
+    if (!cpuFeatures().has(feature)) missing += (missing.empty() ? "" : ",") + feature;
+  return missing;
 }
+
+bool cpuSupports(Backend b) { return missingCpuFeatures(b).empty(); }
 
 BackendChoice resolveBackend(Backend requested) {
   BackendChoice c{requested, requested, {}};

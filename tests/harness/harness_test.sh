@@ -68,7 +68,8 @@ check "killed matrix: file valid, some repetitions kept" "valid $m && $py -c 'im
 "$vb" "${args[@]}" --resume --threads 1 2>"$tmp/err" >/dev/null
 check "resume with other options refused, naming them" "[ $? -eq 2 ] && grep -q -- '--threads' $tmp/err"
 "$vb" "${args[@]}" --resume >"$tmp/summary.txt" 2>/dev/null
-check "resumed matrix: every cell has both rounds once" "valid $m && $py -c 'import json; j=json.load(open(\"$m\")); c=j[\"cells\"]; assert len(c)==12 and all(x[\"status\"]==\"ok\" and sorted(r[\"round\"] for r in x[\"repetitions\"])==[0,1] for x in c)'"
+# A backend this CPU lacks (AVX-512 on a Zen 3, say) is a skipped cell naming what is missing.
+check "resumed matrix: every cell has both rounds once, or is skipped for what the CPU lacks" "valid $m && $py -c 'import json; j=json.load(open(\"$m\")); c=j[\"cells\"]; s=j[\"machine\"][\"backends_supported\"]; assert len(c)==12 and s[\"scalar\"] and all(x[\"status\"]==\"ok\" and sorted(r[\"round\"] for r in x[\"repetitions\"])==[0,1] if s[x[\"config\"][\"backend\"]] else x[\"status\"]==\"skipped\" and not x[\"repetitions\"] and x[\"reason\"].startswith(\"this CPU lacks \") for x in c)'"
 check "matrix: ratios to scalar within each round" "$py -c 'import json; c=[x for x in json.load(open(\"$m\"))[\"cells\"] if x[\"config\"][\"backend\"]==\"avx2\"][0]; s=c[\"summary\"][\"speedup_vs_scalar\"]; assert len(s[\"per_round\"])==2 and s[\"median\"]>1'"
 check "matrix summary table printed" "grep -q 'avx512/t2/N3/p1/buffered' $tmp/summary.txt"
 $py - "$m" "$tmp/v99.json" <<'PY'

@@ -3,6 +3,7 @@
 // code compiled for it (as simdjson's checkimplementation and Highway's targets_test do).
 #include <gtest/gtest.h>
 
+#include <sstream>
 #include <string>
 
 #include "events/Error.h"
@@ -47,6 +48,28 @@ TEST(Dispatch, FallbackChainsAreThePapers) {
     for (auto at = std::optional<Backend>(b); at && *at != c.selected; at = backendInfo(*at).next) EXPECT_FALSE(cpuSupports(*at));
   }
   EXPECT_TRUE(cpuSupports(Backend::Scalar));
+}
+
+// A skipped matrix cell names what the CPU lacks, not the backend's whole feature list: checked
+// against GCC's own cpuid reading for the features that tell the backends apart.
+TEST(Dispatch, MissingFeaturesAreTheIsasFeaturesThisCpuLacks) {
+  EXPECT_EQ(missingCpuFeatures(Backend::Scalar), "");
+  auto listed = [](const std::string& list, const std::string& feature) { return ("," + list + ",").find("," + feature + ",") != std::string::npos; };
+  for (Backend b : kAllBackends) {
+    const std::string isa = backendInfo(b).isa, missing = missingCpuFeatures(b);
+    EXPECT_EQ(missing.empty(), cpuSupports(b)) << backendName(b);
+    std::stringstream in(missing);
+    for (std::string f; std::getline(in, f, ',');) EXPECT_TRUE(listed(isa, f)) << backendName(b) << " " << f;
+    if (listed(isa, "avx512f")) {
+      EXPECT_EQ(listed(missing, "avx512f"), !__builtin_cpu_supports("avx512f")) << backendName(b);
+    }
+    if (listed(isa, "avx2")) {
+      EXPECT_EQ(listed(missing, "avx2"), !__builtin_cpu_supports("avx2")) << backendName(b);
+    }
+    if (listed(isa, "fma")) {
+      EXPECT_EQ(listed(missing, "fma"), !__builtin_cpu_supports("fma")) << backendName(b);
+    }
+  }
 }
 
 TEST(Dispatch, TheAutomaticChoiceIsTheBestSupportedInPriorityOrder) {
