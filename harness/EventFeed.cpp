@@ -39,6 +39,8 @@ void EventFeed::fill(Buffer& b, std::uint64_t generation) {
   const std::size_t count = first >= m_total ? 0 : std::min(m_batch, m_total - first);
   b.words.clear();
   b.eventWordOffset.assign(1, 0);
+  b.times.clear();
+  b.eventTimeOffset.assign(1, 0);
   b.sensorOffset.resize(count);
   b.number.resize(count);
   b.version.resize(count);
@@ -46,6 +48,8 @@ void EventFeed::fill(Buffer& b, std::uint64_t generation) {
     const Event& ev = m_source[first + k];
     b.words.insert(b.words.end(), ev.banks.words.begin(), ev.banks.words.end());
     b.eventWordOffset.push_back(static_cast<std::uint32_t>(b.words.size()));
+    b.times.insert(b.times.end(), ev.banks.spTime.begin(), ev.banks.spTime.end());
+    b.eventTimeOffset.push_back(static_cast<std::uint32_t>(b.times.size()));
     b.sensorOffset[k] = ev.banks.offset;
     b.number[k] = ev.number;
     b.version[k] = ev.banks.version;
@@ -99,6 +103,8 @@ const Event* EventFeed::next(Cursor& cursor, std::size_t& sequence) {
     banks.offset = b.sensorOffset[index];
     banks.version = b.version[index];
     banks.words.assign(b.words.begin() + b.eventWordOffset[index], b.words.begin() + b.eventWordOffset[index + 1]);
+    // The times too, or the timed tracking would run untimed on the buffered source.
+    banks.spTime.assign(b.times.begin() + b.eventTimeOffset[index], b.times.begin() + b.eventTimeOffset[index + 1]);
     cursor.copy.number = b.number[index];
     sequence = (g - kFirstGeneration) * m_batch + index;
     if (b.released.fetch_add(1, std::memory_order_acq_rel) + 1 == count) b.released.notify_all();

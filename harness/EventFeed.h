@@ -3,7 +3,8 @@
 //
 //   direct    every worker takes the next index and reads the loaded event in place
 //   buffered  the paper's scheme (section 3.1): a refill thread copies batches of events (their
-//             raw banks, one contiguous word array with each event's offset as a prefix sum)
+//             raw banks, one contiguous word array with each event's offset as a prefix sum,
+//             and the SP times where the event has them)
 //             into one of two buffers while the workers consume the other, so that a worker
 //             never waits on input; each worker copies its event out of the buffer into its own
 //             Event (no allocation once that has grown) and the buffer is refilled when every
@@ -50,6 +51,8 @@ private:
     std::atomic<std::uint32_t> released{0};
     std::vector<std::uint32_t> words;
     std::vector<std::uint32_t> eventWordOffset;  // prefix sum, count + 1
+    std::vector<float> times;                    // the SP times of the events that have them
+    std::vector<std::uint32_t> eventTimeOffset;  // prefix sum, count + 1 (an event's range empty without)
     std::vector<std::array<std::uint32_t, kNumSensors + 1>> sensorOffset;
     std::vector<std::array<std::uint8_t, kNumSensors>> version;
     std::vector<std::uint64_t> number;
