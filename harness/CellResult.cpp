@@ -67,6 +67,7 @@ nlohmann::json processJson(const ThroughputResult& r, const CounterPlan* counter
   j["source_stalls"] = stalls;
   j["worker_threads_used"] = r.workerThreadsUsed;
   j["bank_errors"] = r.bankErrors.total();
+  j["tracks"] = r.tracks;
   if (withTicks) {
     j["start_tick"] = r.startTick;
     j["done_ticks"] = r.doneTicks;

@@ -98,6 +98,7 @@ ThroughputResult runThroughput(const EventSource& source, const PipelineConfig& 
           const std::uint64_t t0 = __rdtsc();
           s.reco->run(*ev, &s.ticks);
           const std::uint64_t t1 = __rdtsc();
+          s.report.tracks += s.reco->tracks().size();
           done[sequence] = t1;
           eventTicks[sequence] = t1 - t0;
           if ((n & 15) == 0) {
@@ -107,6 +108,7 @@ ThroughputResult runThroughput(const EventSource& source, const PipelineConfig& 
         } else {
           s.reco->run(*ev);
           done[sequence] = __rdtsc();
+          s.report.tracks += s.reco->tracks().size();
         }
         ++n;
       }
@@ -175,6 +177,7 @@ ThroughputResult runThroughput(const EventSource& source, const PipelineConfig& 
   for (auto& s : slots) {
     result.stages += s.ticks;
     result.bankErrors += s.reco->bankErrors();
+    result.tracks += s.report.tracks;
     result.workers.push_back(std::move(s.report));
     if (result.workers.back().events) used.insert(s.thread);
     if (s.counters)
@@ -182,6 +185,23 @@ ThroughputResult runThroughput(const EventSource& source, const PipelineConfig& 
   }
   result.workerThreadsUsed = static_cast<int>(used.size());
   return result;
+}
+
+std::uint64_t expectedTracks(const std::vector<std::uint32_t>& tracksPerEvent, std::size_t total) {
+  const std::size_t n = tracksPerEvent.size();
+  if (n == 0) return 0;
+  std::uint64_t all = 0, head = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    all += tracksPerEvent[i];
+    if (i < total % n) head += tracksPerEvent[i];
+  }
+  return std::uint64_t(total / n) * all + head;
+}
+
+void checkTimedTracks(std::uint64_t timed, std::uint64_t expected, const std::string& what) {
+  if (timed != expected)
+    throw std::runtime_error(what + ": the timed events gave " + std::to_string(timed) + " tracks where the same events gave " +
+                             std::to_string(expected) + " in the physics pass (what was timed is not what was validated)");
 }
 
 }  // namespace velobench

@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "harness/Counters.h"
@@ -38,6 +39,7 @@ struct WorkerReport {
   std::vector<int> cpusSeen;  // sched_getcpu() sampled every 16 events (instrumented)
   std::size_t events = 0;
   std::uint64_t stalls = 0;   // times the buffered feed made it wait
+  std::uint64_t tracks = 0;   // reconstructed over its events of the timed phase
 };
 
 struct ThroughputResult {
@@ -51,11 +53,19 @@ struct ThroughputResult {
   std::vector<std::uint64_t> counterSums;  // indexed like spec.counters->counters()
   std::vector<WorkerReport> workers;
   BankErrors bankErrors;
+  std::uint64_t tracks = 0;   // over every worker: what checkTimedTracks compares
   int workerThreadsUsed = 0;  // distinct threads that ran a worker (oneTBB could run two on one)
 };
 
 // A worker's InputError is rethrown as it was; any other exception (a bug) as a runtime_error
 // naming the worker and its CPUs, after the other workers have finished.
 ThroughputResult runThroughput(const EventSource& source, const PipelineConfig& config, const ThroughputSpec& spec);
+
+// What was timed must be what was validated: the tracks a run of `total` events, cycling over the
+// source's, reconstructs, from one pass's tracks per event (the physics pass), and the check of a
+// run's count against it (a runtime_error naming both counts: the workers saw other events, or
+// others' parts, than the input's, as when the buffered feed dropped the SP times).
+std::uint64_t expectedTracks(const std::vector<std::uint32_t>& tracksPerEvent, std::size_t total);
+void checkTimedTracks(std::uint64_t timed, std::uint64_t expected, const std::string& what);
 
 }  // namespace velobench

@@ -155,7 +155,9 @@ void addRunCommand(CLI::App& app, Common& common) {
     cell["plan"] = toJson(plan);
     cell["status"] = "ok";
 
-    // The physics once (it does not depend on repetition or placement).
+    // The physics once (it does not depend on repetition or placement), and each event's tracks,
+    // which every repetition's timed events must give again.
+    std::vector<std::uint32_t> tracksPerEvent(source.size());
     {
       Reconstruction reco(source.geometry(), config);
       std::uint64_t tracks = 0, hits = 0, superPixels = 0, mcClusters = 0;
@@ -163,6 +165,7 @@ void addRunCommand(CLI::App& app, Common& common) {
       const bool physics = o.physics && source.allHaveTruth();
       for (std::size_t i = 0; i < source.size(); ++i) {
         reco.run(source[i]);
+        tracksPerEvent[i] = static_cast<std::uint32_t>(reco.tracks().size());
         tracks += reco.tracks().size();
         hits += reco.hits().size();
         superPixels += source[i].banks.superPixelCount();
@@ -188,6 +191,7 @@ void addRunCommand(CLI::App& app, Common& common) {
       for (const auto& pu : machine.pus) probeCpus.push_back(pu.os);
     const int idle = idleCpu(machine, plan);
 
+    const std::uint64_t expected = expectedTracks(tracksPerEvent, total);
     cell["repetitions"] = nlohmann::json::array();
     for (int rep = 0; rep < o.repetitions; ++rep) {
       nlohmann::json r;
@@ -197,6 +201,7 @@ void addRunCommand(CLI::App& app, Common& common) {
       if (plan.processes.size() == 1) {
         spec.placement = plan.processes[0];
         const ThroughputResult t = runThroughput(source, config, spec);
+        checkTimedTracks(t.tracks, expected, o.input);
         nlohmann::json p = processJson(t, &counters, spec.placement, false);
         r.update(p);
         r["worker_threads_planned"] = spec.placement.threads();
@@ -210,6 +215,7 @@ void addRunCommand(CLI::App& app, Common& common) {
         r["processes"] = nlohmann::json::array();
         for (std::size_t k = 0; k < children.size(); ++k) {
           nlohmann::json c = children[k];
+          checkTimedTracks(c.at("tracks").get<std::uint64_t>(), expected, o.input + " (process " + std::to_string(k) + ")");
           ticks.push_back(ticksOf(c));
           c.erase("done_ticks");
           c.erase("start_tick");
@@ -228,6 +234,7 @@ void addRunCommand(CLI::App& app, Common& common) {
         r["binding_verified"] = verified;
         r["worker_threads_used"] = used;
         r["worker_threads_planned"] = planned;
+        r["tracks"] = expected * children.size();
       }
       if (o.probe) {
         r["frequency"]["during_idle_core"] = during.finish();
@@ -246,7 +253,8 @@ void addRunCommand(CLI::App& app, Common& common) {
     const auto& s = cell["summary"];
     std::printf("throughput: %.1f events/s (median of %d, min %.1f, max %.1f, cv %.2f%%; middle 80%% of events)\n", s["median"].get<double>(),
                 o.repetitions, s["min"].get<double>(), s["max"].get<double>(), 100 * s["cv"].get<double>());
-    std::printf("tracks: %llu in one pass over the %zu events\n", (unsigned long long)cell["tracks"].get<std::uint64_t>(), source.size());
+    std::printf("tracks: %llu in one pass over the %zu events (the timed events gave the same: %llu per process per repetition)\n",
+                (unsigned long long)cell["tracks"].get<std::uint64_t>(), source.size(), (unsigned long long)expected);
     if (last.contains("stage_seconds")) {
       const auto& st = last["stage_seconds"];
       std::printf("stage time, summed over threads (s): preparation %.3f, seeding %.3f, extending %.3f, merging %.3f, fit %.3f\n",

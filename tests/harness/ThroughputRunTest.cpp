@@ -4,6 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <stdexcept>
+#include <string>
+#include <vector>
+
 #include "tests/TestData.h"
 #include "kernels/simd/Backend.h"
 #include "topology/Topology.h"
@@ -64,4 +68,62 @@ TEST(ThroughputRun, UninstrumentedKeepsOnlyCompletions) {
   EXPECT_EQ(r.eventMicroseconds.count, 0u);
   EXPECT_EQ(r.stages.seeding, 0u);
   EXPECT_TRUE(r.workers[0].cpusSeen.empty());
+}
+
+// What was timed is what was validated: the timed events' tracks against one pass's, for the
+// feeds and a timed input (the buffered feed once dropped the SP times, so its Upgrade 2 events
+// were tracked without the time window: more tracks than the physics pass's).
+TEST(ThroughputRun, TheTimedEventsGiveThePhysicsPassTracks) {
+  const EventSource timed(std::string(VELOBENCH_SOURCE_DIR) + "/tests/events/data/upgrade2-event0-every20th-particle.json",
+                          test::dataPath("velo_geometry.bin"), GecConfig{});
+  ASSERT_TRUE(timed.allHaveTimes());
+  const auto machine = MachineTopology::discover();
+  PipelineConfig config;
+  config.backend = defaultBackend().selected;
+  for (const EventSource* source : {&bundled(), &timed}) {
+    std::vector<std::uint32_t> perEvent;
+    Reconstruction reco(source->geometry(), config);
+    for (std::size_t i = 0; i < source->size(); ++i) {
+      reco.run((*source)[i]);
+      perEvent.push_back(static_cast<std::uint32_t>(reco.tracks().size()));
+    }
+    for (FeedMode feed : {FeedMode::Buffered, FeedMode::Direct})
+      for (bool instrumented : {true, false}) {
+        ThroughputSpec spec;
+        spec.placement = planPlacement(machine, {BindMode::None, 1, 2, false}).processes[0];
+        spec.events = 2 * source->size() + 3;  // a last partial pass
+        spec.feed = feed;
+        spec.instrumented = instrumented;
+        const ThroughputResult r = runThroughput(*source, config, spec);
+        EXPECT_EQ(r.tracks, expectedTracks(perEvent, spec.events)) << feedModeName(feed);
+        EXPECT_NO_THROW(checkTimedTracks(r.tracks, expectedTracks(perEvent, spec.events), "input"));
+      }
+  }
+  // Without the times, the timed input's event tracks more (every random combination the window
+  // would have refused): the count the check compares tells the two apart.
+  Event untimed = timed[0];
+  untimed.banks.spTime.clear();
+  Reconstruction reco(timed.geometry(), config);
+  reco.run(timed[0]);
+  const std::size_t withTimes = reco.tracks().size();
+  reco.run(untimed);
+  EXPECT_GT(reco.tracks().size(), withTimes);
+}
+
+TEST(ThroughputRun, ExpectedTracksCycleOverTheEvents) {
+  EXPECT_EQ(expectedTracks({}, 10), 0u);
+  EXPECT_EQ(expectedTracks({5, 7, 11}, 0), 0u);
+  EXPECT_EQ(expectedTracks({5, 7, 11}, 2), 12u);       // 5 + 7
+  EXPECT_EQ(expectedTracks({5, 7, 11}, 3), 23u);
+  EXPECT_EQ(expectedTracks({5, 7, 11}, 8), 2 * 23u + 12u);
+  EXPECT_NO_THROW(checkTimedTracks(58, 58, "in.vpev"));
+  try {
+    checkTimedTracks(60, 58, "in.vpev");
+    FAIL() << "no error for 60 tracks against 58";
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("in.vpev"), std::string::npos) << what;
+    EXPECT_NE(what.find("60"), std::string::npos) << what;
+    EXPECT_NE(what.find("58"), std::string::npos) << what;
+  }
 }

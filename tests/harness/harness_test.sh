@@ -44,11 +44,13 @@ check "run: binding verified, frequencies and counters recorded" "$py -c 'import
 check "run: Google Benchmark JSON" "$py -c 'import json; b=json.load(open(\"$tmp/run-gb.json\"))[\"benchmarks\"]; assert [x[\"run_type\"] for x in b]==[\"iteration\"]*2+[\"aggregate\"]*4; assert all(x[\"time_unit\"]==\"ns\" and x[\"real_time\"]>0 for x in b)'"
 if [ "$ncpu" -ge 2 ]; then
   "$vb" run --events 300 --processes 2 --bind core --json "$tmp/p2.json" >/dev/null
-  check "two processes behind a barrier: each process's own figures and the sum" "valid $tmp/p2.json && $py -c 'import json; r=json.load(open(\"$tmp/p2.json\"))[\"cells\"][0][\"repetitions\"][0]; p=r[\"processes\"]; assert len(p)==2 and all(x[\"events\"]==300 and x[\"binding_verified\"] for x in p); assert r[\"events_per_s\"]>0 and r[\"events\"]==600'"
+  check "two processes behind a barrier: each process's own figures and the sum" "valid $tmp/p2.json && $py -c 'import json; r=json.load(open(\"$tmp/p2.json\"))[\"cells\"][0][\"repetitions\"][0]; p=r[\"processes\"]; assert len(p)==2 and all(x[\"events\"]==300 and x[\"binding_verified\"] for x in p); assert r[\"events_per_s\"]>0 and r[\"events\"]==600; assert p[0][\"tracks\"]==p[1][\"tracks\"]>0 and r[\"tracks\"]==2*p[0][\"tracks\"]'"
   check "two processes on different PUs" "$py -c 'import json; p=json.load(open(\"$tmp/p2.json\"))[\"cells\"][0][\"repetitions\"][0][\"processes\"]; assert p[0][\"workers\"][0][\"bound\"]!=p[1][\"workers\"][0][\"bound\"]'"
 fi
-"$vb" run --events 200 --source direct --no-instrumentation --no-probe --json "$tmp/direct.json" >/dev/null
+"$vb" run --events 200 --gec off --source direct --no-instrumentation --no-probe --json "$tmp/direct.json" >/dev/null
 check "direct source, uninstrumented" "valid $tmp/direct.json && $py -c 'import json; r=json.load(open(\"$tmp/direct.json\"))[\"cells\"][0][\"repetitions\"][0]; assert \"stage_seconds\" not in r and \"counters\" not in r'"
+# 200 events over the 100 bundled ones (GEC off): two passes, each with the physics pass's tracks.
+check "the timed events' tracks are twice the one pass's" "$py -c 'import json; j=json.load(open(\"$tmp/direct.json\")); c=j[\"cells\"][0]; assert j[\"input\"][\"events_after_gec\"]==100 and c[\"repetitions\"][0][\"tracks\"]==2*c[\"tracks\"]>0'"
 
 # A matrix, killed with SIGKILL after some repetitions, resumed to the same cells.
 m="$tmp/matrix.json"
