@@ -70,17 +70,20 @@ struct MatrixOptions {
   double timeResolution = 0;
   int repetitions = 3;
   std::size_t events = 0;
+  double minTime = 0;
   std::uint64_t seed = 0;
   bool resume = false, dryRun = false, smt = false;
   double cvThreshold = 0.05, frequencyThreshold = 0.03;
 
   // What must be equal for --resume (the output path and the resume/dry-run switches aside).
   nlohmann::json canonical() const {
-    return {{"input", input},   {"backends", backends}, {"threads", threads},   {"candidates", candidates},     {"processes", processes},
+    nlohmann::json j = {{"input", input},   {"backends", backends}, {"threads", threads},   {"candidates", candidates},     {"processes", processes},
             {"bind", bind},     {"smt", smt},           {"sources", sources},   {"instrumentation", instrumentation}, {"tracker", tracker},
             {"preset", preset}, {"gec", gec},           {"events", events},     {"repetitions", repetitions},   {"kernels", kernels},
             {"cv_threshold", cvThreshold}, {"frequency_threshold", frequencyThreshold}, {"pileup_mix", pileupMix},
             {"searches", searches}, {"time_windows", timeWindows}, {"time_resolution", timeResolution}};
+    if (minTime > 0) j["min_time"] = minTime;  // only where given, so that older files resume
+    return j;
   }
 };
 
@@ -120,6 +123,9 @@ void addMatrixCommand(CLI::App& app, Common& common) {
   cmd->add_option("--instrumentation", opt->instrumentation, "on, off or on,off (event and stage times, counters)")->capture_default_str();
   cmd->add_option("--repetitions,-r", opt->repetitions, "Repetitions of every cell, interleaved")->capture_default_str()->check(CLI::Range(1, 1000));
   cmd->add_option("--events,-e", opt->events, "Events per process and repetition (default as velobench run)")->check(CLI::Range(0.0, 1e8));
+  cmd->add_option("--min-time", opt->minTime,
+                  "Events enough for about this many seconds per repetition (velobench run --min-time; --events the least): the fast cells run more events")
+      ->check(CLI::Range(0.0, 3600.0));
   cmd->add_option("--trackers,--tracker", opt->tracker,
                   "Trackers: simd, sbp-fast, sbp-best (comma-separated; the Search by Pair cells run once, on the scalar backend and the first N: "
                   "it is scalar code without N)")
@@ -295,7 +301,8 @@ void addMatrixCommand(CLI::App& app, Common& common) {
       if (!secs.empty()) return *std::max_element(secs.begin(), secs.end());
       const std::size_t events = o.events ? o.events : 2000;
       const double perThread = c["config"]["backend"] == "scalar" ? 450.0 : 3000.0;
-      return 1.5 + double(events) / perThread / std::max(1, c["config"]["threads"].get<int>());
+      const double run = double(events) / perThread / std::max(1, c["config"]["threads"].get<int>());
+      return 1.5 + (o.minTime > 0 ? std::max(run, o.minTime) : run);
     };
     double estimated = 0;
     for (const auto& t : tasks) estimated += estimate(t);
@@ -349,6 +356,7 @@ void addMatrixCommand(CLI::App& app, Common& common) {
       if (o.smt) args.push_back("--smt");
       if (!c.instrumentation) args.push_back("--no-instrumentation");
       if (o.events) args.insert(args.end(), {"--events", std::to_string(o.events)});
+      if (o.minTime > 0) args.insert(args.end(), {"--min-time", std::to_string(o.minTime)});
       if (!cell["repetitions"].empty() || cell.contains("physics")) args.push_back("--no-physics");
       const auto r0 = std::chrono::steady_clock::now();
       const int status = runChild(args, log, &g_signal);

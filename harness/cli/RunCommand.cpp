@@ -81,8 +81,9 @@ int idleCpu(const MachineTopology& machine, const Placement& plan) {
 }
 
 // The original arguments with the options a child must not inherit removed.
-std::vector<std::string> childArguments(const std::vector<std::string>& args) {
-  static const std::vector<std::string> drop = {"--json", "--gbench-json", "--repetitions", "-r"};
+std::vector<std::string> childArguments(const std::vector<std::string>& args, std::size_t events) {
+  // The events as the parent resolved them (--min-time measures on each process otherwise).
+  static const std::vector<std::string> drop = {"--json", "--gbench-json", "--repetitions", "-r", "--events", "-e", "--min-time"};
   std::vector<std::string> out;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
@@ -97,7 +98,7 @@ std::vector<std::string> childArguments(const std::vector<std::string>& args) {
     }
     if (!dropped) out.push_back(a);
   }
-  out.insert(out.end(), {"--repetitions", "1", "--no-probe", "--no-physics"});
+  out.insert(out.end(), {"--repetitions", "1", "--no-probe", "--no-physics", "--events", std::to_string(events)});
   return out;
 }
 
@@ -125,7 +126,7 @@ void addRunCommand(CLI::App& app, Common& common) {
     o.pipeline.checkTimeResolution(o.input, source.allHaveTimes());
     if (o.pipeline.hits == "mc" && !source.allHaveTruth()) throwInputError(o.input, "--hits mc needs events with MC clusters");
     const PipelineConfig config = o.pipeline.pipelineConfig(choice.selected, o.pipeline.candidates);
-    const std::size_t total = o.events ? o.events : std::max<std::size_t>(2000, 20 * source.size());
+    std::size_t total = o.eventsPerProcess(source.size(), 0);  // with --min-time, set after the physics pass
     const CounterPlan counters(o.instrumentation ? o.counterNames() : std::vector<std::string>{});
 
     ThroughputSpec spec;
@@ -163,8 +164,11 @@ void addRunCommand(CLI::App& app, Common& common) {
       std::uint64_t tracks = 0, hits = 0, superPixels = 0, mcClusters = 0;
       Validator validator;
       const bool physics = o.physics && source.allHaveTruth();
+      double recoSeconds = 0;
       for (std::size_t i = 0; i < source.size(); ++i) {
+        const auto r0 = std::chrono::steady_clock::now();
         reco.run(source[i]);
+        recoSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - r0).count();
         tracksPerEvent[i] = static_cast<std::uint32_t>(reco.tracks().size());
         tracks += reco.tracks().size();
         hits += reco.hits().size();
@@ -173,6 +177,10 @@ void addRunCommand(CLI::App& app, Common& common) {
         if (physics) validator.addEvent(source[i].truth, reco.trackMcClusters(source[i].truth));
       }
       cell["tracks"] = tracks;
+      // The first pass over the events, on cold buffers: if anything slower than the timed ones.
+      total = o.eventsPerProcess(source.size(), recoSeconds / static_cast<double>(source.size()));
+      spec.events = total;
+      cell["config"]["events_per_process"] = total;
       // What the cost is measured against (issue of occupancy): per event of the run's events.
       const double n = static_cast<double>(source.size());
       cell["occupancy"] = {{"pileup_mix", source.pileupMix()},
@@ -207,7 +215,7 @@ void addRunCommand(CLI::App& app, Common& common) {
         r["worker_threads_planned"] = spec.placement.threads();
         r["processes"] = nlohmann::json::array({p});
       } else {
-        const auto children = runProcessGroup(static_cast<int>(plan.processes.size()), childArguments(common.arguments));
+        const auto children = runProcessGroup(static_cast<int>(plan.processes.size()), childArguments(common.arguments, total));
         std::vector<std::vector<std::uint64_t>> ticks;
         double wall = 0;
         bool verified = true;

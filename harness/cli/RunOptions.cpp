@@ -1,5 +1,7 @@
 #include "harness/cli/RunOptions.h"
 
+#include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include "harness/Counters.h"
@@ -16,6 +18,9 @@ void RunOptions::add(CLI::App* cmd) {
   cmd->add_flag("--smt", smtFirst, "Use a core's second hardware thread before the next core (default: cores first)");
   cmd->add_option("--events,-e", events, "Events per process and repetition, cycling over the input (default: 20 x input, at least 2000)")
       ->check(CLI::Range(0.0, 1e8));
+  cmd->add_option("--min-time", minTime,
+                  "Events enough for about this many seconds per repetition, at the physics pass's time per event; --events the least, default one pass (default 0: --events alone)")
+      ->check(CLI::Range(0.0, 3600.0));
   cmd->add_option("--repetitions,-r", repetitions, "Repetitions (median, min, max, coefficient of variation)")
       ->capture_default_str()
       ->check(CLI::Range(1, 1000));
@@ -77,12 +82,21 @@ nlohmann::json RunOptions::configJson(const BackendChoice& choice) const {
           {"source", source},
           {"instrumentation", instrumentation},
           {"events_per_process", events},
+          {"min_time", minTime},
           {"preset", pipeline.preset},
           {"hits", pipeline.hits},
           {"tracker", pipeline.tracker},
           {"pileup_mix", pipeline.pileupMix},
           {"search", searchName(pipeline.parameters().search)},
           {"time_window", pipeline.parameters().timeWindow}};
+}
+
+std::size_t RunOptions::eventsPerProcess(std::size_t inputEvents, double secondsPerEvent) const {
+  if (!(minTime > 0)) return events ? events : std::max<std::size_t>(2000, 20 * inputEvents);
+  const std::size_t least = events ? events : inputEvents;
+  if (!(secondsPerEvent > 0)) return least;
+  const double wanted = std::ceil(minTime * threads / secondsPerEvent);
+  return std::max(least, static_cast<std::size_t>(std::min(wanted, 1e8)));
 }
 
 }  // namespace velobench::cli

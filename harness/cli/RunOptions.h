@@ -18,6 +18,7 @@ struct RunOptions {
   std::string bind = "core";
   bool smtFirst = false;
   std::size_t events = 0;
+  double minTime = 0;  // s; 0: --events alone
   std::string source = "buffered";
   bool instrumentation = true, probe = true, physics = true;
   std::string counters = "default";
@@ -34,6 +35,11 @@ struct RunOptions {
   std::vector<std::string> counterNames() const;
   std::string cellId(Backend selected) const;
   nlohmann::json configJson(const BackendChoice& choice) const;
+  // Events per process and repetition: --events (default 20 x the input, at least 2000), or with
+  // --min-time as many as that many seconds take on the process's workers at `secondsPerEvent`
+  // (one thread's, measured on the first pass: an estimate, not a bound), at least --events
+  // (default one pass over the input).
+  std::size_t eventsPerProcess(std::size_t inputEvents, double secondsPerEvent) const;
 };
 
 }  // namespace velobench::cli

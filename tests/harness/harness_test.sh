@@ -52,6 +52,22 @@ check "direct source, uninstrumented" "valid $tmp/direct.json && $py -c 'import 
 # 200 events over the 100 bundled ones (GEC off): two passes, each with the physics pass's tracks.
 check "the timed events' tracks are twice the one pass's" "$py -c 'import json; j=json.load(open(\"$tmp/direct.json\")); c=j[\"cells\"][0]; assert j[\"input\"][\"events_after_gec\"]==100 and c[\"repetitions\"][0][\"tracks\"]==2*c[\"tracks\"]>0'"
 
+# --min-time: the events from the first pass's time per event (100 bundled events take a few tens
+# of ms here, so 0.5 s is several passes), --events the least; a group's processes run the
+# parent's count; the matrix passes it on, so its faster cell runs more events.
+"$vb" run --gec off --no-probe --no-physics --min-time 0.5 --json "$tmp/mt.json" >/dev/null
+"$vb" run --gec off --no-probe --no-physics --min-time 0.001 --json "$tmp/mt0.json" >/dev/null
+"$vb" run --gec off --no-probe --no-physics --min-time 0.001 --events 500 --json "$tmp/mt500.json" >/dev/null
+check "run --min-time: several passes for 0.5 s, one pass or --events for nothing" "$py -c 'import json
+def ev(f): c=json.load(open(f))[\"cells\"][0]; assert c[\"repetitions\"][0][\"events\"]==c[\"config\"][\"events_per_process\"]; return c[\"config\"][\"events_per_process\"]
+assert ev(\"$tmp/mt.json\")>300 and ev(\"$tmp/mt0.json\")==100 and ev(\"$tmp/mt500.json\")==500'"
+if [ "$ncpu" -ge 2 ]; then
+  "$vb" run --gec off --no-probe --no-physics --min-time 0.3 --processes 2 --json "$tmp/mtp.json" >/dev/null
+  check "run --min-time with two processes: each runs the parent's count" "valid $tmp/mtp.json && $py -c 'import json; c=json.load(open(\"$tmp/mtp.json\"))[\"cells\"][0]; n=c[\"config\"][\"events_per_process\"]; assert n>100 and [p[\"events\"] for p in c[\"repetitions\"][0][\"processes\"]]==[n,n]'"
+fi
+"$vb" matrix --backends sse --threads 1 -r 1 --gec off --pileup-mix 1,2 --min-time 0.3 --out "$tmp/mtm.json" >/dev/null 2>&1
+check "matrix --min-time: the K = 1 cell runs more events than the K = 2 one" "valid $tmp/mtm.json && $py -c 'import json; c={x[\"config\"][\"pileup_mix\"]: x[\"repetitions\"][0][\"events\"] for x in json.load(open(\"$tmp/mtm.json\"))[\"cells\"]}; assert c[1]>c[2]>=100, c'"
+
 # A matrix, killed with SIGKILL after some repetitions, resumed to the same cells.
 m="$tmp/matrix.json"
 args=(matrix --backends scalar,avx2,avx512 --threads 1,2 --candidates 1,3 --processes 1 -r 2 --events 150 --seed 7 --out "$m")
