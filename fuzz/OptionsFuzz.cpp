@@ -58,6 +58,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     (void)o.pipeline.pipelineConfig(choice.selected, o.pipeline.candidates);
     (void)o.cellId(choice.selected);
     (void)o.configJson(choice).dump();
+    for (double perEvent : {0.0, 1e-9, 3e-4, 1e9}) (void)o.eventsPerProcess(100, perEvent);
   } catch (const CLI::Error&) {
   } catch (const InputError&) {
   }
