@@ -221,7 +221,7 @@ int extendTrackEnds(const KernelSet& kernels, const EventHits& hits, const Track
   for (int t : ws.order) {
     if (ws.dropped[t] || ws.length[t] < 4) continue;  // 3-hit tracks lend hits, they do not grow
     added += growEnd(kernels, hits, params, tracks, ws, t, +1, ws.addedHead);
-    added += growEnd(kernels, hits, params, tracks, ws, t, -1, ws.addedTail);
+    if (params.extendLowZEnds) added += growEnd(kernels, hits, params, tracks, ws, t, -1, ws.addedTail);
   }
   if (added == 0) return 0;
   // Rebuild in traversal order: new head hits (largest z first), the old hits, new tail hits.

@@ -52,7 +52,10 @@ int mergeSplitTracks(const EventHits& hits, const TrackingParameters& params, Me
 // seeding needs three consecutive planes with the right pair among the N nearest in phi: where
 // that fails at the particle's first planes, its track is seeded a plane or two further on and
 // those hits are left over: lost hits (the last hit of a forward particle), and 3-hit fakes made
-// of them; the same happens at the other end where the extension gave up. Longest tracks first,
+// of them. The other end, where the extension gave up, the tracking searched already with the
+// same cut: its search (--extend-low-z-ends) gave 12 hits to 7 of the 130,929 ends of the 500
+// shared Bs->phi phi events, 8 of 70,525 on Upgrade 2, for 4% of the pipeline's time, so it is
+// off by default. Longest tracks first,
 // each end is extrapolated along its two outermost hits into the planes beyond it, allowing
 // maxSkippedPlanes planes without a hit, and takes the closest hit under maxScatterExtending
 // that is free or on a 3-hit track (which is then dissolved, its other hits freed); with hit

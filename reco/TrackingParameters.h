@@ -25,7 +25,8 @@ namespace velobench {
   X(int,   mergeMaxPlaneGap,        merge_max_plane_gap,         0,      "planes", "planes without hits between two joined segments") \
   X(float, mergeMaxDistance,        merge_max_distance,          1.0f,   "mm", "distance of the two segments' lines at the middle of the gap") \
   X(float, mergeMaxSlopeDifference, merge_max_slope_difference,  0.004f, "", "difference of the two segments' slopes dx/dz and dy/dz") \
-  X(bool,  extendEnds,              extend_ends,                 true,   "", "extend both ends of the tracks after the tracking (TrackMerging.h)") \
+  X(bool,  extendEnds,              extend_ends,                 true,   "", "extend the tracks' high-z ends after the tracking, and with extend_low_z_ends their low-z ones (TrackMerging.h)") \
+  X(bool,  extendLowZEnds,          extend_low_z_ends,           false,  "", "with extend_ends, also the low-z ends, which the tracking's own extension searched: 0.01% of them gained a hit, for 4% of the time (docs/tuning.md)") \
   X(bool,  overlapSeeds,            overlap_seeds,               true,   "", "3-hit tracks from a hit pair in a module overlap (OverlapSeeding.h)") \
   X(float, overlapSeedWindow,       overlap_seed_window,         5.0f,   "mm", "largest dx and dy (absolute) between the two hits of an overlap pair") \
   X(float, maxScatterOverlapSeed,   max_scatter_overlap_seed,    0.03f,  "mm^2", "the third hit of an overlap seed") \

@@ -77,16 +77,19 @@ TEST_P(EveryBackend, TrackEndsGrowTheSameWithTheHitsInXOrder) {
   // must be the same.
   int added = 0, xOrdered = 0;
   onOverlaidEvents(GetParam(), [](TrackingParameters& p) { p.extendEnds = false; }, [&](const Reconstruction& reco) {
-    TrackList inHitOrder = reco.tracks(), inXOrder = reco.tracks();
-    TrackingParameters params;
-    MergeWorkspace ws;
-    params.search = Search::All;
-    const int n = extendTrackEnds(kernels(), reco.hits(), params, ws, inHitOrder);
-    params.search = Search::Window;
-    EXPECT_EQ(extendTrackEnds(kernels(), reco.hits(), params, ws, inXOrder), n);
-    xOrdered += ws.takeable.byX;
-    EXPECT_EQ(inHitOrder.hits, inXOrder.hits);
-    added += n;
+    for (bool lowZ : {false, true}) {  // the high-z ends alone, and both
+      TrackList inHitOrder = reco.tracks(), inXOrder = reco.tracks();
+      TrackingParameters params;
+      params.extendLowZEnds = lowZ;
+      MergeWorkspace ws;
+      params.search = Search::All;
+      const int n = extendTrackEnds(kernels(), reco.hits(), params, ws, inHitOrder);
+      params.search = Search::Window;
+      EXPECT_EQ(extendTrackEnds(kernels(), reco.hits(), params, ws, inXOrder), n);
+      xOrdered += ws.takeable.byX;
+      EXPECT_EQ(inHitOrder.hits, inXOrder.hits);
+      added += n;
+    }
   });
   EXPECT_GT(added, 100);   // enough hits for the comparison to mean something
   EXPECT_GT(xOrdered, 3);  // and the x order was used
@@ -94,17 +97,28 @@ TEST_P(EveryBackend, TrackEndsGrowTheSameWithTheHitsInXOrder) {
 
 TEST_P(EveryBackend, TrackEndsGrowBothWaysAndDissolveTheThreeHitTrackTheyTakeFrom) {
   // Line 0 is found from plane 20 to 10 only; a 3-hit track holds its plane-23 hit with two
-  // hits of line 1. Both ends grow to the first and last planes, taking that hit on the way.
+  // hits of line 1. The high-z end grows to the last plane, taking that hit on the way; with
+  // --extend-low-z-ends the low-z end grows to the first plane too.
   const LineEvent ev({{{1.f, 0.05f, 0.f, 0.02f}}, {{-8.f, -0.03f, 6.f, 0.01f}}});
-  TrackList tracks;
-  addTrack(tracks, ev.segment(0, 20, 10));
-  addTrack(tracks, {ev.at.at({0, 23}), ev.at.at({1, 22}), ev.at.at({1, 21})});
+  const auto found = [&] {
+    TrackList tracks;
+    addTrack(tracks, ev.segment(0, 20, 10));
+    addTrack(tracks, {ev.at.at({0, 23}), ev.at.at({1, 22}), ev.at.at({1, 21})});
+    return tracks;
+  };
   TrackingParameters params;
-  params.extendEnds = false;
   MergeWorkspace ws;
+  params.extendEnds = false;
+  TrackList tracks = found();
   EXPECT_EQ(extendTrackEnds(kernels(), ev.hits, params, ws, tracks), 0);
   EXPECT_EQ(tracks.size(), 2u);
   params.extendEnds = true;
+  ASSERT_FALSE(params.extendLowZEnds);  // the default
+  tracks = found();
+  EXPECT_EQ(extendTrackEnds(kernels(), ev.hits, params, ws, tracks), 5);
+  EXPECT_EQ(tracksOf(tracks), (std::vector<std::vector<std::int32_t>>{ev.segment(0, 25, 10)}));
+  params.extendLowZEnds = true;
+  tracks = found();
   EXPECT_EQ(extendTrackEnds(kernels(), ev.hits, params, ws, tracks), 15);
   EXPECT_EQ(tracksOf(tracks), (std::vector<std::vector<std::int32_t>>{ev.segment(0, 25, 0)}));
 }
