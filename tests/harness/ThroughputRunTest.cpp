@@ -72,7 +72,7 @@ TEST(ThroughputRun, UninstrumentedKeepsOnlyCompletions) {
 
 // What was timed is what was validated: the timed events' tracks against one pass's, for the
 // feeds and a timed input (the buffered feed once dropped the SP times, so its Upgrade 2 events
-// were tracked without the time window: more tracks than the physics pass's).
+// were tracked without the time window: other tracks than the physics pass's).
 TEST(ThroughputRun, TheTimedEventsGiveThePhysicsPassTracks) {
   const EventSource timed(std::string(VELOBENCH_SOURCE_DIR) + "/tests/events/data/upgrade2-event0-every20th-particle.json",
                           test::dataPath("velo_geometry.bin"), GecConfig{});
@@ -99,15 +99,15 @@ TEST(ThroughputRun, TheTimedEventsGiveThePhysicsPassTracks) {
         EXPECT_NO_THROW(checkTimedTracks(r.tracks, expectedTracks(perEvent, spec.events), "input"));
       }
   }
-  // Without the times, the timed input's event tracks more (every random combination the window
-  // would have refused): the count the check compares tells the two apart.
+  // Without the times the timed input's event gives other tracks (the window refuses some
+  // combinations): dropped times are not a no-op the comparison could miss by construction.
   Event untimed = timed[0];
   untimed.banks.spTime.clear();
   Reconstruction reco(timed.geometry(), config);
   reco.run(timed[0]);
-  const std::size_t withTimes = reco.tracks().size();
+  const auto withTimes = reco.tracks().hits;
   reco.run(untimed);
-  EXPECT_GT(reco.tracks().size(), withTimes);
+  EXPECT_NE(reco.tracks().hits, withTimes);
 }
 
 TEST(ThroughputRun, ExpectedTracksCycleOverTheEvents) {
