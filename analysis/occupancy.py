@@ -35,8 +35,10 @@ def points(datas):
                 continue
             us = {s: 1e6 * statistics.median(r[s] for r in reps) for s in model.STAGES}
             us["total"] = sum(us[s] for s in model.STAGES)
+            walls = [r["wall_seconds"] for r in cell["repetitions"] if r.get("wall_seconds")]
             out.setdefault(curve_key(cell), []).append(
-                {"hits_per_event": occ["hits_per_event"], "pileup_mix": occ["pileup_mix"], "sample": sample, "us": us})
+                {"hits_per_event": occ["hits_per_event"], "pileup_mix": occ["pileup_mix"], "sample": sample, "us": us,
+                 "seconds": statistics.median(walls) if walls else None})
     for pts in out.values():
         pts.sort(key=lambda p: p["hits_per_event"])
     return out
@@ -56,6 +58,26 @@ def exponent(xs, ys):
         return slope, None
     residual = sum((y - my - slope * (x - mx)) ** 2 for x, y in zip(lx, ly))
     return slope, math.sqrt(residual / (n - 2) / sxx)
+
+
+# A repetition shorter than this is one burst of a shared machine's noise long: such points pull a
+# curve's exponent (a K = 1 cell of 300 events lasts 0.1 s), so they are named (matrix --min-time).
+SHORT_SECONDS = 0.5
+
+
+def short_points(pts):
+    """The points whose repetitions lasted under SHORT_SECONDS (median wall time)."""
+    return [p for p in pts if p.get("seconds") is not None and p["seconds"] < SHORT_SECONDS]
+
+
+def short_note(pts):
+    """One line naming the short points, or None."""
+    short = short_points(pts)
+    if not short:
+        return None
+    where = ", ".join(f"K={p['pileup_mix']} at {p['hits_per_event']:.0f} hits/event ({p['seconds']:.2f} s)" for p in short)
+    return (f"short repetitions: {where}: a burst of the machine's noise weighs on a whole run of them; "
+            f"velobench matrix --min-time S runs the cheap cells longer")
 
 
 def curves(datas):
@@ -90,6 +112,8 @@ def main(paths):
         for p in c["points"]:
             print(f"  K={p['pileup_mix']:<2} {p['hits_per_event']:8.0f} hits/event  " + "  ".join(f"{s} {p['us'][s]:8.1f}" for s in STAGES_AND_TOTAL) + "  (us)")
         print("  exponents: " + ", ".join(f"{s} {e[0]:.2f}" + (f" +- {e[1]:.2f}" if e[1] is not None else "") for s, e in c["exponents"].items() if e[0] is not None))
+        if short_note(c["points"]):
+            print("  " + short_note(c["points"]))
     return 0
 
 

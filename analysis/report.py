@@ -444,6 +444,10 @@ def section_occupancy(page, datas):
         rows.append([occupancy.label(key), f"{pts[0]['hits_per_event']:.0f}-{pts[-1]['hits_per_event']:.0f} ({len(pts)})"] +
                     [fmt(c["exponents"].get(s, (None, None))[0]) for s in occupancy.STAGES_AND_TOTAL])
     page.raw(table(("cell", "hits per event (points)") + occupancy.STAGES_AND_TOTAL, rows))
+    for key, c in found.items():
+        note = occupancy.short_note(c["points"])
+        if note:
+            page.missing(f"{occupancy.label(key)}: {note}.")
 
 
 def report(paths, out):

@@ -96,4 +96,13 @@ check("occupancy: the total's exponent lies between its stages'", 1.0 < exps["to
 check("occupancy: a single occupancy gives no curve", occupancy.curves([upgrade2]) == {})
 check("occupancy: exponent of a line through two points", abs(occupancy.exponent([1, 10], [2, 200])[0] - 2) < 1e-12)
 check("the model groups cells of other mixes apart", len(model.groups(mixes)) == 3)
+# Repetitions of a tenth of a second are named; those of seconds, or without a wall time, are not.
+pts = next(iter(curves.values()))["points"]
+check("occupancy: no wall times, no short points", occupancy.short_points(pts) == [] and occupancy.short_note(pts) is None)
+for c in mixes["cells"]:
+    for r in c["repetitions"]:
+        r["wall_seconds"] = 0.1 if c["config"]["pileup_mix"] == 1 else 2.0
+pts = next(iter(occupancy.curves([mixes, upgrade2]).values()))["points"]
+check("occupancy: the 0.1 s K = 1 point is short, the others not",
+      [p["pileup_mix"] for p in occupancy.short_points(pts)] == [1] and "K=1 at 1800 hits/event (0.10 s)" in occupancy.short_note(pts))
 sys.exit(1 if failures else 0)
