@@ -112,8 +112,9 @@ def main(paths):
         for p in c["points"]:
             print(f"  K={p['pileup_mix']:<2} {p['hits_per_event']:8.0f} hits/event  " + "  ".join(f"{s} {p['us'][s]:8.1f}" for s in STAGES_AND_TOTAL) + "  (us)")
         print("  exponents: " + ", ".join(f"{s} {e[0]:.2f}" + (f" +- {e[1]:.2f}" if e[1] is not None else "") for s, e in c["exponents"].items() if e[0] is not None))
-        if short_note(c["points"]):
-            print("  " + short_note(c["points"]))
+        note = short_note(c["points"])
+        if note:
+            print("  " + note)
     return 0
 
 

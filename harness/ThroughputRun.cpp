@@ -98,7 +98,6 @@ ThroughputResult runThroughput(const EventSource& source, const PipelineConfig& 
           const std::uint64_t t0 = __rdtsc();
           s.reco->run(*ev, &s.ticks);
           const std::uint64_t t1 = __rdtsc();
-          s.report.tracks += s.reco->tracks().size();
           done[sequence] = t1;
           eventTicks[sequence] = t1 - t0;
           if ((n & 15) == 0) {
@@ -108,8 +107,8 @@ ThroughputResult runThroughput(const EventSource& source, const PipelineConfig& 
         } else {
           s.reco->run(*ev);
           done[sequence] = __rdtsc();
-          s.report.tracks += s.reco->tracks().size();
         }
+        s.report.tracks += s.reco->tracks().size();
         ++n;
       }
       if (s.counters) s.counters->stop();

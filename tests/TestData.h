@@ -12,6 +12,8 @@
 namespace velobench::test {
 
 inline std::string dataPath(const std::string& file) { return std::string(VELOBENCH_SOURCE_DIR) + "/data/" + file; }
+// The small files committed beside the tests (older file versions, a cut Upgrade 2 event).
+inline std::string testFilePath(const std::string& file) { return std::string(VELOBENCH_SOURCE_DIR) + "/tests/events/data/" + file; }
 inline std::string sharedPath(const std::string& file) { return std::string(VELOBENCH_SOURCE_DIR) + "/../shared/data/" + file; }
 inline bool haveShared(const std::string& file) { return std::filesystem::exists(sharedPath(file)); }
 inline std::string tempPath(const std::string& name) {

@@ -78,10 +78,10 @@ struct MatrixOptions {
   // What must be equal for --resume (the output path and the resume/dry-run switches aside).
   nlohmann::json canonical() const {
     nlohmann::json j = {{"input", input},   {"backends", backends}, {"threads", threads},   {"candidates", candidates},     {"processes", processes},
-            {"bind", bind},     {"smt", smt},           {"sources", sources},   {"instrumentation", instrumentation}, {"tracker", tracker},
-            {"preset", preset}, {"gec", gec},           {"events", events},     {"repetitions", repetitions},   {"kernels", kernels},
-            {"cv_threshold", cvThreshold}, {"frequency_threshold", frequencyThreshold}, {"pileup_mix", pileupMix},
-            {"searches", searches}, {"time_windows", timeWindows}, {"time_resolution", timeResolution}};
+                        {"bind", bind},     {"smt", smt},           {"sources", sources},   {"instrumentation", instrumentation}, {"tracker", tracker},
+                        {"preset", preset}, {"gec", gec},           {"events", events},     {"repetitions", repetitions},   {"kernels", kernels},
+                        {"cv_threshold", cvThreshold}, {"frequency_threshold", frequencyThreshold}, {"pileup_mix", pileupMix},
+                        {"searches", searches}, {"time_windows", timeWindows}, {"time_resolution", timeResolution}};
     if (minTime > 0) j["min_time"] = minTime;  // only where given, so that older files resume
     return j;
   }

@@ -89,7 +89,7 @@ TEST(EventFile, RefusesNonFiniteTruth) {
 }
 
 namespace {
-std::string olderFile(const char* name) { return std::string(VELOBENCH_SOURCE_DIR) + "/tests/events/data/" + name; }
+std::string olderFile(const char* name) { return testFilePath(name); }
 void putU32(std::vector<std::uint8_t>& b, std::size_t at, std::uint32_t v) { std::memcpy(b.data() + at, &v, 4); }
 void resealHeader(std::vector<std::uint8_t>& b) { putU32(b, 36, crc32(std::span(b).first(36))); }
 }  // namespace

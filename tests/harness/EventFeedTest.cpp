@@ -29,7 +29,7 @@ const EventSource& bundled() {
 
 // A real Upgrade 2 event cut to every 20th particle, with its hit times (tests/events/data).
 const EventSource& timed() {
-  static const EventSource source(std::string(VELOBENCH_SOURCE_DIR) + "/tests/events/data/upgrade2-event0-every20th-particle.json", test::dataPath("velo_geometry.bin"), GecConfig{});
+  static const EventSource source(test::testFilePath("upgrade2-event0-every20th-particle.json"), test::dataPath("velo_geometry.bin"), GecConfig{});
   return source;
 }
 

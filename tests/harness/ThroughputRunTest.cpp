@@ -74,7 +74,7 @@ TEST(ThroughputRun, UninstrumentedKeepsOnlyCompletions) {
 // feeds and a timed input (the buffered feed once dropped the SP times, so its Upgrade 2 events
 // were tracked without the time window: other tracks than the physics pass's).
 TEST(ThroughputRun, TheTimedEventsGiveThePhysicsPassTracks) {
-  const EventSource timed(std::string(VELOBENCH_SOURCE_DIR) + "/tests/events/data/upgrade2-event0-every20th-particle.json",
+  const EventSource timed(test::testFilePath("upgrade2-event0-every20th-particle.json"),
                           test::dataPath("velo_geometry.bin"), GecConfig{});
   ASSERT_TRUE(timed.allHaveTimes());
   const auto machine = MachineTopology::discover();
