@@ -102,47 +102,50 @@ void setZRange(PlaneHits& p) {
   }
 }
 
-void sortPhiKeys(std::vector<PhiKey>& keys, std::size_t begin, std::size_t end, PhiSortBuffers& b) {
-  const std::size_t n = end - begin;
-  if (n < 2) return;
-  float keyMin = 1e30f, keyMax = -1e30f;  // of the keys that are numbers
-  for (std::size_t i = begin; i < end; ++i) {
-    keyMin = keys[i].phi < keyMin ? keys[i].phi : keyMin;
-    keyMax = keys[i].phi > keyMax ? keys[i].phi : keyMax;
+void sortByPhi(const float* phi, std::int32_t firstHit, std::size_t n, PhiKey* out, PhiSortBuffers& b) {
+  if (n < 2) {
+    if (n == 1) out[0] = {phi[0], firstHit};
+    return;
   }
-  const std::size_t buckets = keyMax > keyMin ? 2 * n : 1;
+  float keyMin = 1e30f, keyMax = -1e30f;  // of the keys that are numbers
+  for (std::size_t i = 0; i < n; ++i) {
+    keyMin = phi[i] < keyMin ? phi[i] : keyMin;
+    keyMax = phi[i] > keyMax ? phi[i] : keyMax;
+  }
+  const std::int32_t buckets = keyMax > keyMin ? static_cast<std::int32_t>(2 * n) : 1;
   const float scale = buckets > 1 ? static_cast<float>(buckets) / (keyMax - keyMin) : 0.f;
-  auto bucketOf = [&](float key) {
-    const float f = (key - keyMin) * scale;
-    return f > 0.f ? static_cast<std::size_t>(std::min(f, static_cast<float>(buckets - 1))) : std::size_t(0);  // NaN goes first
-  };
-  b.bucketStart.assign(buckets + 1, 0);
+  const float lastBucket = static_cast<float>(buckets - 1);
+  b.bucketStart.assign(static_cast<std::size_t>(buckets) + 1, 0);
   b.bucket.resize(n);
-  for (std::size_t i = 0; i < n; ++i) ++b.bucketStart[(b.bucket[i] = static_cast<std::int32_t>(bucketOf(keys[begin + i].phi))) + 1];
-  for (std::size_t k = 0; k < buckets; ++k) b.bucketStart[k + 1] += b.bucketStart[k];
-  b.sorted.resize(n);
-  for (std::size_t i = 0; i < n; ++i) b.sorted[static_cast<std::size_t>(b.bucketStart[b.bucket[i]]++)] = keys[begin + i];
+  std::int32_t* const bucket = b.bucket.data();
+  std::int32_t* const start = b.bucketStart.data();
+  // The buckets apart from the counts, so that this loop vectorises; a NaN goes to bucket 0.
+  for (std::size_t i = 0; i < n; ++i) {
+    const float f = (phi[i] - keyMin) * scale;
+    bucket[i] = f > 0.f ? static_cast<std::int32_t>(std::min(f, lastBucket)) : 0;
+  }
+  for (std::size_t i = 0; i < n; ++i) ++start[bucket[i] + 1];
+  for (std::int32_t k = 0; k < buckets; ++k) start[k + 1] += start[k];
+  for (std::size_t i = 0; i < n; ++i) out[start[bucket[i]]++] = {phi[i], firstHit + static_cast<std::int32_t>(i)};
   // The buckets keep the input order (stable), and so does the insertion sort that finishes each
   // by phi: equal phis stay in the input's order, which is the hits' (loadPlaneByPhi).
   for (std::size_t i = 1; i < n; ++i) {
-    const PhiKey v = b.sorted[i];
+    const PhiKey v = out[i];
     std::size_t j = i;
-    for (; j > 0 && v.phi < b.sorted[j - 1].phi; --j) b.sorted[j] = b.sorted[j - 1];
-    b.sorted[j] = v;
+    for (; j > 0 && v.phi < out[j - 1].phi; --j) out[j] = out[j - 1];
+    out[j] = v;
   }
-  std::copy(b.sorted.begin(), b.sorted.end(), keys.begin() + static_cast<std::ptrdiff_t>(begin));
 }
 
 void loadPlaneByPhi(const EventHits& h, int plane, PlaneHits& p, std::vector<PhiKey>& order, PhiSortBuffers& sort) {
   const int begin = static_cast<int>(h.planePrefix[plane]), n = static_cast<int>(h.planePrefix[plane + 1]) - begin;
   order.resize(static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i) order[i] = {h.phi[begin + i], begin + i};
   // The hits are in module order: each module's block sorted by phi, ties in hit order, so that
   // every backend loads the same.
   int split = 0;
   while (split < n && h.module[begin + split] == h.module[begin]) ++split;
-  sortPhiKeys(order, 0, static_cast<std::size_t>(split), sort);
-  sortPhiKeys(order, static_cast<std::size_t>(split), static_cast<std::size_t>(n), sort);
+  sortByPhi(h.phi.data() + begin, begin, static_cast<std::size_t>(split), order.data(), sort);
+  sortByPhi(h.phi.data() + begin + split, begin + split, static_cast<std::size_t>(n - split), order.data() + split, sort);
   p.reserve(static_cast<std::size_t>(n));
   const bool timed = h.hasTimes();
   for (int i = 0; i < n; ++i) {
@@ -150,11 +153,12 @@ void loadPlaneByPhi(const EventHits& h, int plane, PlaneHits& p, std::vector<Phi
     p.x[i] = h.x[k];
     p.y[i] = h.y[k];
     p.z[i] = h.z[k];
-    p.phi[i] = h.phi[k];
+    p.phi[i] = order[i].phi;
     p.hit[i] = k;
     p.module[i] = h.module[k];
-    if (timed) p.t[i] = h.t[k];
   }
+  if (timed)
+    for (int i = 0; i < n; ++i) p.t[i] = h.t[order[i].hit];
   p.n = n;
   p.byPhi = true;
   setZRange(p);

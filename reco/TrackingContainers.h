@@ -45,17 +45,17 @@ struct PhiKey {
   float phi;
   std::int32_t hit;
 };
-// Sorts keys[begin, end) by phi, equal phis in their input order (stable): a counting sort into
-// twice as many buckets as keys over the keys' own range (a module sees half the circle), then an
-// insertion sort that finishes each bucket, linear in the count where the keys spread (std::sort's
-// n log n compares cost more than the windows save on planes of a few hundred hits; with a
-// quarter as many buckets as keys over the whole circle, the insertion's moves and mispredicted
-// exits cost as much as the rest).
+// Sorts the n phis phi[0, n) into out[0, n) as (phi, firstHit + index) keys, equal phis in index
+// order (stable): a counting sort into twice as many buckets as keys over the keys' own range (a
+// module sees half the circle), then an insertion sort that finishes each bucket, linear in the
+// count where the keys spread (std::sort's n log n compares cost more than the windows save on
+// planes of a few hundred hits; with a quarter as many buckets as keys over the whole circle, the
+// insertion's moves and mispredicted exits cost as much as the rest). A NaN (never a hit's) goes
+// to the first bucket: the keys are then still each given once, in no defined order.
 struct PhiSortBuffers {
-  std::vector<PhiKey> sorted;
   std::vector<std::int32_t> bucketStart, bucket;
 };
-void sortPhiKeys(std::vector<PhiKey>& keys, std::size_t begin, std::size_t end, PhiSortBuffers& b);
+void sortByPhi(const float* phi, std::int32_t firstHit, std::size_t n, PhiKey* out, PhiSortBuffers& b);
 
 // Hit lists of every candidate ever made in the event, kMaxTrackHits per row.
 struct TrackPool {

@@ -34,6 +34,7 @@ add_executable(velobench_tests
   reco/TrackingWindowSearchTest.cpp
   reco/ExtensionHitSharingTest.cpp
   reco/TrackMergingTest.cpp
+  reco/PlaneLoadingTest.cpp
   topology/BindingTest.cpp
   topology/PlacementTest.cpp
   validation/DigitisationCheckTest.cpp
