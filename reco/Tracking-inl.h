@@ -75,17 +75,30 @@ inline LaneTimeFrame laneTimeFrame(s::Vf x, s::Vf y, s::Vf z, s::Vf tx, s::Vf ty
 // A plane is searched with windows by the seeding when it holds params.windowMinHits hits or
 // more, by the extension from params.extensionWindowMinHits (below, the sort by phi and the
 // windows cost more than the scan saves; the extension's windows, one per vector of candidates
-// and module, pay from more hits than the seeding's sorted pairs); it is loaded sorted by phi
-// from the lower of the two. Both are given for 16 lanes: a backend of fewer scans a plane with
-// more vectors, so the same sort pays from fewer hits, in proportion down to 8 lanes (measured,
-// docs/tuning.md; below 8 the same as 8, so that minimum bias keeps the paper's scans).
+// and module, pay from more hits than the seeding's sorted pairs). Both are given for 16 lanes: a
+// backend of fewer scans a plane with more vectors, so the windows pay from fewer hits, in
+// proportion down to 8 lanes (measured, docs/tuning.md; below 8 the same as 8, so that minimum
+// bias keeps the paper's scans). The sort by phi the windows need costs the same per hit on every
+// backend, while what they save on a plane grows with its neighbours' hits (each searches the
+// other) over the lanes: a plane is sorted where it holds its threshold and it or a neighbour
+// holds 24 hits per lane, up to the lower threshold as given (192 from 8 lanes, 96 with 4, 24 with
+// 1). That only moves the 8-lane backends: their minimum-bias planes of 96 to 191 hits beside
+// planes as small are scanned whole, while Upgrade 2's outer planes, beside large ones, are still
+// sorted (docs/tuning.md). A sorted plane is searched with windows while it holds the threshold
+// (the planes shrink as their hits are taken).
 inline int windowThreshold(int minHitsFor16Lanes) { return minHitsFor16Lanes * std::max(s::kLanes, 8) / 16; }
-inline bool searchedByWindows(int hitsInPlane, const TrackingParameters& params) { return hitsInPlane >= windowThreshold(params.windowMinHits); }
-inline bool extendedByWindows(int hitsInPlane, const TrackingParameters& params) {
-  return hitsInPlane >= windowThreshold(params.extensionWindowMinHits);
+inline bool loadedByPhi(const EventHits& hits, int plane, const TrackingParameters& params) {
+  auto size = [&](int q) { return q < 0 || q >= kNumPlanes ? 0 : int(hits.planePrefix[q + 1] - hits.planePrefix[q]); };
+  const int least = std::min(params.windowMinHits, params.extensionWindowMinHits);
+  return size(plane) >= windowThreshold(least) && std::max({size(plane - 1), size(plane), size(plane + 1)}) >= least * std::min(s::kLanes, 8) / 8;
 }
-inline bool loadedByPhi(int hitsInPlane, const TrackingParameters& params) {
-  return searchedByWindows(hitsInPlane, params) || extendedByWindows(hitsInPlane, params);
+inline bool searchedByWindows(const PlaneHits& p, const TrackingParameters& params) { return p.byPhi && p.n >= windowThreshold(params.windowMinHits); }
+inline bool extendedByWindows(const PlaneHits& p, const TrackingParameters& params) {
+  return p.byPhi && p.n >= windowThreshold(params.extensionWindowMinHits);
+}
+// Whether the plane, once loaded, will be extended into with windows.
+inline bool extendedByWindows(const EventHits& hits, int plane, const TrackingParameters& params) {
+  return loadedByPhi(hits, plane, params) && int(hits.planePrefix[plane + 1] - hits.planePrefix[plane]) >= windowThreshold(params.extensionWindowMinHits);
 }
 
 // The union over a vector's lanes of the phis a hit may have: lo > hi while no lane is in.
@@ -250,12 +263,12 @@ void bestTriplets(const PlaneHits& p0, const PlaneHits& p1, const PlaneHits& p2,
   const s::Vf maxScatter = s::setF(params.maxScatterSeeding);
   const s::Vf window = s::setF(params.timeWindow);
   // P2 searched by windows: the pairs near their P1 phis here, the others staged (searchSortedPairs).
-  const bool pairsSorted = Windowed && searchedByWindows(p2.n, params);
+  const bool pairsSorted = Windowed && searchedByWindows(p2, params);
   if (pairsSorted) {
     sc.pairs.reserve(std::size_t(N) * std::size_t(p1.n));
     sc.pairs.n = 0;
   }
-  const bool p0ByWindows = Windowed && searchedByWindows(p0.n, params);
+  const bool p0ByWindows = Windowed && searchedByWindows(p0, params);
   const int split0 = p0ByWindows ? firstOfSecondModule(p0) : 0, split2 = pairsSorted ? firstOfSecondModule(p2) : 0;
   for (int i = 0; i < p1.n; i += s::kLanes) {
     const s::Mask tail = s::firstN(p1.n - i);
@@ -538,7 +551,7 @@ void extendCandidates(Candidates& in, PlaneHits& plane, const TrackingParameters
       frame = {s::loadF(in.zBeam.get() + i, tail, s::setF(0.f)), s::loadF(in.flightPerZ.get() + i, tail, s::setF(0.f))};
     }
     BestHit a{s::setF(1e30f), s::setI(0)}, b{s::setF(1e30f), s::setI(0)};
-    if (Windowed && extendedByWindows(plane.n, params)) {
+    if (Windowed && extendedByWindows(plane, params)) {
       for (int m = 0; m < 2; ++m) {
         PhiWindow w;
         widenByReach(w, tail, x1, y1, z1, tx, ty, plane.zMin[m], plane.zMax[m], reach, plane.rMin[m]);
@@ -710,11 +723,15 @@ template <int N, bool Timed, bool Windowed>
 void findTracksWith(const EventHits& hits, const TrackingParameters& params, TrackingWorkspace& ws, TrackList& out) {
   ws.pool.rows = 0;
   ws.finished.n = 0;
+  ws.planesLoadedByPhi = 0;
   auto load = [&](int plane, PlaneHits& p) {
-    // A plane too small for the windows is loaded as it is (it never grows, so none of the
-    // windowed paths, which need the phi order, meets it).
-    if (Windowed && loadedByPhi(int(hits.planePrefix[plane + 1] - hits.planePrefix[plane]), params)) loadPlaneByPhi(hits, plane, p, ws.planeOrder, ws.phiSort);
-    else loadPlane(hits, plane, p);
+    // A plane not worth the sort is loaded as it is: every windowed path asks for p.byPhi.
+    if (Windowed && loadedByPhi(hits, plane, params)) {
+      loadPlaneByPhi(hits, plane, p, ws.planeOrder, ws.phiSort);
+      ++ws.planesLoadedByPhi;
+    } else {
+      loadPlane(hits, plane, p);
+    }
   };
   load(kNumPlanes - 1, ws.planes[0]);
   PlaneHits* p0 = &ws.planes[0];
@@ -733,7 +750,7 @@ void findTracksWith(const EventHits& hits, const TrackingParameters& params, Tra
     seedTriplets<N, Timed, Windowed>(*p0, *p1, *p2, params, ws, *cur);
     ws.seedingTicks += __rdtsc() - t1;
     // The next plane extended with windows: the candidates in phi order for narrow ones.
-    if (Windowed && plane > 0 && cur->n > 4 * s::kLanes && extendedByWindows(int(hits.planePrefix[plane] - hits.planePrefix[plane - 1]), params)) {
+    if (Windowed && plane > 0 && cur->n > 4 * s::kLanes && extendedByWindows(hits, plane - 1, params)) {
       sortCandidatesByPhi<Timed>(*cur, hits.z[hits.planePrefix[plane - 1]], *nxt, ws);
       std::swap(cur, nxt);
     }

@@ -42,6 +42,7 @@ struct TrackingWorkspace {
   // Time stamp counter ticks spent seeding, accumulated until reset by the caller (the rest of
   // the traversal is the extension's).
   std::uint64_t seedingTicks = 0;
+  int planesLoadedByPhi = 0;  // of the last event (the window search's choice, for the tests)
 };
 
 }  // namespace velobench

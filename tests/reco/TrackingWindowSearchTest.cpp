@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
+#include <random>
 #include <set>
 
 #include "events/EventFile.h"
@@ -125,4 +128,57 @@ TEST_P(EveryBackend, TheSeedingsWindowsFindTheWholeScansSeeds) {
     }
   }
   EXPECT_GT(seeds, 300u);
+}
+
+namespace {
+// An event of random hits on rings around the beam, sizes[q] of them in plane q (half in each
+// module), for the window search's choice of planes alone.
+EventHits planesOfSizes(const std::array<int, kNumPlanes>& sizes, const TrackingBackend& tracker) {
+  EventHits h;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> radius(5.f, 40.f), angle(-3.1f, 3.1f);
+  for (int q = 0; q < kNumPlanes; ++q) {
+    h.planePrefix[q] = static_cast<std::uint32_t>(h.size());
+    for (int i = 0; i < sizes[q]; ++i) {
+      const int second = i >= sizes[q] / 2;
+      const float r = radius(rng), a = angle(rng);
+      h.push(r * std::cos(a), r * std::sin(a), -300.f + 25.f * static_cast<float>(q) + (second ? 12.f : 0.f), i, 2 * q + second);
+    }
+  }
+  h.planePrefix[kNumPlanes] = static_cast<std::uint32_t>(h.size());
+  tracker.computePhi(h);
+  return h;
+}
+}  // namespace
+
+// The sort by phi costs the same per hit on every backend, while what the windows save grows with
+// the neighbouring planes' hits over the lanes: a plane of its backend's threshold (96 hits under
+// 16 lanes) is sorted where it or a neighbour holds 24 hits per lane, at most 192. Planes of 150
+// hits alone, as the minimum-bias planes that reach the threshold: sorted with 1 or 4 lanes, not
+// with 8 (before, they were, and there the windows cost more than they saved) or 16 (under its
+// threshold). One plane of 200 among planes of 100: the 16-lane backend sorts it, the 8-lane ones
+// it and its two neighbours, the narrower ones every plane.
+TEST_P(EveryBackend, APlaneIsSortedByPhiWhereItOrANeighbourHoldsTheThreshold) {
+  const TrackingParameters params;
+  ASSERT_EQ(params.search, Search::Window);
+  ASSERT_EQ(std::min(params.windowMinHits, params.extensionWindowMinHits), 192);
+  const int lanes = backendInfo(GetParam()).lanes;
+  auto sortedPlanes = [&](const std::array<int, kNumPlanes>& sizes) {
+    const EventHits h = planesOfSizes(sizes, tracker());
+    TrackingWorkspace ws;
+    TrackList out;
+    tracker().findTracks(3, h, params, ws, out);
+    return ws.planesLoadedByPhi;
+  };
+  std::array<int, kNumPlanes> sizes;
+  sizes.fill(150);
+  EXPECT_EQ(sortedPlanes(sizes), lanes < 8 ? kNumPlanes : 0);
+  sizes.fill(100);
+  sizes[10] = 200;
+  EXPECT_EQ(sortedPlanes(sizes), lanes < 8 ? kNumPlanes : lanes == 8 ? 3 : 1);
+  sizes.fill(200);
+  EXPECT_EQ(sortedPlanes(sizes), kNumPlanes);
+  sizes.fill(90);
+  sizes[10] = 200;
+  EXPECT_EQ(sortedPlanes(sizes), 1);  // neighbours under half the threshold are searched whole
 }
