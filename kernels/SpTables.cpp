@@ -50,6 +50,8 @@ SpTables build() {
       t.adjacentPixels[d][m] = adj;
     }
   }
+  for (auto& p : t.pattern)
+    for (int j = 0; j < 2; ++j) p.componentMoments[j] = t.moments[p.componentMask[j]];
   return t;
 }
 }  // namespace

@@ -8,15 +8,16 @@
 
 namespace velobench {
 
-struct SpPatternInfo {
-  std::uint8_t components;      // 0 (empty), 1 or 2 connected components
-  std::array<std::uint8_t, 2> componentMask;  // the pixels of each component
-};
-
 struct SpMoments {
   std::uint8_t pixels;   // number of pixels
   std::uint8_t sumCol;   // sum of column offsets (0..1) over pixels
   std::uint8_t sumRow;   // sum of row offsets (0..3) over pixels
+};
+
+struct SpPatternInfo {
+  std::uint8_t components;      // 0 (empty), 1 or 2 connected components
+  std::array<std::uint8_t, 2> componentMask;  // the pixels of each component
+  std::array<SpMoments, 2> componentMoments;  // moments[componentMask[j]]
 };
 
 // Directions to a neighbouring SP: (dCol, dRow) in {-1,0,1}^2 without (0,0), index 0..7.

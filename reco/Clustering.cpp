@@ -117,7 +117,7 @@ void clusterSensorOnto(int sensor, std::span<const std::uint32_t> bank, const Ve
     const SpPatternInfo& p = t.pattern[mask];
     if (spIsolated(w)) {
       for (int j = 0; j < p.components; ++j) {
-        const SpMoments& m = t.moments[p.componentMask[j]];
+        const SpMoments& m = p.componentMoments[j];
         emit(float(2 * c * m.pixels + m.sumCol), float(4 * r * m.pixels + m.sumRow), float(m.pixels), minChannelOf(c, r, p.componentMask[j]), time);
       }
       continue;

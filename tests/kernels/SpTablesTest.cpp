@@ -28,6 +28,17 @@ TEST(SpTables, AgreeWithBruteForcePixelClusteringForEveryPattern) {
     const auto ref = referenceClusters(banks, g, {.keepPixels = true});
     ASSERT_EQ(int(ref.size()), t.pattern[m].components) << "mask " << m;
     ASSERT_EQ(t.moments[m].pixels, __builtin_popcount(m));
+    // Each component's moments, as the isolated SPs read them, from its own pixels.
+    for (int j = 0; j < t.pattern[m].components; ++j) {
+      const int c = t.pattern[m].componentMask[j];
+      int sumCol = 0, sumRow = 0;
+      for (int bit = 0; bit < 8; ++bit)
+        if (c >> bit & 1) sumCol += bit >> 2, sumRow += bit & 3;
+      const SpMoments& mo = t.pattern[m].componentMoments[j];
+      ASSERT_EQ(mo.pixels, __builtin_popcount(c)) << "mask " << m << " component " << j;
+      ASSERT_EQ(mo.sumCol, sumCol) << "mask " << m << " component " << j;
+      ASSERT_EQ(mo.sumRow, sumRow) << "mask " << m << " component " << j;
+    }
   }
   // Adjacency: two SPs in each direction, every pair of single-pixel patterns.
   for (int d = 0; d < 8; ++d)
