@@ -212,15 +212,18 @@ inline void searchSortedPairs(const PlaneHits& p2, const TrackingParameters& par
       if (w.lo <= w.hi) addPhiRanges(thirds, p2, m ? split2 : 0, m ? p2.n : split2, w.lo, w.hi);
     }
     // Two chains of compares, over the even and the odd places of the scan (one chain is bound by
-    // the compare's latency), merged after: the lower index wins among equal scatters.
-    s::Vf best[2] = {s::setF(1e30f), s::setF(1e30f)};
+    // the compare's latency), merged after: the lower index wins among equal scatters. The lanes
+    // past the pairs start at -1, which no scatter beats (they are not stored), so the scan needs
+    // no mask.
+    const s::Vf unbeaten = s::select(tail, s::setF(1e30f), s::setF(-1.f));
+    s::Vf best[2] = {unbeaten, unbeaten};
     s::Vi bestJ[2] = {s::setI(0), s::setI(0)};
     auto step = [&](int j, int chain) {
       const s::Vf x2 = s::setF(p2.x[j]), y2 = s::setF(p2.y[j]), dz2 = s::setF(p2.z[j]) - z1;
       const s::Vf ex = x1 - x2, ey = y1 - y2;
       const s::Vf dx = s::fmadd(tx, dz2, ex), dy = s::fmadd(ty, dz2, ey);
       const s::Vf scatter = s::fmadd(dx, dx, dy * dy);
-      s::Mask better = tail & (scatter < best[chain]);
+      s::Mask better = scatter < best[chain];
       if constexpr (Timed) better = better & (s::absF(s::setF(p2.t[j]) - frame.timeAt(s::setF(p2.z[j]), tPair)) < window);
       best[chain] = s::select(better, scatter, best[chain]);
       bestJ[chain] = s::select(better, s::setI(j), bestJ[chain]);
@@ -310,14 +313,18 @@ void bestTriplets(const PlaneHits& p0, const PlaneHits& p1, const PlaneHits& p2,
     }
     // The best third hit per pair candidate k over the P2 hits [begin, end), in index order, each
     // k its own chain of compares (one chain through every k was bound by the compare's latency);
-    // storeBestTriplets merges the k in the scan's order.
+    // storeBestTriplets merges the k in the scan's order. The lanes a scan does not use start it
+    // at a best of -1, which no scatter (a sum of squares) beats, so the scan needs no mask.
     s::Vf best[N];
     s::Vi bestJ[N];
-    for (int k = 0; k < N; ++k) {
-      best[k] = s::setF(1e30f);
-      bestJ[k] = s::setI(0);
-    }
-    auto scanThirds = [&](const s::Mask (&use)[N], int begin, int end) {
+    for (int k = 0; k < N; ++k) bestJ[k] = s::setI(0);
+    auto beginScans = [&](const s::Mask (&use)[N]) {
+      for (int k = 0; k < N; ++k) best[k] = s::select(use[k], s::setF(1e30f), s::setF(-1.f));
+    };
+    auto endScans = [&](const s::Mask (&use)[N]) {
+      for (int k = 0; k < N; ++k) best[k] = s::select(use[k], best[k], s::setF(1e30f));
+    };
+    auto scanThirds = [&](int begin, int end) {
       for (int j = begin; j < end; ++j) {
         const s::Vf x2 = s::setF(p2.x[j]), y2 = s::setF(p2.y[j]), dz2 = s::setF(p2.z[j]) - z1;
         const s::Vf ex = x1 - x2, ey = y1 - y2;
@@ -330,7 +337,7 @@ void bestTriplets(const PlaneHits& p0, const PlaneHits& p1, const PlaneHits& p2,
         for (int k = 0; k < N; ++k) {
           const s::Vf dx = s::fmadd(tx[k], dz2, ex), dy = s::fmadd(ty[k], dz2, ey);
           const s::Vf scatter = s::fmadd(dx, dx, dy * dy);
-          s::Mask better = use[k] & (scatter < best[k]);
+          s::Mask better = scatter < best[k];
           if constexpr (Timed) better = better & (s::absF(t2 - frame[k].timeAt(z2, tPair[k])) < window);
           best[k] = s::select(better, scatter, best[k]);
           bestJ[k] = s::select(better, jv, bestJ[k]);
@@ -386,7 +393,9 @@ void bestTriplets(const PlaneHits& p0, const PlaneHits& p1, const PlaneHits& p2,
       PhiRanges thirds;
       for (int m = 0; m < 2; ++m)
         if (here[m].lo <= here[m].hi) addPhiRanges(thirds, p2, m ? split2 : 0, m ? p2.n : split2, here[m].lo, here[m].hi);
-      for (int q = 0; q < thirds.count; ++q) scanThirds(searchHere, thirds.begin[q], thirds.end[q]);
+      beginScans(searchHere);
+      for (int q = 0; q < thirds.count; ++q) scanThirds(thirds.begin[q], thirds.end[q]);
+      endScans(searchHere);
       for (int k = 0; k < N; ++k) {
         const int slot = k * p1.n + i;
         s::storeF(pairs.bestScatter.get() + slot, tail, best[k]);
@@ -394,7 +403,9 @@ void bestTriplets(const PlaneHits& p0, const PlaneHits& p1, const PlaneHits& p2,
       }
       continue;  // the staged ones searched below, and all merged, when every pair is staged
     }
-    scanThirds(valid, 0, p2.n);
+    beginScans(valid);
+    scanThirds(0, p2.n);
+    endScans(valid);
     storeBestTriplets<N>(best, bestJ, cand.index, tail, maxScatter, sc, i);
   }
   if (pairsSorted) {
