@@ -492,10 +492,10 @@ void seedTriplets(PlaneHits& p0, PlaneHits& p1, PlaneHits& p2, const TrackingPar
     acceptSeedsBestFirst(p0, p1, p2, ws.seeds);
     const int before = out.n;
     emitSeeds<Timed>(p0, p1, p2, ws.seeds, ws, out);
+    if (out.n == before) return;  // no seed taken: no hit flagged
     removeUsedHits<Timed>(p0);
     removeUsedHits<Timed>(p1);
     removeUsedHits<Timed>(p2);
-    if (out.n == before) return;
   }
 }
 
