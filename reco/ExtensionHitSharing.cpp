@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "events/FlightTime.h"
 #include "reco/PhiRanges.h"
@@ -81,11 +82,11 @@ void shareExtensionHits(const Candidates& in, PlaneHits& plane, float maxScatter
     }
     for (int q = 0; q < r.count; ++q) {
       for (int j = r.begin[q]; j < r.end[q]; ++j) {
-        if (plane.used[j]) continue;
-        if (timeWindow > 0 && !(std::abs(time.beamTime(plane.z[j], plane.t[j]) - time.t) < timeWindow)) continue;
+        // A taken (or out-of-time) hit scores no scatter instead of skipping the hit on a branch.
+        const bool excluded = plane.used[j] != 0 || (timeWindow > 0 && !(std::abs(time.beamTime(plane.z[j], plane.t[j]) - time.t) < timeWindow));
         const float dz = plane.z[j] - in.z1[i];
         const float dx = tx * dz + (in.x1[i] - plane.x[j]), dy = ty * dz + (in.y1[i] - plane.y[j]);
-        const float scatter = dx * dx + dy * dy;
+        const float scatter = excluded ? std::numeric_limits<float>::infinity() : dx * dx + dy * dy;
         if (scatter < best) {
           best = scatter;
           bestJ = j;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <bit>
 #include <cstdint>
+#include <span>
 
 namespace velobench {
 
@@ -19,14 +20,18 @@ void acceptSeedsBestFirst(PlaneHits& p0, PlaneHits& p1, PlaneHits& p2, SeedChoic
   // Increasing scatter, ties by index, as one integer per seed (orderedBits: the floats' order;
   // + 0 makes a -0 a 0, equal to it as a float): the keys sort without the indirection of a
   // comparison through the scatter array.
-  c.order.clear();
+  // Every key is written and the count moves by whether the hit has a seed: no branch on it.
+  if (c.order.size() < std::size_t(p1.n)) c.order.resize(std::size_t(p1.n));
+  std::size_t seeds = 0;
   for (int i = 0; i < p1.n; ++i) {
     c.accepted[i] = 0;
     const float s = c.scatter[i] + 0.f;
-    if (s < kNoSeedScatter) c.order.push_back(std::uint64_t(orderedBits(s)) << 32 | std::uint32_t(i));
+    c.order[seeds] = std::uint64_t(orderedBits(s)) << 32 | std::uint32_t(i);
+    seeds += s < kNoSeedScatter;
   }
-  std::sort(c.order.begin(), c.order.end());
-  for (const std::uint64_t key : c.order) {
+  const auto keys = std::span(c.order).first(seeds);
+  std::sort(keys.begin(), keys.end());
+  for (const std::uint64_t key : keys) {
     const auto i = static_cast<std::int32_t>(key & 0xFFFFFFFFu);
     const std::int32_t a = c.p0[i], b = c.p2[i];
     if (p0.used[a] || p2.used[b]) continue;

@@ -32,13 +32,19 @@ int seedFromTrackFirstHits(const KernelSet& kernels, const EventHits& hits, cons
   ws.firstTx.resize(tracks.size());
   ws.firstTy.resize(tracks.size());
   for (std::size_t t = 0; t < tracks.size(); ++t) {
+    // The z of the hits found so far are kept at hand: the loops then carry no reload through
+    // the hit they chose.
     std::int32_t first = tracks.hits[tracks.offset[t]];
-    for (auto k = tracks.offset[t]; k < tracks.offset[t + 1]; ++k)
-      if (hits.z[tracks.hits[k]] < hits.z[first]) first = tracks.hits[k];
-    std::int32_t second = -1;  // the lowest hit more than 1 mm above the first (not its overlap partner)
+    float zFirst = hits.z[first];
     for (auto k = tracks.offset[t]; k < tracks.offset[t + 1]; ++k) {
       const std::int32_t h = tracks.hits[k];
-      if (hits.z[h] > hits.z[first] + 1.f && (second < 0 || hits.z[h] < hits.z[second])) second = h;
+      if (hits.z[h] < zFirst) first = h, zFirst = hits.z[h];
+    }
+    std::int32_t second = -1;  // the lowest hit more than 1 mm above the first (not its overlap partner)
+    float zSecond = std::numeric_limits<float>::infinity();
+    for (auto k = tracks.offset[t]; k < tracks.offset[t + 1]; ++k) {
+      const std::int32_t h = tracks.hits[k];
+      if (hits.z[h] > zFirst + 1.f && hits.z[h] < zSecond) second = h, zSecond = hits.z[h];
     }
     ws.firstHit[t] = first;
     ws.firstTx[t] = ws.firstTy[t] = kNoSlope;

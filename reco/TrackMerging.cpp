@@ -6,21 +6,24 @@
 namespace velobench {
 
 namespace {
-// Straight line fitted (least squares) to the n hits h[0..n) of a track.
+// Straight line fitted (least squares) to the n hits h[0..n) of a track. The determinant is
+// taken times n (n szz - sz^2), so that the means and the slopes need one reciprocal each and no
+// division waits on another: this runs twice per track.
 MergeWorkspace::End fitEnd(const EventHits& hits, const std::int32_t* h, int n) {
-  double s = 0, sz = 0, szz = 0, sx = 0, sxz = 0, sy = 0, syz = 0;
+  double sz = 0, szz = 0, sx = 0, sxz = 0, sy = 0, syz = 0;
   for (int i = 0; i < n; ++i) {
     const double z = hits.z[h[i]], x = hits.x[h[i]], y = hits.y[h[i]];
-    s += 1, sz += z, szz += z * z, sx += x, sxz += x * z, sy += y, syz += y * z;
+    sz += z, szz += z * z, sx += x, sxz += x * z, sy += y, syz += y * z;
   }
-  const double zMean = sz / s, det = szz - sz * zMean;
+  const double s = n, invS = 1.0 / s, det = s * szz - sz * sz;
   MergeWorkspace::End e{};
-  e.z = static_cast<float>(zMean);
-  e.x = static_cast<float>(sx / s);
-  e.y = static_cast<float>(sy / s);
-  if (det > 1e-6) {
-    e.tx = static_cast<float>((sxz - sz * sx / s) / det);
-    e.ty = static_cast<float>((syz - sz * sy / s) / det);
+  e.z = static_cast<float>(sz * invS);
+  e.x = static_cast<float>(sx * invS);
+  e.y = static_cast<float>(sy * invS);
+  if (det > 1e-6 * s) {
+    const double invDet = 1.0 / det;
+    e.tx = static_cast<float>((s * sxz - sz * sx) * invDet);
+    e.ty = static_cast<float>((s * syz - sz * sy) * invDet);
   }
   return e;
 }
