@@ -218,7 +218,7 @@ inline void searchSortedPairs(const PlaneHits& p2, const TrackingParameters& par
     const s::Vf unbeaten = s::select(tail, s::setF(1e30f), s::setF(-1.f));
     s::Vf best[2] = {unbeaten, unbeaten};
     s::Vi bestJ[2] = {s::setI(0), s::setI(0)};
-    auto step = [&](int j, int chain) {
+    auto step = [&](int j, s::Vi jv, int chain) {
       const s::Vf x2 = s::setF(p2.x[j]), y2 = s::setF(p2.y[j]), dz2 = s::setF(p2.z[j]) - z1;
       const s::Vf ex = x1 - x2, ey = y1 - y2;
       const s::Vf dx = s::fmadd(tx, dz2, ex), dy = s::fmadd(ty, dz2, ey);
@@ -226,15 +226,17 @@ inline void searchSortedPairs(const PlaneHits& p2, const TrackingParameters& par
       s::Mask better = scatter < best[chain];
       if constexpr (Timed) better = better & (s::absF(s::setF(p2.t[j]) - frame.timeAt(s::setF(p2.z[j]), tPair)) < window);
       best[chain] = s::select(better, scatter, best[chain]);
-      bestJ[chain] = s::select(better, s::setI(j), bestJ[chain]);
+      bestJ[chain] = s::select(better, jv, bestJ[chain]);
     };
     for (int q = 0; q < thirds.count; ++q) {
       int j = thirds.begin[q];
-      for (; j + 1 < thirds.end[q]; j += 2) {
-        step(j, 0);
-        step(j + 1, 1);
+      // The indices as vectors counted along (scanThirds in bestTriplets).
+      s::Vi jEven = s::setI(j), jOdd = jEven + s::setI(1);
+      for (; j + 1 < thirds.end[q]; j += 2, jEven = jEven + s::setI(2), jOdd = jOdd + s::setI(2)) {
+        step(j, jEven, 0);
+        step(j + 1, jOdd, 1);
       }
-      if (j < thirds.end[q]) step(j, 0);
+      if (j < thirds.end[q]) step(j, jEven, 0);
     }
     const s::Mask odd = (best[1] < best[0]) | ((best[1] <= best[0]) & (bestJ[0] > bestJ[1]));
     const s::Vf bestOfBoth = s::select(odd, best[1], best[0]);
@@ -324,8 +326,10 @@ void bestTriplets(const PlaneHits& p0, const PlaneHits& p1, const PlaneHits& p2,
     auto endScans = [&](const s::Mask (&use)[N]) {
       for (int k = 0; k < N; ++k) best[k] = s::select(use[k], best[k], s::setF(1e30f));
     };
+    // The hit's index as a vector counted along (a broadcast from a register costs two operations).
     auto scanThirds = [&](int begin, int end) {
-      for (int j = begin; j < end; ++j) {
+      s::Vi jv = s::setI(begin);
+      for (int j = begin; j < end; ++j, jv = jv + s::setI(1)) {
         const s::Vf x2 = s::setF(p2.x[j]), y2 = s::setF(p2.y[j]), dz2 = s::setF(p2.z[j]) - z1;
         const s::Vf ex = x1 - x2, ey = y1 - y2;
         [[maybe_unused]] s::Vf t2 = s::setF(0.f), z2 = s::setF(0.f);
@@ -333,7 +337,6 @@ void bestTriplets(const PlaneHits& p0, const PlaneHits& p1, const PlaneHits& p2,
           t2 = s::setF(p2.t[j]);
           z2 = s::setF(p2.z[j]);
         }
-        const s::Vi jv = s::setI(j);
         for (int k = 0; k < N; ++k) {
           const s::Vf dx = s::fmadd(tx[k], dz2, ex), dy = s::fmadd(ty[k], dz2, ey);
           const s::Vf scatter = s::fmadd(dx, dx, dy * dy);
@@ -509,7 +512,8 @@ struct BestHit {
 template <bool Timed>
 void bestHitIn(const PlaneHits& plane, int begin, int end, s::Vf x1, s::Vf y1, s::Vf z1, s::Vf tx, s::Vf ty, const LaneTimeFrame& frame,
                s::Vf time, s::Vf window, BestHit& b) {
-  for (int j = begin; j < end; ++j) {
+  s::Vi jv = s::setI(begin);  // the index counted along (scanThirds in bestTriplets)
+  for (int j = begin; j < end; ++j, jv = jv + s::setI(1)) {
     const s::Vf zj = s::setF(plane.z[j]);
     const s::Vf dz = zj - z1;
     const s::Vf dx = s::fmadd(tx, dz, x1 - s::setF(plane.x[j]));
@@ -518,7 +522,7 @@ void bestHitIn(const PlaneHits& plane, int begin, int end, s::Vf x1, s::Vf y1, s
     s::Mask better = scatter < b.scatter;
     if constexpr (Timed) better = better & (s::absF(s::setF(plane.t[j]) - frame.timeAt(zj, time)) < window);
     b.scatter = s::select(better, scatter, b.scatter);
-    b.index = s::select(better, s::setI(j), b.index);
+    b.index = s::select(better, jv, b.index);
   }
 }
 

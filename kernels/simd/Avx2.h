@@ -19,6 +19,12 @@ inline constexpr const char* kName = "avx2";
 struct Vf { __m256 v; };
 struct Vi { __m256i v; };
 struct Mask { __m256 m; };
+// Compares as the compiler's vector comparisons, not the intrinsics: GCC 12 turns a vblendvps
+// into a select on the mask's sign and, from an intrinsic's mask, recomputes that sign with a
+// vpcmpgtd before every select; from its own comparison it knows the mask is all ones or zeros.
+// The same instructions otherwise (vcmpltps for a NaN is false, as _CMP_LT_OQ).
+using CompareF = float __attribute__((vector_size(32)));
+using CompareI = std::int32_t __attribute__((vector_size(32)));
 
 inline Vf loadF(const float* p) { return {_mm256_loadu_ps(p)}; }
 inline Vi loadI(const std::int32_t* p) { return {_mm256_loadu_si256(reinterpret_cast<const __m256i*>(p))}; }
@@ -27,7 +33,7 @@ inline void storeI(std::int32_t* p, Vi a) { _mm256_storeu_si256(reinterpret_cast
 inline Vf setF(float a) { return {_mm256_set1_ps(a)}; }
 inline Vi setI(std::int32_t a) { return {_mm256_set1_epi32(a)}; }
 inline Vi iota() { return {_mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7)}; }
-inline Mask firstN(int n) { return {_mm256_castsi256_ps(_mm256_cmpgt_epi32(_mm256_set1_epi32(n), iota().v))}; }
+inline Mask firstN(int n) { return {__m256(CompareI(_mm256_set1_epi32(n)) > CompareI(iota().v))}; }
 inline Vf select(Mask m, Vf a, Vf b) { return {_mm256_blendv_ps(b.v, a.v, m.m)}; }
 inline Vi select(Mask m, Vi a, Vi b) {
   return {_mm256_castps_si256(_mm256_blendv_ps(_mm256_castsi256_ps(b.v), _mm256_castsi256_ps(a.v), m.m))};
@@ -58,11 +64,11 @@ inline Vf floatOf(Vi a) { return {_mm256_castsi256_ps(a.v)}; }
 inline Vi operator&(Vi a, Vi b) { return {_mm256_and_si256(a.v, b.v)}; }
 inline Vi operator|(Vi a, Vi b) { return {_mm256_or_si256(a.v, b.v)}; }
 
-inline Mask operator<(Vf a, Vf b) { return {_mm256_cmp_ps(a.v, b.v, _CMP_LT_OQ)}; }
-inline Mask operator<=(Vf a, Vf b) { return {_mm256_cmp_ps(a.v, b.v, _CMP_LE_OQ)}; }
-inline Mask operator>(Vf a, Vf b) { return {_mm256_cmp_ps(a.v, b.v, _CMP_GT_OQ)}; }
-inline Mask operator>(Vi a, Vi b) { return {_mm256_castsi256_ps(_mm256_cmpgt_epi32(a.v, b.v))}; }
-inline Mask operator==(Vi a, Vi b) { return {_mm256_castsi256_ps(_mm256_cmpeq_epi32(a.v, b.v))}; }
+inline Mask operator<(Vf a, Vf b) { return {__m256(CompareF(a.v) < CompareF(b.v))}; }
+inline Mask operator<=(Vf a, Vf b) { return {__m256(CompareF(a.v) <= CompareF(b.v))}; }
+inline Mask operator>(Vf a, Vf b) { return {__m256(CompareF(a.v) > CompareF(b.v))}; }
+inline Mask operator>(Vi a, Vi b) { return {__m256(CompareI(a.v) > CompareI(b.v))}; }
+inline Mask operator==(Vi a, Vi b) { return {__m256(CompareI(a.v) == CompareI(b.v))}; }
 inline Mask operator&(Mask a, Mask b) { return {_mm256_and_ps(a.m, b.m)}; }
 inline Mask operator|(Mask a, Mask b) { return {_mm256_or_ps(a.m, b.m)}; }
 inline Mask andNot(Mask a, Mask b) { return {_mm256_andnot_ps(a.m, b.m)}; }

@@ -20,6 +20,10 @@ inline constexpr const char* kName = "sse";
 struct Vf { __m128 v; };
 struct Vi { __m128i v; };
 struct Mask { __m128 m; };
+// Compares as the compiler's vector comparisons: from an intrinsic's mask GCC 12 recomputes the
+// sign that blendvps selects on with a pcmpgtd before every select (Avx2.h).
+using CompareF = float __attribute__((vector_size(16)));
+using CompareI = std::int32_t __attribute__((vector_size(16)));
 
 inline Vf loadF(const float* p) { return {_mm_loadu_ps(p)}; }
 inline Vi loadI(const std::int32_t* p) { return {_mm_loadu_si128(reinterpret_cast<const __m128i*>(p))}; }
@@ -28,7 +32,7 @@ inline void storeI(std::int32_t* p, Vi a) { _mm_storeu_si128(reinterpret_cast<__
 inline Vf setF(float a) { return {_mm_set1_ps(a)}; }
 inline Vi setI(std::int32_t a) { return {_mm_set1_epi32(a)}; }
 inline Vi iota() { return {_mm_setr_epi32(0, 1, 2, 3)}; }
-inline Mask firstN(int n) { return {_mm_castsi128_ps(_mm_cmpgt_epi32(_mm_set1_epi32(n), _mm_setr_epi32(0, 1, 2, 3)))}; }
+inline Mask firstN(int n) { return {__m128(CompareI(_mm_set1_epi32(n)) > CompareI(_mm_setr_epi32(0, 1, 2, 3)))}; }
 inline Vf select(Mask m, Vf a, Vf b) { return {_mm_blendv_ps(b.v, a.v, m.m)}; }
 inline Vi select(Mask m, Vi a, Vi b) { return {_mm_castps_si128(_mm_blendv_ps(_mm_castsi128_ps(b.v), _mm_castsi128_ps(a.v), m.m))}; }
 inline std::uint32_t bits(Mask m) { return static_cast<std::uint32_t>(_mm_movemask_ps(m.m)); }
@@ -85,11 +89,11 @@ inline Vf floatOf(Vi a) { return {_mm_castsi128_ps(a.v)}; }
 inline Vi operator&(Vi a, Vi b) { return {_mm_and_si128(a.v, b.v)}; }
 inline Vi operator|(Vi a, Vi b) { return {_mm_or_si128(a.v, b.v)}; }
 
-inline Mask operator<(Vf a, Vf b) { return {_mm_cmplt_ps(a.v, b.v)}; }
-inline Mask operator<=(Vf a, Vf b) { return {_mm_cmple_ps(a.v, b.v)}; }
-inline Mask operator>(Vf a, Vf b) { return {_mm_cmpgt_ps(a.v, b.v)}; }
-inline Mask operator>(Vi a, Vi b) { return {_mm_castsi128_ps(_mm_cmpgt_epi32(a.v, b.v))}; }
-inline Mask operator==(Vi a, Vi b) { return {_mm_castsi128_ps(_mm_cmpeq_epi32(a.v, b.v))}; }
+inline Mask operator<(Vf a, Vf b) { return {__m128(CompareF(a.v) < CompareF(b.v))}; }
+inline Mask operator<=(Vf a, Vf b) { return {__m128(CompareF(a.v) <= CompareF(b.v))}; }
+inline Mask operator>(Vf a, Vf b) { return {__m128(CompareF(a.v) > CompareF(b.v))}; }
+inline Mask operator>(Vi a, Vi b) { return {__m128(CompareI(a.v) > CompareI(b.v))}; }
+inline Mask operator==(Vi a, Vi b) { return {__m128(CompareI(a.v) == CompareI(b.v))}; }
 inline Mask operator&(Mask a, Mask b) { return {_mm_and_ps(a.m, b.m)}; }
 inline Mask operator|(Mask a, Mask b) { return {_mm_or_ps(a.m, b.m)}; }
 inline Mask andNot(Mask a, Mask b) { return {_mm_andnot_ps(a.m, b.m)}; }
