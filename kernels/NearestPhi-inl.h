@@ -64,9 +64,10 @@ inline PhiCandidates<N> noPhiCandidates(int n0) {
 template <int N>
 inline void nearestInPhiOver(PhiCandidates<N>& c, s::Vf phi1, const float* phi0, int begin, int end) {
   const s::Vi distanceBits = s::setI(~c.indexMask);
-  for (int j = begin; j < end; ++j) {
+  s::Vi jv = s::setI(begin);  // the index counted along: a broadcast from a register is two operations
+  for (int j = begin; j < end; ++j, jv = jv + s::setI(1)) {
     const s::Vf d = phiDistance(phi1, s::setF(phi0[j]));
-    s::Vf key = s::floatOf((s::bitsOf(d) & distanceBits) | s::setI(j));
+    s::Vf key = s::floatOf((s::bitsOf(d) & distanceBits) | jv);
     for (int k = 0; k < N; ++k) {
       const s::Vf kept = s::minF(key, c.key[k]);
       key = s::maxF(key, c.key[k]);
