@@ -79,30 +79,32 @@ struct SelectedHits {
     for (auto* v : {&x, &y, &z}) v->resize(hits.size());
     t.resize(hits.hasTimes() ? hits.size() : 0);
     hit.resize(hits.size());
-    // Every hit is written and the count moves by the keep flag: no branch on it.
+    // Every hit's index is written and the count moves by the keep flag: no branch on it. Only
+    // the kept hits' positions are copied after, with each plane's z range and innermost radius
+    // (the same minima and maxima in any order, so before the sort by x).
     std::int32_t n = 0;
     for (int plane = 0; plane < kNumPlanes; ++plane) {
       planeStart[plane] = n;
       for (auto h = hits.planePrefix[plane]; h < hits.planePrefix[plane + 1]; ++h) {
-        x[n] = hits.x[h];
-        y[n] = hits.y[h];
-        z[n] = hits.z[h];
         hit[n] = static_cast<std::int32_t>(h);
         n += keep(static_cast<std::int32_t>(h)) ? 1 : 0;
       }
     }
     planeStart[kNumPlanes] = n;
-    byX = xOrder && n >= kXOrderMinHitsPerPlane * kNumPlanes;
-    if (byX) sortPlanesByXBin();
     for (int plane = 0; plane < kNumPlanes; ++plane) {
       float lo = 1e30f, hi = -1e30f, r2 = 1e30f;
       for (auto k = planeStart[plane]; k < planeStart[plane + 1]; ++k) {
-        lo = std::min(lo, z[k]);
-        hi = std::max(hi, z[k]);
-        r2 = std::min(r2, x[k] * x[k] + y[k] * y[k]);
+        const std::int32_t h = hit[k];
+        const float hx = hits.x[h], hy = hits.y[h], hz = hits.z[h];
+        x[k] = hx, y[k] = hy, z[k] = hz;
+        lo = std::min(lo, hz);
+        hi = std::max(hi, hz);
+        r2 = std::min(r2, hx * hx + hy * hy);
       }
       zMin[plane] = lo, zMax[plane] = hi, rMin[plane] = std::sqrt(r2);
     }
+    byX = xOrder && n >= kXOrderMinHitsPerPlane * kNumPlanes;
+    if (byX) sortPlanesByXBin();
     if (!t.empty())
       for (std::int32_t k = 0; k < n; ++k) t[k] = hits.t[hit[k]];
     available.assign(static_cast<std::size_t>(n), 1);
