@@ -33,6 +33,12 @@ struct SensorTransform {
                                      // plus the sensor's offset map when one is applied
   std::array<float, 3> translation;  // mm
   std::array<float, 9> inverse;      // M^-1: the transpose while M is a rotation
+
+  Point3 toGlobal(float localX, float localY) const {
+    const auto& r = matrix;
+    return {r[0] * localX + r[1] * localY + translation[0], r[3] * localX + r[4] * localY + translation[1],
+            r[6] * localX + r[7] * localY + translation[2]};
+  }
 };
 
 struct SensorOffsetMap;
@@ -56,8 +62,10 @@ public:
   // Inline: the clustering calls it for every cluster.
   float localXOfColumn(float meanColumn) const {
     const int cx = std::clamp(static_cast<int>(meanColumn), 0, kSensorColumns - 1);
-    return m_localX[cx] + (meanColumn - static_cast<float>(cx)) * m_xPitch[cx];
+    return localXOfColumn(cx, meanColumn - static_cast<float>(cx));
   }
+  // Same, with the whole column (0..767) and the fraction known apart.
+  float localXOfColumn(int column, float fraction) const { return m_localX[column] + fraction * m_xPitch[column]; }
   static float localYOfRow(float meanRow) { return (meanRow + 0.5f) * kPixelSize; }
   // Inverse of the above for the digitiser.
   float columnOfLocalX(float localX) const;
@@ -67,12 +75,7 @@ public:
   // an input's positions were made in. A sensor whose map is zero keeps its transform.
   VeloGeometry withSensorOffsets(const SensorOffsetMap& offsets) const;
 
-  Point3 localToGlobal(int sensor, float localX, float localY) const {
-    const auto& t = m_sensors[sensor];
-    const auto& r = t.matrix;
-    return {r[0] * localX + r[1] * localY + t.translation[0], r[3] * localX + r[4] * localY + t.translation[1],
-            r[6] * localX + r[7] * localY + t.translation[2]};
-  }
+  Point3 localToGlobal(int sensor, float localX, float localY) const { return m_sensors[sensor].toGlobal(localX, localY); }
   Point3 globalToLocal(int sensor, Point3 global) const;  // z = distance from the sensor plane
 
 private:

@@ -51,7 +51,12 @@ SpTables build() {
     }
   }
   for (auto& p : t.pattern)
-    for (int j = 0; j < 2; ++j) p.componentMoments[j] = t.moments[p.componentMask[j]];
+    for (int j = 0; j < p.components && j < 2; ++j) {
+      const SpMoments& mo = p.componentMoments[j] = t.moments[p.componentMask[j]];
+      const int column = mo.sumCol / mo.pixels;  // 1 only when every pixel is in the second column
+      p.componentCentroid[j] = {std::uint8_t(column), float(mo.sumCol - column * mo.pixels) / float(mo.pixels),
+                                float(mo.sumRow) / float(mo.pixels)};
+    }
   return t;
 }
 }  // namespace

@@ -14,10 +14,19 @@ struct SpMoments {
   std::uint8_t sumRow;   // sum of row offsets (0..3) over pixels
 };
 
+// A component's mean pixel position within its SP, split as the geometry's column tables want
+// it (column + fraction), so that an isolated SP's cluster needs no division.
+struct SpCentroid {
+  std::uint8_t column;   // whole part of the mean column offset: 0 or 1
+  float columnFraction;  // the rest, in [0, 1)
+  float row;             // mean row offset, 0..3
+};
+
 struct SpPatternInfo {
   std::uint8_t components;      // 0 (empty), 1 or 2 connected components
   std::array<std::uint8_t, 2> componentMask;  // the pixels of each component
   std::array<SpMoments, 2> componentMoments;  // moments[componentMask[j]]
+  std::array<SpCentroid, 2> componentCentroid;  // from componentMoments[j]
 };
 
 // Directions to a neighbouring SP: (dCol, dRow) in {-1,0,1}^2 without (0,0), index 0..7.

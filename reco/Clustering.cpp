@@ -74,17 +74,28 @@ void clusterSensorOnto(int sensor, std::span<const std::uint32_t> bank, const Ve
   std::uint64_t* const occupied = ws.occupied.data();
   std::uint64_t* const linked = ws.linked.data();
 
+  // Copies in locals: the stores of the module bytes may alias anything, and would have every
+  // cluster reload the transform and the stage's pointers.
+  const SensorTransform transform = geometry.sensor(sensor);
+  float* const outX = out.x.data();
+  float* const outY = out.y.data();
+  float* const outZ = out.z.data();
+  float* const outT = out.t.data();
+  std::int32_t* const outId = out.id.data();
+  std::uint8_t* const outModule = out.module.data();
+  std::size_t nOut = out.n;
+  auto place = [&](float localX, float localY, std::uint32_t minChannel, float time) {
+    const Point3 g = transform.toGlobal(localX, localY);
+    const std::size_t k = nOut++;
+    outX[k] = g.x;
+    outY[k] = g.y;
+    outZ[k] = g.z;
+    outId[k] = static_cast<std::int32_t>(minChannel);
+    outModule[k] = module;
+    if constexpr (Timed) outT[k] = time;
+  };
   auto emit = [&](float sumCol, float sumRow, float n, std::uint32_t minChannel, float time) {
-    const float lx = geometry.localXOfColumn(sumCol / n);
-    const float ly = VeloGeometry::localYOfRow(sumRow / n);
-    const Point3 g = geometry.localToGlobal(sensor, lx, ly);
-    const std::size_t k = out.n++;
-    out.x[k] = g.x;
-    out.y[k] = g.y;
-    out.z[k] = g.z;
-    out.id[k] = static_cast<std::int32_t>(minChannel);
-    out.module[k] = module;
-    if constexpr (Timed) out.t[k] = time;
+    place(geometry.localXOfColumn(sumCol / n), VeloGeometry::localYOfRow(sumRow / n), minChannel, time);
   };
   auto minChannelOf = [&](int spCol, int spRow, std::uint8_t mask) {
     const int bit = __builtin_ctz(mask);
@@ -116,9 +127,11 @@ void clusterSensorOnto(int sensor, std::span<const std::uint32_t> bank, const Ve
     const float time = Timed ? times[k] : 0.f;
     const SpPatternInfo& p = t.pattern[mask];
     if (spIsolated(w)) {
+      // The centroid from the table: no division, and the column known before any arithmetic.
       for (int j = 0; j < p.components; ++j) {
-        const SpMoments& m = p.componentMoments[j];
-        emit(float(2 * c * m.pixels + m.sumCol), float(4 * r * m.pixels + m.sumRow), float(m.pixels), minChannelOf(c, r, p.componentMask[j]), time);
+        const SpCentroid& centroid = p.componentCentroid[j];
+        place(geometry.localXOfColumn(2 * c + centroid.column, centroid.columnFraction),
+              VeloGeometry::localYOfRow(float(4 * r) + centroid.row), minChannelOf(c, r, p.componentMask[j]), time);
       }
       continue;
     }
@@ -178,6 +191,7 @@ void clusterSensorOnto(int sensor, std::span<const std::uint32_t> bank, const Ve
   }
   for (std::size_t i = 0; i < nSub; ++i)
     if (parent[i] == std::int32_t(i)) emit(float(sums[i].sumCol), float(sums[i].sumRow), float(sums[i].pixels), sums[i].minChannel, sums[i].minTime);
+  out.n = nOut;
 
   // Leave the columns empty for the next sensor, touching only those used (the grid is read only
   // where a column's bit is set).

@@ -38,6 +38,14 @@ TEST(SpTables, AgreeWithBruteForcePixelClusteringForEveryPattern) {
       ASSERT_EQ(mo.pixels, __builtin_popcount(c)) << "mask " << m << " component " << j;
       ASSERT_EQ(mo.sumCol, sumCol) << "mask " << m << " component " << j;
       ASSERT_EQ(mo.sumRow, sumRow) << "mask " << m << " component " << j;
+      // The centroid as whole column, fraction and row: their sum is the pixels' mean.
+      const SpCentroid& ce = t.pattern[m].componentCentroid[j];
+      const double pixels = __builtin_popcount(c);
+      ASSERT_LE(ce.column, 1) << "mask " << m << " component " << j;
+      ASSERT_GE(ce.columnFraction, 0.f);
+      ASSERT_LT(ce.columnFraction, 1.f);
+      ASSERT_NEAR(ce.column + ce.columnFraction, sumCol / pixels, 1e-6) << "mask " << m << " component " << j;
+      ASSERT_NEAR(ce.row, sumRow / pixels, 1e-6) << "mask " << m << " component " << j;
     }
   }
   // Adjacency: two SPs in each direction, every pair of single-pixel patterns.
