@@ -6,6 +6,7 @@
 // compiler fuses the products into the sums, so the states differ from the scalar and SSE
 // backends' in the last bits.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -106,13 +107,23 @@ inline void fitTracks(const EventHits& h, const TrackList& tracks, FitWorkspace&
   const int nTracks = static_cast<int>(tracks.size());
   out.resize(tracks.size());
   auto& block = ws.block;
+  // Each lane's track on its own (the same states in any grouping): grouped by length, a stable
+  // counting sort.
+  auto lengthOf = [&](int t) { return static_cast<std::int32_t>(tracks.offset[t + 1] - tracks.offset[t]); };
+  auto binOf = [&](int t) { return std::min<int>(lengthOf(t), FitWorkspace::kLengthBins - 1); };
+  auto& order = ws.byLength;
+  order.resize(tracks.size());
+  std::array<int, FitWorkspace::kLengthBins + 1> start{};
+  for (int t = 0; t < nTracks; ++t) ++start[binOf(t) + 1];
+  for (int b = 0; b < FitWorkspace::kLengthBins; ++b) start[b + 1] += start[b];
+  for (int t = 0; t < nTracks; ++t) order[start[binOf(t)]++] = t;
   for (int first = 0; first < nTracks; first += L) {
     const int lanes = std::min(L, nTracks - first);
     alignas(64) std::int32_t length[L] = {};
     alignas(64) std::int32_t backward[L] = {};
     int longest = 2;
     for (int l = 0; l < lanes; ++l) {
-      length[l] = static_cast<std::int32_t>(tracks.offset[first + l + 1] - tracks.offset[first + l]);
+      length[l] = lengthOf(order[first + l]);
       longest = std::max(longest, int(length[l]));
     }
     block.ensure(longest, L);
@@ -121,7 +132,7 @@ inline void fitTracks(const EventHits& h, const TrackList& tracks, FitWorkspace&
     // track of fewer than 2 hits is not fitted, its lane given a line of two hits.
     for (int l = 0; l < L; ++l) {
       const int n = length[l];
-      const std::int32_t* hits = l < lanes ? tracks.hits.data() + tracks.offset[first + l] : nullptr;
+      const std::int32_t* hits = l < lanes ? tracks.hits.data() + tracks.offset[order[first + l]] : nullptr;
       for (int k = 0; k < longest; ++k) {
         float ux = 0.f, uy = 0.f, uz = float(k), dx = 0.f, dy = 0.f, dz = float(k);
         if (n >= 2) {
@@ -175,7 +186,7 @@ inline void fitTracks(const EventHits& h, const TrackList& tracks, FitWorkspace&
     alignas(64) float chi2s[L];
     s::storeF(chi2s, chi2);
     for (int l = 0; l < lanes; ++l) {
-      FittedTrack& f = out[std::size_t(first + l)];
+      FittedTrack& f = out[std::size_t(order[first + l])];
       if (length[l] < 2) {
         f = {};
         continue;

@@ -46,6 +46,10 @@ struct FitWorkspace {
     }
   };
   LaneBlock block;
+  // The tracks by length, shortest first (a block's steps run to its longest track, so blocks of
+  // mixed lengths would leave most lanes idle); lengths from kLengthBins - 1 share the last bin.
+  static constexpr int kLengthBins = 32;
+  std::vector<std::int32_t> byLength;
 };
 
 }  // namespace velobench

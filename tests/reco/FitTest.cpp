@@ -139,3 +139,43 @@ TEST_P(EveryBackend, FitOfRealTracksAgreesWithTheScalarBackend) {
   }
   EXPECT_GT(fitted, 1000u);
 }
+
+TEST_P(EveryBackend, EachTrackOfABatchFitsAsItWouldAlone) {
+  // The lanes of a block are independent tracks, so a track's states cannot depend on which
+  // tracks share its block (the fit groups them by length): the batch equals each track fitted
+  // alone, to the bit.
+  SensorOffsetMap offsets;
+  const auto events = loadEvents(dataPath("bsphiphi.vpev"), dataPath("velo_geometry.bin"), 3, &offsets);
+  const auto geometry = VeloGeometry::load(dataPath("velo_geometry.bin")).withSensorOffsets(offsets);
+  Reconstruction reco(geometry, PipelineConfig{});
+  FitWorkspace ws;
+  std::vector<FittedTrack> batch, alone;
+  std::size_t compared = 0;
+  for (const auto& ev : events) {
+    reco.run(ev);
+    const TrackList& tracks = reco.tracks();
+    tracker().fitTracks(reco.hits(), tracks, ws, batch);
+    ASSERT_EQ(batch.size(), tracks.size());
+    for (std::size_t t = 0; t < tracks.size(); ++t) {
+      TrackList one;
+      one.hits.assign(tracks.hits.begin() + tracks.offset[t], tracks.hits.begin() + tracks.offset[t + 1]);
+      one.offset.push_back(static_cast<std::uint32_t>(one.hits.size()));
+      tracker().fitTracks(reco.hits(), one, ws, alone);
+      ASSERT_EQ(alone.size(), 1u);
+      const FittedTrack &a = batch[t], &b = alone[0];
+      ASSERT_EQ(a.backward, b.backward) << "track " << t;
+      ASSERT_EQ(a.chi2, b.chi2) << "track " << t;
+      for (auto [p, q] : {std::pair{&a.beam, &b.beam}, std::pair{&a.end, &b.end}}) {
+        ASSERT_EQ(p->x, q->x) << "track " << t;
+        ASSERT_EQ(p->y, q->y) << "track " << t;
+        ASSERT_EQ(p->z, q->z) << "track " << t;
+        ASSERT_EQ(p->tx, q->tx) << "track " << t;
+        ASSERT_EQ(p->ty, q->ty) << "track " << t;
+        ASSERT_EQ(p->covX, q->covX) << "track " << t;
+        ASSERT_EQ(p->covTx, q->covTx) << "track " << t;
+      }
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 100u);
+}
