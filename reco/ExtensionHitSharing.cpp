@@ -38,11 +38,14 @@ void shareExtensionHits(const Candidates& in, PlaneHits& plane, float maxScatter
   // that candidate + 1 until the step ends (removeUsedHits only asks for non-zero).
   c.order.clear();  // the candidates that lost their hit
   // The candidates with a hit first, compacted without a branch (about half have one, so a branch
-  // on it is mispredicted as often as not).
-  int withHit = 0;
+  // on it is mispredicted as often as not), and those with an overlap hit too, for the end.
+  int withHit = 0, withOverlap = 0;
   for (int i = 0; i < in.n; ++i) {
+    const bool hit = c.best[i] < maxScatter;
     c.withHit[withHit] = i;
-    withHit += c.best[i] < maxScatter;
+    c.withOverlap[withOverlap] = i;
+    withHit += hit;
+    withOverlap += hit & (c.other[i] < maxScatterOverlap);
   }
   for (int k = 0; k < withHit; ++k) {
     const int i = c.withHit[k];
@@ -99,9 +102,10 @@ void shareExtensionHits(const Candidates& in, PlaneHits& plane, float maxScatter
     c.bestJ[i] = bestJ;
     plane.used[bestJ] = i + 1;
   }
-  // Overlap hits, in candidate order, where still free (few candidates have one: one branch on
-  // both tests).
-  for (int i = 0; i < in.n; ++i) {
+  // Overlap hits, in candidate order, where still free. Only the candidates listed at the start
+  // can have one (one that lost its hit above lost its overlap hit with it: tested again).
+  for (int k = 0; k < withOverlap; ++k) {
+    const int i = c.withOverlap[k];
     if (!(int(c.best[i] < maxScatter) & int(c.other[i] < maxScatterOverlap))) continue;
     if (plane.used[c.otherJ[i]]) {
       c.other[i] = kNoHitScatter;

@@ -43,7 +43,10 @@ void ExtensionChoices::reserve(std::size_t cap) {
   bestJ.reserve(cap);
   otherJ.reserve(cap);
   order.reserve(cap);
-  if (withHit.size() < cap) withHit.resize(cap);
+  if (withHit.size() < cap) {
+    withHit.resize(cap);
+    withOverlap.resize(cap);
+  }
 }
 
 void TrackPool::grow() { hits.resize(std::max<std::size_t>(1024, 2 * hits.size()) + std::size_t(kMaxTrackHits)); }

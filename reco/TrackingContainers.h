@@ -104,7 +104,8 @@ struct ExtensionChoices {
   PaddedArray<float> best, other;            // squared distances; kNoHitScatter for none
   PaddedArray<std::int32_t> bestJ, otherJ;   // indices into the plane
   std::vector<std::int32_t> order;
-  std::vector<std::int32_t> withHit;  // sized by reserve: the candidates with a hit, by index
+  // Sized by reserve, by index: the candidates with a hit, and those with an overlap hit too.
+  std::vector<std::int32_t> withHit, withOverlap;
   void reserve(std::size_t cap);
 };
 
