@@ -1,6 +1,7 @@
 #include "reco/TrackingContainers.h"
 
 #include <algorithm>
+#include <numeric>
 
 #include "reco/EventHits.h"
 #include "reco/Tracking.h"
@@ -72,16 +73,15 @@ void collectFinishedTracks(TrackingWorkspace& ws, TrackList& out) {
 void loadPlane(const EventHits& h, int plane, PlaneHits& p) {
   const int begin = static_cast<int>(h.planePrefix[plane]), n = static_cast<int>(h.planePrefix[plane + 1]) - begin;
   p.reserve(static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i) {
-    p.x[i] = h.x[begin + i];
-    p.y[i] = h.y[begin + i];
-    p.z[i] = h.z[begin + i];
-    p.phi[i] = h.phi[begin + i];
-    p.hit[i] = begin + i;
-    p.module[i] = h.module[begin + i];
-  }
-  if (h.hasTimes())
-    for (int i = 0; i < n; ++i) p.t[i] = h.t[begin + i];
+  // Column by column: in one loop the columns might overlap, for all the compiler knows, and it
+  // copied them a value at a time.
+  std::copy_n(h.x.data() + begin, n, p.x.get());
+  std::copy_n(h.y.data() + begin, n, p.y.get());
+  std::copy_n(h.z.data() + begin, n, p.z.get());
+  std::copy_n(h.phi.data() + begin, n, p.phi.get());
+  std::copy_n(h.module.data() + begin, n, p.module.get());
+  std::iota(p.hit.get(), p.hit.get() + n, begin);
+  if (h.hasTimes()) std::copy_n(h.t.data() + begin, n, p.t.get());
   p.n = n;
   p.byPhi = false;
 }
