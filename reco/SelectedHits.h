@@ -82,12 +82,16 @@ struct SelectedHits {
     // Every hit's index is written and the count moves by the keep flag: no branch on it. Only
     // the kept hits' positions are copied after, with each plane's z range and innermost radius
     // (the same minima and maxima in any order, so before the sort by x).
+    // (The plane's bounds in locals: the stores to `hit` might change them, as far as the
+    // compiler knows, and it reloaded the end after each.)
     std::int32_t n = 0;
+    std::int32_t* kept = hit.data();
     for (int plane = 0; plane < kNumPlanes; ++plane) {
       planeStart[plane] = n;
-      for (auto h = hits.planePrefix[plane]; h < hits.planePrefix[plane + 1]; ++h) {
-        hit[n] = static_cast<std::int32_t>(h);
-        n += keep(static_cast<std::int32_t>(h)) ? 1 : 0;
+      const auto begin = static_cast<std::int32_t>(hits.planePrefix[plane]), end = static_cast<std::int32_t>(hits.planePrefix[plane + 1]);
+      for (std::int32_t h = begin; h < end; ++h) {
+        kept[n] = h;
+        n += keep(h) ? 1 : 0;
       }
     }
     planeStart[kNumPlanes] = n;

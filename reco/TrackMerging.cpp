@@ -197,18 +197,31 @@ int extendTrackEnds(const KernelSet& kernels, const EventHits& hits, const Track
   ws.length.resize(nTracks);
   ws.dropped.assign(nTracks, 0);
   ws.order.resize(nTracks);
-  for (int t = 0; t < nTracks; ++t) {
-    ws.length[t] = static_cast<std::int32_t>(tracks.offset[t + 1] - tracks.offset[t]);
-    for (auto k = tracks.offset[t]; k < tracks.offset[t + 1]; ++k) ws.owner[tracks.hits[k]] = t;
+  // With the owner, whether a hit may be taken (the last track to hold a hit is its owner): the
+  // selection then reads one flag a hit, in order, not an owner and then its length.
+  ws.mayTake.assign(hits.size(), 1);
+  {
+    // In locals: a byte store may alias anything, and the members were reloaded after each.
+    std::int32_t* owner = ws.owner.data();
+    std::int32_t* length = ws.length.data();
+    std::uint8_t* mayTake = ws.mayTake.data();
+    const std::int32_t* trackHits = tracks.hits.data();
+    const std::uint32_t* offset = tracks.offset.data();
+    for (int t = 0; t < nTracks; ++t) {
+      const std::uint32_t begin = offset[t], end = offset[t + 1];
+      length[t] = static_cast<std::int32_t>(end - begin);
+      const std::uint8_t lends = end - begin == 3;
+      for (auto k = begin; k < end; ++k) {
+        owner[trackHits[k]] = t;
+        mayTake[trackHits[k]] = lends;
+      }
+    }
   }
   // Free hits, and those of 3-hit tracks, may be taken.
   // (Without a branch: a free hit is as likely as not, and mispredicted it cost more than the copy.)
   ws.takeable.select(
       hits,
-      [&](std::int32_t h) {
-        const std::int32_t o = ws.owner[h];
-        return (o < 0) | (ws.length[std::max(o, 0)] == 3);
-      },
+      [&](std::int32_t h) { return ws.mayTake[h] != 0; },
       params.search == Search::Window);
   // Longest first, ties in track order: a counting sort on the length (capped; order among
   // the longest does not matter), which allocates nothing once warm.

@@ -38,10 +38,11 @@ struct MergeWorkspace {
   std::vector<Pair> pairs;
   TrackList merged;
   // End extension: the track of every hit (-1: free), tracks longest first, the added hits as
-  // (track, hit) pairs, then grouped per track.
+  // (track, hit) pairs, then grouped per track; per hit, whether it may be taken (free, or on a
+  // 3-hit track).
   std::vector<std::int32_t> owner, order, length, addedHead, addedTail, headStart, tailStart, fill, headHits, tailHits;
   SelectedHits takeable;  // the hits an end may take: free, or on a 3-hit track
-  std::vector<std::uint8_t> dropped;
+  std::vector<std::uint8_t> dropped, mayTake;
 };
 
 // Joins split tracks of `tracks` in place. Returns the number of joins made.
