@@ -103,9 +103,14 @@ int mergeSplitTracks(const EventHits& hits, const TrackingParameters& params, Me
     ++joins;
   }
   // Chains in traversal order; the planes strictly decrease along a chain, so none is a cycle.
+  // The tracks joined to none are copied in runs.
   auto& out = ws.merged;
   out.clear();
+  int run = 0;
   for (int t = 0; t < nTracks; ++t) {
+    if (ws.prev[t] < 0 && ws.next[t] < 0) continue;
+    out.appendFrom(tracks, run, t);
+    run = t + 1;
     if (ws.prev[t] >= 0) continue;
     float scatter = 0;
     for (int u = t; u >= 0; u = ws.next[u]) {
@@ -115,6 +120,7 @@ int mergeSplitTracks(const EventHits& hits, const TrackingParameters& params, Me
     out.offset.push_back(static_cast<std::uint32_t>(out.hits.size()));
     out.scatter.push_back(scatter);
   }
+  out.appendFrom(tracks, run, nTracks);
   std::swap(out, tracks);
   return joins;
 }
@@ -243,9 +249,14 @@ int extendTrackEnds(const KernelSet& kernels, const EventHits& hits, const Track
   // Rebuild in traversal order: new head hits (largest z first), the old hits, new tail hits.
   groupByTrack(ws.addedHead, nTracks, ws.headStart, ws.fill, ws.headHits);
   groupByTrack(ws.addedTail, nTracks, ws.tailStart, ws.fill, ws.tailHits);
+  // The tracks left as they were are copied in runs.
   auto& out = ws.merged;
   out.clear();
+  int run = 0;
   for (int t = 0; t < nTracks; ++t) {
+    if (!ws.dropped[t] && ws.headStart[t + 1] == ws.headStart[t] && ws.tailStart[t + 1] == ws.tailStart[t]) continue;
+    out.appendFrom(tracks, run, t);
+    run = t + 1;
     if (ws.dropped[t]) continue;
     for (auto k = ws.headStart[t + 1]; k-- > ws.headStart[t];) out.hits.push_back(ws.headHits[k]);
     out.hits.insert(out.hits.end(), tracks.hits.begin() + tracks.offset[t], tracks.hits.begin() + tracks.offset[t + 1]);
@@ -253,6 +264,7 @@ int extendTrackEnds(const KernelSet& kernels, const EventHits& hits, const Track
     out.offset.push_back(static_cast<std::uint32_t>(out.hits.size()));
     out.scatter.push_back(tracks.scatter[t]);
   }
+  out.appendFrom(tracks, run, nTracks);
   std::swap(out, tracks);
   return added;
 }

@@ -26,6 +26,15 @@ struct TrackList {
     hits.clear();
     scatter.clear();
   }
+  // Appends tracks [first, last) of `in` as they are, their hits in one copy: the steps that
+  // rebuild a list change few tracks, and a copy per track cost more than the copying.
+  void appendFrom(const TrackList& in, std::size_t first, std::size_t last) {
+    if (first >= last) return;
+    const std::uint32_t from = in.offset[first], base = static_cast<std::uint32_t>(hits.size());
+    hits.insert(hits.end(), in.hits.begin() + from, in.hits.begin() + in.offset[last]);
+    for (std::size_t t = first; t < last; ++t) offset.push_back(base + (in.offset[t + 1] - from));
+    scatter.insert(scatter.end(), in.scatter.begin() + static_cast<std::ptrdiff_t>(first), in.scatter.begin() + static_cast<std::ptrdiff_t>(last));
+  }
 };
 
 struct TrackingWorkspace {

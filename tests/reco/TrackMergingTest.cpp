@@ -43,6 +43,43 @@ TEST(TrackMerging, JoinsTheSegmentsOfOneLineAndNothingElse) {
   EXPECT_EQ(tracksOf(again), before);
 }
 
+TEST(TrackList, AppendFromCopiesARunOfTracksWithTheirOffsetsAndScatters) {
+  TrackList in;
+  for (const auto& hits : std::vector<std::vector<std::int32_t>>{{1, 2, 3}, {4, 5}, {6, 7, 8, 9}, {10}}) addTrack(in, hits);
+  in.scatter = {0.5f, 1.5f, 2.5f, 3.5f};
+  TrackList out;
+  addTrack(out, {20, 21});
+  out.scatter[0] = 9.f;
+  out.appendFrom(in, 1, 3);
+  out.appendFrom(in, 2, 2);  // an empty run
+  EXPECT_EQ(out.offset, (std::vector<std::uint32_t>{0, 2, 4, 8}));
+  EXPECT_EQ(out.hits, (std::vector<std::int32_t>{20, 21, 4, 5, 6, 7, 8, 9}));
+  EXPECT_EQ(out.scatter, (std::vector<float>{9.f, 1.5f, 2.5f}));
+}
+
+TEST(TrackMerging, KeepsTheOrderOfTheTracksAndAJoinedTrackSumsTheScatters) {
+  // Line 0 split at plane 18/17 and joined; the others are left as they were, in their order,
+  // the joined track where its upstream segment was.
+  const LineEvent ev({{{1.f, 0.05f, 0.f, 0.02f}}, {{-3.f, -0.04f, 2.f, 0.01f}}, {{4.f, 0.01f, -6.f, 0.f}}});
+  TrackList tracks;
+  addTrack(tracks, ev.segment(1, 25, 20));
+  addTrack(tracks, ev.segment(0, 25, 18));
+  addTrack(tracks, ev.segment(2, 24, 15));
+  addTrack(tracks, ev.segment(0, 17, 10));
+  addTrack(tracks, ev.segment(1, 12, 5));
+  tracks.scatter = {1.f, 2.f, 3.f, 4.f, 5.f};
+  TrackingParameters params;
+  MergeWorkspace ws;
+  ASSERT_EQ(mergeSplitTracks(ev.hits, params, ws, tracks), 1);
+  ASSERT_EQ(tracks.size(), 4u);
+  auto joined = ev.segment(0, 25, 18);
+  for (std::int32_t h : ev.segment(0, 17, 10)) joined.push_back(h);
+  const std::vector<std::vector<std::int32_t>> expected{ev.segment(1, 25, 20), joined, ev.segment(2, 24, 15), ev.segment(1, 12, 5)};
+  for (std::size_t t = 0; t < expected.size(); ++t)
+    EXPECT_EQ(std::vector<std::int32_t>(tracks.hits.begin() + tracks.offset[t], tracks.hits.begin() + tracks.offset[t + 1]), expected[t]) << t;
+  EXPECT_EQ(tracks.scatter, (std::vector<float>{1.f, 6.f, 3.f, 5.f}));
+}
+
 TEST(TrackMerging, SegmentsWhoseSlopesFallInNeighbouringBinsAreJoined) {
   // The heads are binned by slope (bins 2 x 0.004 wide, edges at multiples of 0.008). Three pairs
   // of lines meet at the middle of the gap between planes 18 and 17: the upstream segment's slope
