@@ -90,6 +90,7 @@ int seedFromTrackFirstHits(const KernelSet& kernels, const EventHits& hits, cons
       const auto [jBegin, jEnd] = f.xRange(plane - 1, cx + std::min({0.f, e0, e1, e2, e3}) - 1e-3f, cx + std::max({0.f, e0, e1, e2, e3}) + 1e-3f);
       const int passing = kernels.hitsInCone(f.x.data() + jBegin, f.y.data() + jBegin, f.z.data() + jBegin, jEnd - jBegin, cx, cy, cz, mx,
                                              my, wx, wy, ws.passingB.data());
+      if (passing == 0) continue;  // two thirds of the first hits on the MDF events, 0.42 at K = 4 overlays
       // The x part of the cut, (vx da - ux dc)^2 < cut da^2 with v = c - b, u = a - b, puts ax
       // within bx + da (vx +- sqrt(cut)) / dc: linear in da = az - bz, so over the z range of
       // plane p its ends are at the range's ends (2 um of slack for rounding).
