@@ -64,6 +64,8 @@ inline int closestHit(const float* x, const float* y, const float* z, const std:
   s::Vi bestJ = s::setI(-1);
   if (gate) closestHitScan<true>(x, y, z, available, n, fromX, fromY, fromZ, tx, ty, gate, best, bestJ);
   else closestHitScan<false>(x, y, z, available, n, fromX, fromY, fromZ, tx, ty, gate, best, bestJ);
+  // Most searches find nothing (96% of the end extension's on the MDF events).
+  if (s::none(best < s::setF(maxScatter))) return -1;
   // The lanes stored once (not a store per lane read): the closest, the lowest index among ties.
   alignas(64) float laneBest[s::kLanes];
   alignas(64) std::int32_t laneJ[s::kLanes];
