@@ -8,8 +8,10 @@ namespace velobench {
 namespace {
 // Straight line fitted (least squares) to the n hits h[0..n) of a track. The determinant is
 // taken times n (n szz - sz^2), so that the means and the slopes need one reciprocal each and no
-// division waits on another: this runs twice per track.
-MergeWorkspace::End fitEnd(const EventHits& hits, const std::int32_t* h, int n) {
+// division waits on another: this runs twice per track. Inlined: called, it returned the End
+// through the stack, and the copy read it back whole before its fields' stores had landed (a
+// failed store forwarding, twice per track).
+[[gnu::always_inline]] inline MergeWorkspace::End fitEnd(const EventHits& hits, const std::int32_t* h, int n) {
   double sz = 0, szz = 0, sx = 0, sxz = 0, sy = 0, syz = 0;
   for (int i = 0; i < n; ++i) {
     const double z = hits.z[h[i]], x = hits.x[h[i]], y = hits.y[h[i]];
