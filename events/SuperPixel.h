@@ -4,6 +4,8 @@
 // Pixel bit i of the mask is pixel (column 2*spCol + (i >> 2), row 4*spRow + (i & 3)).
 #include <cstdint>
 
+#include "events/Geometry.h"
+
 namespace velobench {
 
 inline constexpr int kSpRows = 64;
@@ -33,10 +35,12 @@ constexpr bool spReservedBitsClear(std::uint32_t w) { return (w & 0x7F800000u) =
 constexpr int pixelColumnInSp(int bit) { return bit >> 2; }
 constexpr int pixelRowInSp(int bit) { return bit & 3; }
 
-// LHCb VPChannelID layout: row bits 0-7, column within chip 8-15, chip 16-17, sensor 18-25.
+// LHCb VPChannelID layout: row bits 0-7, column within chip 8-15, chip 16-17, sensor 18-25. The
+// chip (column / 256) sits just above the column within it, so the sensor's column (0..767) is
+// bits 8-17 whole: one shift, which the clustering does for every cluster.
+static_assert(kSensorColumns <= 1024 && kSensorRows <= 256, "a column fills bits 8-17 of a channel id, a row bits 0-7");
 constexpr std::uint32_t channelId(int sensor, int column, int row) {
-  return std::uint32_t(row) | (std::uint32_t(column & 0xFF) << 8) | (std::uint32_t(column >> 8) << 16) |
-         (std::uint32_t(sensor) << 18);
+  return std::uint32_t(row) | (std::uint32_t(column) << 8) | (std::uint32_t(sensor) << 18);
 }
 constexpr int channelSensor(std::uint32_t id) { return int(id >> 18); }
 constexpr int channelColumn(std::uint32_t id) { return int(((id >> 16) & 3u) * 256 + ((id >> 8) & 0xFFu)); }

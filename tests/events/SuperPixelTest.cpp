@@ -25,4 +25,6 @@ TEST(SuperPixel, EncodeDecodeAsDocumented) {
   EXPECT_EQ(channelSensor(id), 201);
   EXPECT_EQ(channelColumn(id), 700);
   EXPECT_EQ(channelRow(id), 255);
+  // LHCb's VPChannelID fields: column 700 is chip 2 (bits 16-17), column 188 within it (bits 8-15).
+  EXPECT_EQ(id, 255u | (188u << 8) | (2u << 16) | (201u << 18));
 }
