@@ -170,10 +170,13 @@ void clusterSensorOnto(int sensor, std::span<const std::uint32_t> bank, const Ve
     }
     // Same-SP components are never connected (that is what split them).
   }
-  // Sums at the roots: a root comes before the rest of its cluster, so it starts the sums.
+  // Sums at the roots: a root comes before the rest of its cluster, so it starts the sums. A
+  // parent never comes after its child, so in this order a sub-SP's parent already points at
+  // the root: one read, no search.
   ClusterSums* const sums = ws.sums.data();
   for (std::size_t i = 0; i < nSub; ++i) {
-    const auto root = findRoot(std::int32_t(i));
+    const std::int32_t root = parent[parent[i]];
+    parent[i] = root;
     const int c = columnOfCell(subs[i].cell), r = rowOfCell(subs[i].cell);
     const SpMoments& m = t.moments[subs[i].mask];
     const ClusterSums own{std::uint32_t(2 * c * m.pixels + m.sumCol), std::uint32_t(4 * r * m.pixels + m.sumRow), m.pixels,

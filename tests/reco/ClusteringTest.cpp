@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numeric>
 #include <random>
+#include <string>
 
 #include "events/MdfReader.h"
 #include "events/ReferenceClustering.h"
@@ -16,31 +17,67 @@
 using namespace velobench;
 using namespace velobench::test;
 
+namespace {
+// The same clusters as the reference pixel clustering: the same channel ids, and the same
+// positions for each.
+void expectSameClustersAsReference(const RawBanks& banks, const VeloGeometry& g, ClusteringWorkspace& ws, const char* what) {
+  EventHits hits;
+  const auto summary = clusterEvent(banks, g, ws, hits);
+  EXPECT_EQ(summary.errors.total(), 0u) << what;
+  auto ref = referenceClusters(banks, g);
+  ASSERT_EQ(hits.size(), ref.size()) << what;
+  std::vector<std::uint32_t> a(hits.id.begin(), hits.id.end()), b;
+  for (auto& r : ref) b.push_back(r.channel);
+  std::sort(a.begin(), a.end());
+  std::sort(b.begin(), b.end());
+  ASSERT_EQ(a, b) << what;
+  std::sort(ref.begin(), ref.end(), [](auto& x, auto& y) { return x.channel < y.channel; });
+  for (std::size_t i = 0; i < hits.size(); ++i) {
+    const auto it = std::lower_bound(ref.begin(), ref.end(), std::uint32_t(hits.id[i]),
+                                     [](const ReferenceCluster& r, std::uint32_t c) { return r.channel < c; });
+    ASSERT_NEAR(hits.x[i], it->x, 1e-4) << what;
+    ASSERT_NEAR(hits.y[i], it->y, 1e-4) << what;
+  }
+}
+}  // namespace
+
 TEST(Clustering, MatchesReferenceOnEverySensorOfTheRealMdfEvents) {
   const VeloGeometry g = VeloGeometry::load(dataPath("velo_geometry.bin"));
   MdfReader mdf(dataPath("minbias_2018_10events.mdf"));
   ClusteringWorkspace ws;
-  EventHits hits;
   for (std::size_t e = 0; e < mdf.eventCount(); ++e) {
     const Event ev = mdf.vpEvent(e);
-    const auto summary = clusterEvent(ev.banks, g, ws, hits);
-    EXPECT_EQ(summary.errors.total(), 0u);
-    auto ref = referenceClusters(ev.banks, g);
-    ASSERT_EQ(hits.size(), ref.size()) << "event " << e;
-    std::vector<std::uint32_t> a(hits.id.begin(), hits.id.end()), b;
-    for (auto& r : ref) b.push_back(r.channel);
-    std::sort(a.begin(), a.end());
-    std::sort(b.begin(), b.end());
-    ASSERT_EQ(a, b);
-    // Same positions for the same cluster ids.
-    std::sort(ref.begin(), ref.end(), [](auto& x, auto& y) { return x.channel < y.channel; });
-    for (std::size_t i = 0; i < hits.size(); ++i) {
-      const auto it = std::lower_bound(ref.begin(), ref.end(), std::uint32_t(hits.id[i]),
-                                       [](const ReferenceCluster& r, std::uint32_t c) { return r.channel < c; });
-      ASSERT_NEAR(hits.x[i], it->x, 1e-4);
-      ASSERT_NEAR(hits.y[i], it->y, 1e-4);
-    }
+    expectSameClustersAsReference(ev.banks, g, ws, ("event " + std::to_string(e)).c_str());
   }
+}
+
+TEST(Clustering, MatchesReferenceWhateverTheOrderOfTheWords) {
+  // The union-find takes a cluster's first sub-SP as its root and resolves the roots in one pass
+  // in bank order; that must hold in any order of the words, not only the front end's.
+  const VeloGeometry g = VeloGeometry::load(dataPath("velo_geometry.bin"));
+  MdfReader mdf(dataPath("minbias_2018_10events.mdf"));
+  ClusteringWorkspace ws;
+  std::mt19937 rng(7);
+  for (std::size_t e = 0; e < mdf.eventCount(); ++e) {
+    Event ev = mdf.vpEvent(e);
+    for (int sensor = 0; sensor < kNumSensors; ++sensor) {
+      auto* first = ev.banks.words.data() + ev.banks.offset[sensor];
+      auto* end = ev.banks.words.data() + ev.banks.offset[sensor + 1];
+      if (end - first > 2) std::shuffle(first + 1, end, rng);  // word 0 is the count
+    }
+    expectSameClustersAsReference(ev.banks, g, ws, ("shuffled event " + std::to_string(e)).c_str());
+  }
+  // One cluster through 120 SPs (a staircase of pixels over columns 0 to 239 of the first chip),
+  // its words last to first:
+  // every union joins a new SP to the tree grown so far from the far end.
+  SuperPixelMasks stair;
+  for (int col = 0; col < 240; ++col) stair.addPixel(5, col, 40 + col / 3);
+  RawBanks banks = stair.toBanks();
+  auto* first = banks.words.data() + banks.offset[5];
+  std::reverse(first + 1, banks.words.data() + banks.offset[6]);
+  expectSameClustersAsReference(banks, g, ws, "reversed staircase");
+  EventHits hits;
+  EXPECT_EQ(clusterEvent(banks, g, ws, hits).clusters, 1u);
 }
 
 TEST(Clustering, CountsBadBanksInsteadOfCrashing) {
