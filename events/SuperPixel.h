@@ -18,14 +18,16 @@ struct SuperPixel {
   bool isolated;
 };
 
+inline constexpr std::uint32_t kSpIsolatedBit = 0x80000000u;  // set by the front end: no SP around is hit
+
 constexpr std::uint32_t encodeSuperPixel(SuperPixel sp) {
   return std::uint32_t(sp.mask) | (std::uint32_t(sp.row & 0x3Fu) << 8) | (std::uint32_t(sp.column & 0x1FFu) << 14) |
-         (sp.isolated ? 0x80000000u : 0u);
+         (sp.isolated ? kSpIsolatedBit : 0u);
 }
 constexpr std::uint8_t spMask(std::uint32_t w) { return std::uint8_t(w & 0xFFu); }
 constexpr int spRow(std::uint32_t w) { return int((w >> 8) & 0x3Fu); }
 constexpr int spColumn(std::uint32_t w) { return int((w >> 14) & 0x1FFu); }
-constexpr bool spIsolated(std::uint32_t w) { return (w >> 31) != 0; }
+constexpr bool spIsolated(std::uint32_t w) { return (w & kSpIsolatedBit) != 0; }
 constexpr SuperPixel decodeSuperPixel(std::uint32_t w) {
   return {spMask(w), std::uint8_t(spRow(w)), std::uint16_t(spColumn(w)), spIsolated(w)};
 }

@@ -15,6 +15,7 @@
 #include "events/EventFile.h"
 #include "events/MdfReader.h"
 #include "events/ReferenceClustering.h"
+#include "events/SuperPixel.h"
 #include "harness/Counters.h"
 #include "harness/DataPath.h"
 #include "harness/FrequencyProbe.h"
@@ -382,6 +383,26 @@ void clusteringTables(benchmark::State& state) {
   perItem(state, sps);
 }
 
+// The same events with the front end's isolated flags cleared: every SP goes through the grid and
+// the union-find, and the clusters are the same. Against sp_clustering/tables, what the flag buys.
+void clusteringWithoutIsolatedFlags(benchmark::State& state) {
+  auto& in = inputs();
+  std::vector<RawBanks> unflagged;
+  std::int64_t sps = 0;
+  for (const auto& ev : in.mdf) {
+    RawBanks banks = ev.banks;
+    for (int sensor = 0; sensor < kNumSensors; ++sensor)
+      for (auto k = banks.offset[sensor] + 1; k < banks.offset[sensor + 1]; ++k) banks.words[k] &= ~kSpIsolatedBit;
+    sps += banks.superPixelCount();
+    unflagged.push_back(std::move(banks));
+  }
+  ClusteringWorkspace ws;
+  EventHits hits;
+  for (auto _ : state)
+    for (const auto& banks : unflagged) benchmark::DoNotOptimize(clusterEvent(banks, in.geometry, ws, hits).clusters);
+  perItem(state, sps);
+}
+
 void clusteringReference(benchmark::State& state) {
   auto& in = inputs();
   std::int64_t sps = 0;
@@ -523,6 +544,7 @@ int main(int argc, char** argv) {
   }
   benchmark::RegisterBenchmark("atan2/peer/std_atan2", atan2Std);
   benchmark::RegisterBenchmark("sp_clustering/tables", clusteringTables);
+  benchmark::RegisterBenchmark("sp_clustering/tables/no_isolated_flags", clusteringWithoutIsolatedFlags);
   benchmark::RegisterBenchmark("sp_clustering/peer/reference_pixels", clusteringReference);
   benchmark::AddCustomContext("scalar_autovectorised", scalarAutoVectorised() ? "yes" : "no");
   for (Backend b : kAllBackends) benchmark::AddCustomContext(std::string("flags_") + backendName(b), backendCompileFlags(b));
