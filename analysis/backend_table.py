@@ -64,6 +64,12 @@ def fmt(x, spec):
     return format(x, spec) if x is not None else "-"
 
 
+def refuse(message):
+    """Bad input: one line on stderr, exit status 2, as velobench itself."""
+    print(f"velobench: {message}", file=sys.stderr)
+    return 2
+
+
 def main(argv):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("results")
@@ -72,11 +78,11 @@ def main(argv):
     try:
         rows = table(results.load(a.results))
     except results.ResultsError as e:
-        raise SystemExit(str(e))
+        return refuse(str(e))
     except (KeyError, TypeError, ValueError) as e:
-        raise SystemExit(f"{a.results}: not a complete results file ({e.__class__.__name__}: {e})")
+        return refuse(f"{a.results}: not a complete results file ({e.__class__.__name__}: {e})")
     if not rows:
-        raise SystemExit(f"{a.results}: no measured cells")
+        return refuse(f"{a.results}: no measured cells")
     last = None
     for r in rows:
         if r["group"] != last:

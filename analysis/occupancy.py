@@ -6,6 +6,7 @@ cost linear in the hits, 2 one that tests every pair.
 
     /usr/bin/python3 analysis/occupancy.py RESULTS.json...   prints the points and exponents
 """
+import argparse
 import math
 import statistics
 import sys
@@ -102,10 +103,20 @@ def label(key):
     return f"{'' if tracker == 'simd' else tracker + '/'}{backend}/t{threads}/N{n}/p{processes}/{source}" + (variant if tracker == "simd" else "")
 
 
-def main(paths):
-    found = curves([results.load(p) for p in paths])
+def main(argv):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("results", nargs="+", help="results files (velobench run or matrix --json)")
+    a = ap.parse_args(argv)
+    try:
+        found = curves([results.load(p) for p in a.results])
+    except results.ResultsError as e:
+        print(f"velobench: {e}", file=sys.stderr)
+        return 2
+    except (KeyError, TypeError, ValueError) as e:
+        print(f"velobench: {' '.join(a.results)}: not complete results files ({e.__class__.__name__}: {e})", file=sys.stderr)
+        return 2
     if not found:
-        print("no curve: give cells at two or more occupancies (velobench matrix --pileup-mix 1,2,4,8, or several samples)")
+        print("no curve: give cells at two or more occupancies (velobench matrix --pileup-mix 1,2,4,8, or several samples)", file=sys.stderr)
         return 1
     for key, c in found.items():
         print(label(key))

@@ -15,8 +15,14 @@ class ResultsError(Exception):
 def load(path):
     path = pathlib.Path(path)
     try:
-        data = json.loads(path.read_text())
-    except (OSError, ValueError) as e:
+        text = path.read_text()
+    except OSError as e:
+        raise ResultsError(f"{path}: cannot be read ({e.strerror or e.__class__.__name__})") from None
+    except UnicodeDecodeError:
+        raise ResultsError(f"{path}: not readable as JSON (not UTF-8 text)") from None
+    try:
+        data = json.loads(text)
+    except ValueError as e:
         raise ResultsError(f"{path}: not readable as JSON ({e.__class__.__name__})") from None
     if not isinstance(data, dict) or data.get("schema") != SCHEMA:
         raise ResultsError(f"{path}: not a VeloBench results file (no \"schema\": \"{SCHEMA}\")")

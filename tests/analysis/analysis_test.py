@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """analysis/backend_table.py and analysis/results.py on hand-made results files: ratios within
-rounds, the ratio of medians without rounds, the schema version check, bad input."""
+rounds, the ratio of medians without rounds, the schema version check, bad input (also that of
+analysis/occupancy.py)."""
 import json
 import os
 import subprocess
@@ -54,6 +55,32 @@ with tempfile.TemporaryDirectory() as d:
     r = run(p)
     check("bad JSON: non-zero exit and one line naming the file", r.returncode != 0 and "m.json" in r.stderr and len(r.stderr.strip().splitlines()) == 1)
     r = run(os.path.join(d, "missing.json"))
-    check("missing file is refused", r.returncode != 0 and "missing.json" in r.stderr)
+    check("missing file: exit 2 and one line saying it cannot be read", r.returncode == 2 and "missing.json: cannot be read" in r.stderr
+          and len(r.stderr.strip().splitlines()) == 1)
+    open(p, "wb").write(bytes(range(128, 256)))
+    r = run(p)
+    check("a binary file: exit 2 and one line naming the file", r.returncode == 2 and "m.json" in r.stderr and len(r.stderr.strip().splitlines()) == 1)
+    json.dump(results_file([]), open(p, "w"))
+    r = run(p)
+    check("no measured cells: exit 2 and one line", r.returncode == 2 and "m.json: no measured cells" in r.stderr and len(r.stderr.strip().splitlines()) == 1)
+
+    # analysis/occupancy.py: the same refusals, and its usage.
+    occupancy = os.path.join(src, "analysis", "occupancy.py")
+    occ = lambda *args: subprocess.run([sys.executable, occupancy, *args], capture_output=True, text=True)
+    r = occ("--help")
+    check("occupancy --help: usage, exit 0", r.returncode == 0 and r.stdout.startswith("usage:"))
+    r = occ(os.path.join(d, "missing.json"))
+    check("occupancy, missing file: exit 2, one line", r.returncode == 2 and "missing.json: cannot be read" in r.stderr and len(r.stderr.strip().splitlines()) == 1)
+    open(p, "w").write("{\"schema\": ")
+    r = occ(p)
+    check("occupancy, bad JSON: exit 2, one line", r.returncode == 2 and "m.json" in r.stderr and len(r.stderr.strip().splitlines()) == 1)
+    partial = cell("avx2", [400.0], 0.5, 0.25)
+    partial["occupancy"] = {"hits_per_event": 1800}  # no pileup_mix
+    json.dump(results_file([partial]), open(p, "w"))
+    r = occ(p)
+    check("occupancy, a cell's occupancy incomplete: exit 2, one line", r.returncode == 2 and "m.json" in r.stderr and len(r.stderr.strip().splitlines()) == 1)
+    json.dump(results_file([cell("avx2", [400.0], 0.5, 0.25)]), open(p, "w"))
+    r = occ(p)
+    check("occupancy, no cell at two occupancies: exit 1, said", r.returncode == 1 and "no curve" in r.stderr)
 
 sys.exit(1 if failures else 0)
