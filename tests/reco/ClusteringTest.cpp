@@ -68,8 +68,7 @@ TEST(Clustering, MatchesReferenceWhateverTheOrderOfTheWords) {
     expectSameClustersAsReference(ev.banks, g, ws, ("shuffled event " + std::to_string(e)).c_str());
   }
   // One cluster through 120 SPs (a staircase of pixels over columns 0 to 239 of the first chip),
-  // its words last to first:
-  // every union joins a new SP to the tree grown so far from the far end.
+  // its words last to first: every union joins a new SP to the tree grown so far from the far end.
   SuperPixelMasks stair;
   for (int col = 0; col < 240; ++col) stair.addPixel(5, col, 40 + col / 3);
   RawBanks banks = stair.toBanks();
