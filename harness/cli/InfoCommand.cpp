@@ -7,6 +7,7 @@
 #include "events/Error.h"
 #include "events/EventFile.h"
 #include "events/ReferenceClustering.h"
+#include "events/SuperPixel.h"
 #include "harness/cli/Commands.h"
 #include "harness/ResultsWriter.h"
 #include "reco/Clustering.h"
@@ -49,7 +50,7 @@ void addInfoCommand(CLI::App& app, Common& common) {
       banks += ev.banks.bankCount();
       for (int s = 0; s < kNumSensors; ++s) {
         const auto b = ev.banks.bank(s);
-        for (std::size_t k = 1; k < b.size() && k <= b[0]; ++k) isolated += b[k] >> 31;
+        for (std::size_t k = 1; k < b.size() && k <= b[0]; ++k) isolated += spIsolated(b[k]);
       }
       const auto ref = referenceClusters(ev.banks, geometry);
       refClusters += ref.size();
