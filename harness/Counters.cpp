@@ -103,6 +103,20 @@ const char* counterSourceName(CounterSource s) {
   }
 }
 
+std::string describeCounters(const std::vector<CounterInfo>& counters) {
+  if (counters.empty()) return "none";
+  std::string out;
+  for (const CounterSource source : {CounterSource::Papi, CounterSource::PerfEvent, CounterSource::Unavailable}) {
+    std::string names;
+    for (const auto& c : counters)
+      if (c.source == source) names += (names.empty() ? "" : ", ") + c.name;
+    if (names.empty()) continue;
+    out += (out.empty() ? "" : "; ") + std::string(counterSourceName(source)) + ": " + names;
+    if (source == CounterSource::Unavailable) out += " (velobench probe says why)";
+  }
+  return out;
+}
+
 std::vector<std::string> defaultCounterNames() {
   std::vector<std::string> out;
   for (const auto& k : kKnown) out.push_back(k.name);

@@ -21,6 +21,11 @@ struct CounterInfo {
   std::string detail;  // the event it maps to, or why it is unavailable
 };
 
+// One line for a person, the counters grouped by source in the order given: "papi: cycles,
+// instructions; perf_event: task-clock; unavailable: llc-misses (velobench probe says why)";
+// "none" for an empty list. The results file keeps every counter's source and reason.
+std::string describeCounters(const std::vector<CounterInfo>& counters);
+
 // The default list: cycles, instructions, ref-cycles, branch-misses, l1d-misses, llc-misses,
 // task-clock, context-switches, cpu-migrations, page-faults.
 std::vector<std::string> defaultCounterNames();

@@ -20,6 +20,7 @@
 #include "harness/CellResult.h"
 #include "events/ByteReader.h"
 #include "harness/Checksum.h"
+#include "harness/Counters.h"
 #include "harness/FrequencyProbe.h"
 #include "harness/GbenchJson.h"
 #include "harness/ResultsFile.h"
@@ -263,6 +264,7 @@ void addMatrixCommand(CLI::App& app, Common& common) {
         for (const auto& pu : machine.pus) all.push_back(pu.os);
         results["machine"] = machineJson(machine, counters, probeFrequencies(all, 0.002));
         results["build"] = buildJson();
+        std::printf("counters: %s\n", describeCounters(counters.counters()).c_str());
       }
       results["input"] = {{"file", o.input}, {"checksum", inputChecksum}};
       results["matrix"] = {{"options", o.canonical()}, {"seed", o.seed}, {"binary_checksum", binaryChecksum}, {"input_checksum", inputChecksum}};

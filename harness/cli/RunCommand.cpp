@@ -12,6 +12,7 @@
 #include "events/Error.h"
 #include "harness/CellResult.h"
 #include "harness/Clock.h"
+#include "harness/Counters.h"
 #include "harness/EventSource.h"
 #include "harness/FrequencyProbe.h"
 #include "harness/GbenchJson.h"
@@ -272,6 +273,7 @@ void addRunCommand(CLI::App& app, Common& common) {
     if (last.contains("frequency"))
       std::printf("frequency (scalar probe, median over the plan's PUs): %.2f GHz before, %.2f GHz after\n",
                   last["frequency"]["before"]["median_ghz"]["scalar"].get<double>(), last["frequency"]["after"]["median_ghz"]["scalar"].get<double>());
+    if (o.instrumentation) std::printf("counters: %s\n", describeCounters(counters.counters()).c_str());
     std::printf("binding: %s\n", last.value("binding_verified", false) ? "every worker on its planned PUs (read back and sampled)" : "NOT as planned");
     for (const auto& f : cell["flags"]) std::printf("flag: %s\n", f.get<std::string>().c_str());
     if (last.value("bank_errors", 0)) std::printf("bank errors: %d\n", last.value("bank_errors", 0));

@@ -19,6 +19,18 @@ TEST(Counters, EveryCounterHasASourceOrAReason) {
   EXPECT_NE(unknown.counters()[0].detail.find("PAPI"), std::string::npos);
 }
 
+TEST(Counters, DescribedBySourceInTheOrderGiven) {
+  const std::vector<CounterInfo> counters = {{"task-clock", CounterSource::PerfEvent, "software event"},
+                                             {"cycles", CounterSource::Unavailable, "PAPI (...)"},
+                                             {"PAPI_TOT_INS", CounterSource::Papi, "preset"},
+                                             {"page-faults", CounterSource::PerfEvent, "software event"},
+                                             {"llc-misses", CounterSource::Unavailable, "PAPI (...)"}};
+  EXPECT_EQ(describeCounters(counters),
+            "papi: PAPI_TOT_INS; perf_event: task-clock, page-faults; unavailable: cycles, llc-misses (velobench probe says why)");
+  EXPECT_EQ(describeCounters({counters[0]}), "perf_event: task-clock");
+  EXPECT_EQ(describeCounters({}), "none");
+}
+
 TEST(Counters, TaskClockCountsABusyThread) {
   const CounterPlan plan({"task-clock", "page-faults"});
   if (plan.counters()[0].source == CounterSource::Unavailable) GTEST_SKIP() << "no task-clock here: " << plan.counters()[0].detail;

@@ -36,8 +36,18 @@ check "an N that is not compiled in is refused" "[ $? -eq 2 ] && grep -q 'N = 5 
 check "validate --explain writes the losses" "$py -c 'import json; j=json.load(open(\"$tmp/explain.json\")); l=j[\"losses\"]; assert set(l)=={\"clones\",\"missed\",\"last_hit_lost\",\"fakes_by_hits\"} and l[\"missed\"][\"total\"]>=l[\"missed\"][\"no_seed\"]'"
 check "dump-tracks has every event" "$py -c 'import json; j=json.load(open(\"$tmp/tracks.json\")); assert len(j[\"events\"])==10 and len(j[\"events\"][0][\"tracks\"])>0'"
 
-"$vb" run --input "$src/data/minbias.vpev" --events 300 --json "$tmp/run.json" >/dev/null
+"$vb" run --input "$src/data/minbias.vpev" --events 300 --json "$tmp/run.json" >"$tmp/run.txt"
 check "run exits 0" "[ $? -eq 0 ]"
+# What the run counted and what it lacks, on the console: every counter of the results file on
+# the counters line, under the source the file gives it.
+check "run prints each counter under its source" "$py -c '
+import json, re
+line = [l for l in open(\"$tmp/run.txt\") if l.startswith(\"counters: \")]
+assert len(line) == 1, line
+groups = dict(g.split(\": \") for g in line[0][len(\"counters: \"):].split(\" (\")[0].strip().split(\"; \"))
+for c in json.load(open(\"$tmp/run.json\"))[\"machine\"][\"counters\"]:
+    assert c[\"name\"] in groups[c[\"source\"]].split(\", \"), (c, groups)
+'"
 check "run JSON keys" "$py -c 'import json; j=json.load(open(\"$tmp/run.json\")); c=j[\"cells\"][0]; r=c[\"repetitions\"][0]; assert j[\"kind\"]==\"run\" and r[\"events_per_s\"]>0 and c[\"config\"][\"threads\"]==1 and c[\"config\"][\"candidates\"]==3 and r[\"events\"]==300 and c[\"tracks\"]>0; assert set(r[\"stage_seconds\"])=={\"preparation\",\"seeding\",\"extending\",\"merging\",\"fit\"}'"
 
 "$vb" validate --input "$src/data/bsphiphi.vpev" --max-events 10 --tracker sbp-fast --json "$tmp/sbp.json" >/dev/null
