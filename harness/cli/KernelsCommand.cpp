@@ -8,6 +8,7 @@
 #include "harness/ResultsFile.h"
 #include "harness/ResultsWriter.h"
 #include "harness/RunContext.h"
+#include "harness/cli/FiniteRange.h"
 #include "harness/cli/Commands.h"
 #include "harness/cli/KernelsRun.h"
 
@@ -23,7 +24,7 @@ void addKernelsCommand(CLI::App& app, Common& common) {
   auto* cmd = app.add_subcommand("kernels", "Kernel benchmarks (velobench-kernels) pinned, with counters and frequencies, into a results file");
   cmd->add_option("--filter", opt->filter, "Benchmarks matching this regex")->capture_default_str();
   cmd->add_option("--repetitions,-r", opt->repetitions, "Repetitions")->capture_default_str()->check(CLI::Range(1, 100));
-  cmd->add_option("--min-time", opt->minTime, "Seconds per benchmark repetition")->capture_default_str();
+  cmd->add_option("--min-time", opt->minTime, "Seconds per benchmark repetition")->capture_default_str()->check(finiteRange(0.001, 3600.0));
   cmd->add_option("--out,-o", opt->out, "Results file")->required();
   cmd->add_option("--gbench-json", opt->gbench, "Also write Google Benchmark's JSON");
   cmd->callback([opt, &common] {

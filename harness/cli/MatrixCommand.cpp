@@ -29,6 +29,7 @@
 #include "harness/Statistics.h"
 #include "harness/ResultsWriter.h"
 #include "harness/RunContext.h"
+#include "harness/cli/FiniteRange.h"
 #include "harness/cli/ChildProcess.h"
 #include "harness/cli/Commands.h"
 #include "harness/cli/KernelsRun.h"
@@ -120,13 +121,13 @@ void addMatrixCommand(CLI::App& app, Common& common) {
                   "4D tracking's time windows in ns (comma-separated, e.g. 0,0.1; default: the preset's; used only where the events have hit times)");
   cmd->add_option("--time-resolution", opt->timeResolution, "Every cell's time resolution on the SP times, ns (velobench run --time-resolution)")
       ->capture_default_str()
-      ->check(CLI::Range(0.0, 1e3));
+      ->check(finiteRange(0.0, 1e3));
   cmd->add_option("--instrumentation", opt->instrumentation, "on, off or on,off (event and stage times, counters)")->capture_default_str();
   cmd->add_option("--repetitions,-r", opt->repetitions, "Repetitions of every cell, interleaved")->capture_default_str()->check(CLI::Range(1, 1000));
   cmd->add_option("--events,-e", opt->events, "Events per process and repetition (default as velobench run)")->check(CLI::Range(0.0, 1e8));
   cmd->add_option("--min-time", opt->minTime,
                   "Events enough for about this many seconds per repetition (velobench run --min-time; --events the least): the fast cells run more events")
-      ->check(CLI::Range(0.0, 3600.0));
+      ->check(finiteRange(0.0, 3600.0));
   cmd->add_option("--trackers,--tracker", opt->tracker,
                   "Trackers: simd, sbp-fast, sbp-best (comma-separated; the Search by Pair cells run once, on the scalar backend and the first N: "
                   "it is scalar code without N)")
@@ -135,8 +136,12 @@ void addMatrixCommand(CLI::App& app, Common& common) {
   cmd->add_option("--gec", opt->gec, "Global event cut (as velobench run)")->capture_default_str();
   cmd->add_option("--kernels", opt->kernels, "Also run the kernel benchmarks matching this regex (velobench-kernels) into the file");
   cmd->add_option("--seed", opt->seed, "Seed of the cell order of each round (default: from the clock; recorded)");
-  cmd->add_option("--cv-threshold", opt->cvThreshold, "Flag cells whose repetitions spread more (coefficient of variation)")->capture_default_str();
-  cmd->add_option("--frequency-threshold", opt->frequencyThreshold, "Flag cells whose probed frequency moved more (fraction)")->capture_default_str();
+  cmd->add_option("--cv-threshold", opt->cvThreshold, "Flag cells whose repetitions spread more (coefficient of variation)")
+      ->capture_default_str()
+      ->check(finiteRange(0.0, 1e3));
+  cmd->add_option("--frequency-threshold", opt->frequencyThreshold, "Flag cells whose probed frequency moved more (fraction)")
+      ->capture_default_str()
+      ->check(finiteRange(0.0, 1e3));
   cmd->add_option("--out,-o", opt->out, "Results file (results/README.md)");
   cmd->add_option("--gbench-json", opt->gbenchJson, "Also write the cells in Google Benchmark's JSON format");
   cmd->add_flag("--resume", opt->resume, "Run only the repetitions the results file lacks (same binary, input and options)");

@@ -5,6 +5,7 @@
 
 #include "events/Error.h"
 #include "kernels/CandidateCounts.h"
+#include "harness/cli/FiniteRange.h"
 
 namespace velobench::cli {
 
@@ -46,7 +47,7 @@ void PipelineOptions::add(CLI::App* cmd, const char* defaultGec, bool withTruthT
                   "A timing front end's resolution (ns, Gaussian) on each super pixel's time (the sample's times are MC truth; 0 keeps them); "
                   "without --time-window the window widens to hypot(window, 3 sqrt(2) sigma)")
       ->capture_default_str()
-      ->check(CLI::Range(0.0, 1e3));
+      ->check(finiteRange(0.0, 1e3));
   cmd->add_option("--time-resolution-seed", timeResolution.seed, "Seed of the time errors (each event's errors depend on it and the event alone)")
       ->capture_default_str();
   cmd->add_option("--hits", hits, "raw: cluster the raw banks; mc: track the MC clusters directly")

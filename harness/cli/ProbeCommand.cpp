@@ -5,6 +5,7 @@
 #include "harness/Counters.h"
 #include "harness/FrequencyProbe.h"
 #include "harness/RunContext.h"
+#include "harness/cli/FiniteRange.h"
 #include "harness/cli/Commands.h"
 #include "topology/Topology.h"
 
@@ -19,7 +20,7 @@ void addProbeCommand(CLI::App& app, Common&) {
   auto opt = std::make_shared<Options>();
   auto* cmd = app.add_subcommand("probe", "Measure the core clock per instruction class on every PU, and check which counters can be read");
   cmd->add_flag("--json", opt->json, "Print JSON instead of text");
-  cmd->add_option("--seconds", opt->seconds, "Length of one probe")->capture_default_str()->check(CLI::Range(0.0005, 1.0));
+  cmd->add_option("--seconds", opt->seconds, "Length of one probe")->capture_default_str()->check(finiteRange(0.0005, 1.0));
   cmd->callback([opt] {
     const MachineTopology m = MachineTopology::discover();
     std::vector<int> cpus;

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "harness/Counters.h"
+#include "harness/cli/FiniteRange.h"
 
 namespace velobench::cli {
 
@@ -20,7 +21,7 @@ void RunOptions::add(CLI::App* cmd) {
       ->check(CLI::Range(0.0, 1e8));
   cmd->add_option("--min-time", minTime,
                   "Events enough for about this many seconds per repetition, at the physics pass's time per event; --events the least, default one pass (default 0: --events alone)")
-      ->check(CLI::Range(0.0, 3600.0));
+      ->check(finiteRange(0.0, 3600.0));
   cmd->add_option("--repetitions,-r", repetitions, "Repetitions (median, min, max, coefficient of variation)")
       ->capture_default_str()
       ->check(CLI::Range(1, 1000));
@@ -32,9 +33,12 @@ void RunOptions::add(CLI::App* cmd) {
       ->capture_default_str();
   cmd->add_flag("!--no-probe", probe, "Skip the frequency probes around each repetition");
   cmd->add_flag("!--no-physics", physics, "Skip the validation against truth");
-  cmd->add_option("--cv-threshold", thresholds.cv, "Flag a cell whose repetitions' coefficient of variation exceeds this")->capture_default_str();
+  cmd->add_option("--cv-threshold", thresholds.cv, "Flag a cell whose repetitions' coefficient of variation exceeds this")
+      ->capture_default_str()
+      ->check(finiteRange(0.0, 1e3));
   cmd->add_option("--frequency-threshold", thresholds.frequency, "Flag a cell whose probed frequency moved by more than this fraction")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(finiteRange(0.0, 1e3));
   cmd->add_option("--json", json, "Write the results file (results/README.md) to this path");
   cmd->add_option("--gbench-json", gbenchJson, "Also write the repetitions in Google Benchmark's JSON format");
   const char* internal = "";  // not in --help: set by velobench itself

@@ -134,7 +134,9 @@ check "an MDF without VELO banks refused" "[ \$? -eq 2 ] && grep -q 'has a VELO 
 for bad in "run --events -1" "run --events 1e12" "validate --input $src/data/bsphiphi.vpev --max-events -1" "run --gec-max-sps -5" \
            "validate --input $src/data/bsphiphi.vpev --max-scatter-seeding -0.1" "validate --input $src/data/bsphiphi.vpev --max-scatter-seeding nan" \
            "validate --input $src/data/bsphiphi.vpev --seeding-rounds 0" "validate --input $src/data/bsphiphi.vpev --scan-candidates 1,3 --json $tmp/x.json" \
-           "validate --input $src/data/bsphiphi.vpev --tracker truth --explain"; do
+           "validate --input $src/data/bsphiphi.vpev --tracker truth --explain" \
+           "run --min-time nan" "run --cv-threshold -1" "run --frequency-threshold nan" "matrix --min-time inf --dry-run -o $tmp/m.json" \
+           "matrix --cv-threshold nan --dry-run -o $tmp/m.json" "kernels --min-time 0 -o $tmp/k.json" "probe --seconds nan"; do
   "$vb" $bad 2>"$tmp/err" >/dev/null
   rc=$?
   check "refused with exit 2 and one line: velobench $bad" "[ $rc -eq 2 ] && [ \$(wc -l <$tmp/err) -eq 1 ]"
