@@ -166,8 +166,14 @@ void addMatrixCommand(CLI::App& app, Common& common) {
     }
     const auto threads = parseIntList("--threads", o.threads), ns = parseIntList("--candidates", o.candidates),
                procs = parseIntList("--processes", o.processes), mixes = parseIntList("--pileup-mix", o.pileupMix);
-    for (int k : mixes)
-      if (k < 1 || k > 64) throwInputError("--pileup-mix", std::to_string(k) + " is not between 1 and 64");
+    // The bounds of velobench run's options, which each cell's run is given.
+    const auto requireWithin = [](const char* option, const std::vector<int>& values, int lo, int hi) {
+      for (int v : values)
+        if (v < lo || v > hi) throwInputError(option, std::to_string(v) + " is not between " + std::to_string(lo) + " and " + std::to_string(hi));
+    };
+    requireWithin("--threads", threads, 1, 4096);
+    requireWithin("--processes", procs, 1, 1024);
+    requireWithin("--pileup-mix", mixes, 1, 64);
     for (int n : ns)
       if (!isCompiledCandidateCount(n)) throwInputError("--candidates", "N = " + std::to_string(n) + " is not compiled in (" + candidateCountList() + ")");
     const auto sources = splitList(o.sources), instr = splitList(o.instrumentation), trackers = splitList(o.tracker), searches = splitList(o.searches);

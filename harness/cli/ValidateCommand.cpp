@@ -78,6 +78,7 @@ void addValidateCommand(CLI::App& app, Common& common) {
         throwInputError(name, "prints a table and writes no JSON: drop --json and --dump-tracks, or the scan");
     if (!opt->scan.empty() && !opt->scanTime.empty()) throwInputError("--scan-time-window", "one scan at a time: drop --scan-candidates");
     const std::vector<float> windows = opt->scanTime.empty() ? std::vector<float>{} : parseWindowList(opt->scanTime);
+    const std::vector<int> scanNs = opt->scan.empty() ? std::vector<int>{} : parseList(opt->scan);
     if (!windows.empty() && opt->pipeline.tracker != "simd") throwInputError("--scan-time-window", "scans the SIMD tracker's time window; --tracker is " + opt->pipeline.tracker);
     if (opt->pipeline.tracker == "truth" && opt->explain) throwInputError("--explain", "explains the losses of a tracker; the truth tracker has none");
     if (opt->json == "-" || opt->dump == "-") reserveStdoutForData();
@@ -141,9 +142,9 @@ void addValidateCommand(CLI::App& app, Common& common) {
                   "clusters of no listed particle)\n");
       return;
     }
-    if (!opt->scan.empty()) {
+    if (!scanNs.empty()) {
       std::printf("%4s %8s %8s %8s %8s %8s %8s\n", "N", "Velo", "Long", "From B", "From D", "Strange", "fakes");
-      for (int n : parseList(opt->scan)) {
+      for (int n : scanNs) {
         const auto [r, errs] = validateWith(n, nullptr);
         std::printf("%4d", n);
         for (int c = 0; c < kNumCategories; ++c) std::printf(" %8.2f", 100.0 * r.cut[c].efficiency());

@@ -30,8 +30,8 @@ check "README's parameter table is velobench parameters --markdown" "diff -u $tm
 VELOBENCH_BACKEND=avx9000 "$vb" run --events 10 2>"$tmp/err" >/dev/null
 rc=$?
 check "unknown VELOBENCH_BACKEND refused with exit 2, naming the valid values" "[ $rc -eq 2 ] && [ \$(wc -l <$tmp/err) -eq 1 ] && grep -q 'avx9000' $tmp/err && grep -q 'scalar, sse, avx2, avx512, avx256, avx128' $tmp/err"
-"$vb" validate --input "$src/data/bsphiphi.vpev" --max-events 2 --scan-candidates 3,5 2>"$tmp/err" >/dev/null
-check "an N that is not compiled in is refused" "[ $? -eq 2 ] && grep -q 'N = 5 is not compiled in' $tmp/err"
+"$vb" validate --input "$src/data/bsphiphi.vpev" --max-events 2 --scan-candidates 3,5 2>"$tmp/err" >"$tmp/out"
+check "an N that is not compiled in is refused before the scan starts" "[ $? -eq 2 ] && grep -q 'N = 5 is not compiled in' $tmp/err && [ ! -s $tmp/out ]"
 "$vb" validate --input "$src/data/bsphiphi.vpev" --max-events 10 --explain --json "$tmp/explain.json" >/dev/null
 check "validate --explain writes the losses" "$py -c 'import json; j=json.load(open(\"$tmp/explain.json\")); l=j[\"losses\"]; assert set(l)=={\"clones\",\"missed\",\"last_hit_lost\",\"fakes_by_hits\"} and l[\"missed\"][\"total\"]>=l[\"missed\"][\"no_seed\"]'"
 check "dump-tracks has every event" "$py -c 'import json; j=json.load(open(\"$tmp/tracks.json\")); assert len(j[\"events\"])==10 and len(j[\"events\"][0][\"tracks\"])>0'"
@@ -136,7 +136,8 @@ for bad in "run --events -1" "run --events 1e12" "validate --input $src/data/bsp
            "validate --input $src/data/bsphiphi.vpev --seeding-rounds 0" "validate --input $src/data/bsphiphi.vpev --scan-candidates 1,3 --json $tmp/x.json" \
            "validate --input $src/data/bsphiphi.vpev --tracker truth --explain" \
            "run --min-time nan" "run --cv-threshold -1" "run --frequency-threshold nan" "matrix --min-time inf --dry-run -o $tmp/m.json" \
-           "matrix --cv-threshold nan --dry-run -o $tmp/m.json" "kernels --min-time 0 -o $tmp/k.json" "probe --seconds nan"; do
+           "matrix --cv-threshold nan --dry-run -o $tmp/m.json" "kernels --min-time 0 -o $tmp/k.json" "probe --seconds nan" \
+           "matrix --threads 1,0 --dry-run -o $tmp/m.json" "matrix --processes 0 --dry-run -o $tmp/m.json"; do
   "$vb" $bad 2>"$tmp/err" >/dev/null
   rc=$?
   check "refused with exit 2 and one line: velobench $bad" "[ $rc -eq 2 ] && [ \$(wc -l <$tmp/err) -eq 1 ]"
