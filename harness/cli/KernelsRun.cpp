@@ -53,7 +53,10 @@ nlohmann::json runKernelBenchmarks(const MachineTopology& machine, const std::st
   const std::string failure = lastLine(log);
   if (!(WIFEXITED(status) && WEXITSTATUS(status) == 0)) throwInputError(exe, "failed: " + failure);
   nlohmann::json gb = nlohmann::json::parse(text.str(), nullptr, false);
-  if (gb.is_discarded() || !gb.contains("benchmarks")) throwInputError(exe, "wrote no Google Benchmark JSON");
+  // Google Benchmark exits 0 when the filter is not a regular expression or matches nothing, and
+  // writes no file; its last line says which.
+  if (gb.is_discarded() || !gb.contains("benchmarks"))
+    throwInputError("--filter", "'" + filter + "': velobench-kernels ran no benchmark (" + (failure.empty() ? "no message" : failure) + ")");
   return {{"executable", exe},
           {"filter", filter},
           {"bound_cpus", cpus},

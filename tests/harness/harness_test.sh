@@ -177,6 +177,13 @@ if [ -x "$(dirname "$vb")/velobench-kernels" ]; then
   "$vb" kernels --filter 'atan2/scalar$' -r 1 --min-time 0.01 --out "$tmp/kernels.json" --gbench-json "$tmp/kernels-gb.json" >/dev/null
   check "kernels: results file valid, pinned, harness counters and frequency per benchmark" "valid $tmp/kernels.json && $py -c 'import json; k=json.load(open(\"$tmp/kernels.json\"))[\"kernels\"]; b=k[\"benchmarks\"][0]; assert b[\"name\"]==\"atan2/scalar\" and b[\"freq_scalar_ghz\"]>0 and b[\"freq_scalar_before_ghz\"]>0 and len(k[\"bound_cpus\"])>=1'"
   check "kernels: Google Benchmark JSON" "$py -c 'import json; b=json.load(open(\"$tmp/kernels-gb.json\"))[\"benchmarks\"]; assert b[0][\"name\"]==\"atan2/scalar\" and b[0][\"time_unit\"]'"
+  # Google Benchmark exits 0 for a filter that matches nothing or is no regular expression.
+  for filter in 'no-such-kernel' '['; do
+    "$vb" kernels --filter "$filter" -r 1 --min-time 0.01 --out "$tmp/kernels-none.json" 2>"$tmp/err" >/dev/null
+    rc=$?
+    check "kernels --filter '$filter': exit 2, one line naming --filter and why, no file" \
+      "[ $rc -eq 2 ] && [ \$(wc -l <$tmp/err) -eq 1 ] && grep -q -- '--filter' $tmp/err && grep -qE 'Failed to match|Could not compile' $tmp/err && [ ! -e $tmp/kernels-none.json ]"
+  done
 fi
 
 finish harness
