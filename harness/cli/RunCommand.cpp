@@ -269,6 +269,11 @@ void addRunCommand(CLI::App& app, Common& common) {
       std::printf("stage time, summed over threads (s): preparation %.3f, seeding %.3f, extending %.3f, merging %.3f, fit %.3f\n",
                   st["preparation"].get<double>(), st["seeding"].get<double>(), st["extending"].get<double>(), st["merging"].get<double>(),
                   st["fit"].get<double>());
+      // The figure the README and the notes quote: CPU time per event in each stage.
+      const double perEvent = 1e6 / std::max<double>(1, last.value("events", 0));
+      std::printf("stage time per event (us, last repetition): preparation %.1f, seeding %.1f, extending %.1f, merging %.1f, fit %.1f\n",
+                  perEvent * st["preparation"].get<double>(), perEvent * st["seeding"].get<double>(), perEvent * st["extending"].get<double>(),
+                  perEvent * st["merging"].get<double>(), perEvent * st["fit"].get<double>());
     }
     if (last.contains("frequency"))
       std::printf("frequency (scalar probe, median over the plan's PUs): %.2f GHz before, %.2f GHz after\n",

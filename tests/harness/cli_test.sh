@@ -38,6 +38,16 @@ check "dump-tracks has every event" "$py -c 'import json; j=json.load(open(\"$tm
 
 "$vb" run --input "$src/data/minbias.vpev" --events 300 --json "$tmp/run.json" >"$tmp/run.txt"
 check "run exits 0" "[ $? -eq 0 ]"
+check "run prints each stage's time per event, the results file's stage seconds over its events" "$py -c '
+import json
+line = [l for l in open(\"$tmp/run.txt\") if l.startswith(\"stage time per event\")]
+assert len(line) == 1, line
+printed = dict(item.split() for item in line[0].split(\": \", 1)[1].split(\", \"))
+r = json.load(open(\"$tmp/run.json\"))[\"cells\"][0][\"repetitions\"][-1]
+assert set(printed) == set(r[\"stage_seconds\"]), printed
+for stage, us in printed.items():
+    assert abs(float(us) - 1e6 * r[\"stage_seconds\"][stage] / r[\"events\"]) < 0.051, (stage, us)
+'"
 # What the run counted and what it lacks, on the console: every counter of the results file on
 # the counters line, under the source the file gives it.
 check "run prints each counter under its source" "$py -c '
