@@ -129,6 +129,28 @@ void writeFilesAtomically(const std::vector<PendingOutput>& outputs) {
   }
 }
 
+void checkOutputsWritable(const std::vector<PlannedOutput>& outputs) {
+  namespace fs = std::filesystem;
+  std::vector<std::pair<std::string, std::string>> seen;  // (target, option)
+  for (const auto& o : outputs) {
+    if (o.path.empty()) continue;
+    const OutputTarget t = outputTarget(o.path);
+    if (t.kind == OutputTarget::Kind::Stdout) continue;
+    std::error_code ec;
+    const std::string same = fs::weakly_canonical(t.path, ec).string();
+    for (const auto& [target, option] : seen)
+      if (target == (ec ? t.path : same)) throwInputError(o.path, o.option + " names the file " + option + " writes");
+    seen.emplace_back(ec ? t.path : same, o.option);
+    if (t.kind == OutputTarget::Kind::Direct) {
+      if (::access(t.path.c_str(), W_OK) != 0) throwInputError(o.path, std::string("cannot be written: ") + std::strerror(errno));
+      continue;
+    }
+    const fs::path parent = fs::path(t.path).parent_path().empty() ? fs::path(".") : fs::path(t.path).parent_path();
+    if (!fs::is_directory(parent, ec)) throwInputError(o.path, "its folder " + parent.string() + " does not exist");
+    if (::access(parent.c_str(), W_OK | X_OK) != 0) throwInputError(o.path, "its folder " + parent.string() + " cannot be written: " + std::strerror(errno));
+  }
+}
+
 void writeFileAtomically(const std::string& path, std::span<const std::uint8_t> bytes) {
   writeFilesAtomically({{path, std::vector<std::uint8_t>(bytes.begin(), bytes.end())}});
 }

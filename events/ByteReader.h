@@ -76,6 +76,16 @@ struct PendingOutput {
 };
 void writeFilesAtomically(const std::vector<PendingOutput>& outputs);
 
+// Before the work that fills them (a benchmark may run for an hour): each output, named by its
+// option, must be writable as the functions above will write it (a regular file's folder exists
+// and may be written, a device opens), and no two may be the same file. InputError otherwise,
+// naming the file; empty paths are skipped.
+struct PlannedOutput {
+  std::string option;  // "--json"
+  std::string path;
+};
+void checkOutputsWritable(const std::vector<PlannedOutput>& outputs);
+
 // When an output is "-", the data must own standard output: this sends what the command prints
 // for people (stdout) to stderr from now on, and keeps the original standard output for data.
 void reserveStdoutForData();

@@ -1,6 +1,7 @@
 # Tests mirror the source folders: tests/<folder>/<Concept>Test.cpp for <folder>/<Concept>.
 add_executable(velobench_tests
   EveryBackend.cpp
+  events/ByteReaderTest.cpp
   events/DigitiserTest.cpp
   events/EventFileTest.cpp
   events/FlightTimeTest.cpp

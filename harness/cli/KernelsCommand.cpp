@@ -28,6 +28,7 @@ void addKernelsCommand(CLI::App& app, Common& common) {
   cmd->add_option("--out,-o", opt->out, "Results file")->required();
   cmd->add_option("--gbench-json", opt->gbench, "Also write Google Benchmark's JSON");
   cmd->callback([opt, &common] {
+    checkOutputsWritable({{"--out", opt->out}, {"--gbench-json", opt->gbench}});
     const MachineTopology machine = MachineTopology::discover();
     nlohmann::json results = newResults("kernels", common.arguments);
     std::vector<int> all;

@@ -151,6 +151,7 @@ void addMatrixCommand(CLI::App& app, Common& common) {
     if (o.searches.empty()) o.searches = searchName(trackingPreset(o.preset).search);  // recorded as run, for --resume
     if (o.out.empty() && !o.dryRun) throwInputError("--out", "a results file is required (or --dry-run)");
     if (o.out == "-") throwInputError("--out", "a matrix writes its file after every repetition and resumes from it: give a file, not -");
+    checkOutputsWritable({{"--out", o.out}, {"--gbench-json", o.gbenchJson}});
     if (o.gbenchJson == "-") reserveStdoutForData();
     const MachineTopology machine = MachineTopology::discover();
     const BindMode bind = parseBindMode(o.bind);

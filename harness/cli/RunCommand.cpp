@@ -114,6 +114,7 @@ void addRunCommand(CLI::App& app, Common& common) {
   opt->add(cmd);
   cmd->callback([opt, &common] {
     const RunOptions& o = *opt;
+    checkOutputsWritable({{"--json", o.json}, {"--gbench-json", o.gbenchJson}});
     if (o.json == "-" || o.gbenchJson == "-") reserveStdoutForData();
     const MachineTopology machine = MachineTopology::discover();
     const Placement plan = planPlacement(machine, o.placementRequest());

@@ -81,6 +81,7 @@ void addValidateCommand(CLI::App& app, Common& common) {
     const std::vector<int> scanNs = opt->scan.empty() ? std::vector<int>{} : parseList(opt->scan);
     if (!windows.empty() && opt->pipeline.tracker != "simd") throwInputError("--scan-time-window", "scans the SIMD tracker's time window; --tracker is " + opt->pipeline.tracker);
     if (opt->pipeline.tracker == "truth" && opt->explain) throwInputError("--explain", "explains the losses of a tracker; the truth tracker has none");
+    checkOutputsWritable({{"--json", opt->json}, {"--dump-tracks", opt->dump}});
     if (opt->json == "-" || opt->dump == "-") reserveStdoutForData();
     SensorOffsetMap offsets;  // the frame the events were made in (EventFile.h)
     std::string note;

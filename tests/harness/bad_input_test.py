@@ -207,6 +207,8 @@ def run(vb, src, tmp):
     c.case("--scan-time-window of a negative window", ["validate", "--input", str(data / "bsphiphi.vpev"), "--scan-time-window", "0.1,-1"],
            2, "is not a window", "--scan-time-window")
     c.case("--threads 0", run_ + ["--threads", "0"], 2, "--threads", "--threads")
+    c.case("--min-time nan", run_ + ["--min-time", "nan"], 2, "a finite number", "--min-time")
+    c.case("matrix --threads 0", ["matrix", "--dry-run", "--threads", "1,0"], 2, "0 is not between 1 and 4096", "--threads")
     c.case("more threads than the machine has", run_ + ["--bind", "core", "--threads", "4096"], 2, "exceed its hardware threads", "--bind")
 
     # Outputs
@@ -216,6 +218,8 @@ def run(vb, src, tmp):
     c.case("output in a missing folder", ["validate", "--input", str(data / "bsphiphi.vpev"), "--max-events", "2", "--json",
                                           str(c.out / "no" / "such" / "v.json")], 2,
            "no/such/v.json", "v.json")
+    c.case("one file for --json and --gbench-json", run_ + ["--events", "10", "--json", str(c.out / "r.json"), "--gbench-json",
+                                                          str(c.out / "." / "r.json")], 2, "--gbench-json names the file --json writes", "r.json")
     c.case("matrix --out -", ["matrix", "--out", "-", "--backends", "scalar"], 2, "give a file, not -", "--out")
     c.case("matrix --searches not a search", ["matrix", "--dry-run", "--searches", "all,nearest"], 2, "'nearest' is not all or window", "--searches")
     c.case("matrix --time-windows negative", ["matrix", "--dry-run", "--time-windows", "0,-0.1"], 2, "'-0.1' ns is not a window", "--time-windows")

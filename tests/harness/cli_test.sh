@@ -140,6 +140,14 @@ PY
 "$vb" import --format mdf -o "$tmp/novp.vpev" "$tmp/novp.mdf" 2>"$tmp/err" >/dev/null
 check "an MDF without VELO banks refused" "[ \$? -eq 2 ] && grep -q 'has a VELO (type 63) raw bank' $tmp/err && [ ! -e $tmp/novp.vpev ]"
 
+# Outputs that cannot be written are refused before the work (a benchmark may run for an hour).
+for bad in "run --json $tmp/no-such-folder/run.json" "run --json $tmp/same.json --gbench-json $tmp/same.json" \
+           "validate --input $src/data/bsphiphi.vpev --dump-tracks $tmp" "kernels --out $tmp/no-such-folder/k.json"; do
+  "$vb" $bad 2>"$tmp/err" >"$tmp/out"
+  rc=$?
+  check "refused before it runs, exit 2, one line: velobench $bad" "[ $rc -eq 2 ] && [ \$(wc -l <$tmp/err) -eq 1 ] && [ ! -s $tmp/out ] && [ ! -e $tmp/same.json ]"
+done
+
 # Options out of range: one line naming the option, exit 2.
 for bad in "run --events -1" "run --events 1e12" "validate --input $src/data/bsphiphi.vpev --max-events -1" "run --gec-max-sps -5" \
            "validate --input $src/data/bsphiphi.vpev --max-scatter-seeding -0.1" "validate --input $src/data/bsphiphi.vpev --max-scatter-seeding nan" \
