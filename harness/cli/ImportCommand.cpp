@@ -33,6 +33,7 @@ void addImportCommand(CLI::App& app, Common& common) {
           std::filesystem::path(opt->output).extension() == ".json")
         throwInputError(opt->output, "is inside the input folder it would be read from");
     }
+    checkOutputsWritable({{"--output", opt->output}});
     if (opt->output == "-") reserveStdoutForData();
     EventFileWriter writer(opt->output);
     const bool isMdf = opt->format == "mdf";
