@@ -137,10 +137,11 @@ void checkOutputsWritable(const std::vector<PlannedOutput>& outputs) {
     const OutputTarget t = outputTarget(o.path);
     if (t.kind == OutputTarget::Kind::Stdout) continue;
     std::error_code ec;
-    const std::string same = fs::weakly_canonical(t.path, ec).string();
+    const std::string canonical = fs::weakly_canonical(t.path, ec).string();
+    const std::string& file = ec ? t.path : canonical;
     for (const auto& [target, option] : seen)
-      if (target == (ec ? t.path : same)) throwInputError(o.path, o.option + " names the file " + option + " writes");
-    seen.emplace_back(ec ? t.path : same, o.option);
+      if (target == file) throwInputError(o.path, o.option + " names the file " + option + " writes");
+    seen.emplace_back(file, o.option);
     if (t.kind == OutputTarget::Kind::Direct) {
       if (::access(t.path.c_str(), W_OK) != 0) throwInputError(o.path, std::string("cannot be written: ") + std::strerror(errno));
       continue;

@@ -8,8 +8,8 @@
 #include "harness/ResultsFile.h"
 #include "harness/ResultsWriter.h"
 #include "harness/RunContext.h"
-#include "harness/cli/FiniteRange.h"
 #include "harness/cli/Commands.h"
+#include "harness/cli/FiniteRange.h"
 #include "harness/cli/KernelsRun.h"
 
 namespace velobench::cli {

@@ -4,8 +4,8 @@
 #include <cstdlib>
 
 #include "events/Error.h"
-#include "kernels/CandidateCounts.h"
 #include "harness/cli/FiniteRange.h"
+#include "kernels/CandidateCounts.h"
 
 namespace velobench::cli {
 

@@ -5,8 +5,8 @@
 #include "harness/Counters.h"
 #include "harness/FrequencyProbe.h"
 #include "harness/RunContext.h"
-#include "harness/cli/FiniteRange.h"
 #include "harness/cli/Commands.h"
+#include "harness/cli/FiniteRange.h"
 #include "topology/Topology.h"
 
 namespace velobench::cli {
