@@ -61,6 +61,7 @@ add_test(NAME allocation COMMAND velobench_allocation_test)
 
 # The Python analysis (analysis/), run with Debian's interpreter.
 add_test(NAME analysis COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/analysis/analysis_test.py ${PROJECT_SOURCE_DIR})
+add_test(NAME instructions COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/analysis/instructions_test.py ${PROJECT_SOURCE_DIR})
 
 # The harness from the command line: plans, probe, pinned runs, a matrix killed and resumed,
 # the results files against the JSON Schema (results/schema/).
