@@ -82,8 +82,8 @@ def grouped_name(name):
 
 def parse(path, event="Ir"):
     """{"self": {fn: cost}, "calls": {(caller, callee): (count, inclusive cost)}} of one event of a callgrind file
-    (the format of valgrind's docs, 'Callgrind Format Specification': compressed names, one
-    event, positions of any kind)."""
+    (the format of valgrind's docs, 'Callgrind Format Specification': compressed names, any
+    number of positions and events)."""
     names = {}
     selfcost, calls = {}, {}
     try:
@@ -93,6 +93,7 @@ def parse(path, event="Ir"):
     if not lines or not lines[0].startswith("# callgrind format") and not any(l.startswith("events:") for l in lines[:40]):
         raise ProfileError(f"{path}: not a callgrind profile (no '# callgrind format' header)")
     events = None
+    positions = 1  # 'positions: line' unless the file says otherwise ('instr line' with --dump-instr=yes)
     fn = callee = None
     pending = None  # the call count of a 'calls=' line, whose cost is on the next line
 
@@ -109,11 +110,14 @@ def parse(path, event="Ir"):
     for number, line in enumerate(lines, 1):
         if not line or line[0] == "#":
             continue
+        if line.startswith("positions:"):
+            positions = max(1, len(line.split()) - 1)
+            continue
         if line.startswith("events:"):
             events = line.split()[1:]
             if event not in events:
                 raise ProfileError(f"{path}: no {event} event (events: {' '.join(events)}; the cache and branch events need --simulate)")
-            column = 1 + events.index(event)
+            column = positions + events.index(event)
             continue
         if pending is not None:
             fields = line.split()

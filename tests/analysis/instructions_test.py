@@ -121,6 +121,11 @@ with tempfile.TemporaryDirectory() as d:
     tables = r.stdout.split("per event and hit at hits/event")
     check("--events Ir,Bcm: two tables, Bcm a tenth of Ir", r.returncode == 0 and len(tables) == 3 and row(tables[2], "total") is not None
           and row(tables[2], "total")[1] == "9.000" and row(tables[1], "total")[1] == "90.0")
+    # Two positions per cost line (--dump-instr=yes): the cost is the third field.
+    both = profile(1).replace("positions: line", "positions: instr line")
+    both = "\n".join("0x10 " + l if l[:1] in "0+*" and len(l.split()) == 2 else l for l in both.splitlines())
+    r = run(f"{write('i.callgrind', both)}:{r1}")
+    check("positions 'instr line': the same per-hit costs", r.returncode == 0 and row(r.stdout, "total") is not None and row(r.stdout, "total")[1] == "90.0")
     r = run(f"{p1}:{r1}", "--events", "D1mr")
     check("an event the profile lacks: exit 2, one line naming it", r.returncode == 2 and "no D1mr event" in r.stderr and len(r.stderr.strip().splitlines()) == 1)
 
