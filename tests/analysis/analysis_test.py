@@ -10,13 +10,8 @@ import tempfile
 
 src = sys.argv[1]
 tool = os.path.join(src, "analysis", "backend_table.py")
-failures = 0
-
-
-def check(name, ok):
-    global failures
-    print(("ok   " if ok else "FAIL ") + name)
-    failures += not ok
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from checks import check, finish  # noqa: E402
 
 
 def run(path, *extra):
@@ -83,4 +78,4 @@ with tempfile.TemporaryDirectory() as d:
     r = occ(p)
     check("occupancy, no cell at two occupancies: exit 1, said", r.returncode == 1 and "no curve" in r.stderr)
 
-sys.exit(1 if failures else 0)
+finish()

@@ -11,13 +11,8 @@ import tempfile
 
 src = sys.argv[1]
 tool = os.path.join(src, "analysis", "instructions.py")
-failures = 0
-
-
-def check(name, ok):
-    global failures
-    print(("ok   " if ok else "FAIL ") + name)
-    failures += not ok
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from checks import check, finish  # noqa: E402
 
 
 def run(*args):
@@ -156,4 +151,4 @@ for name, args, words in [("an unknown option", ["--bogus"], "unknown option --b
     r = subprocess.run(["bash", script, *args], capture_output=True, text=True)
     check(f"scripts/instructions-per-hit, {name}: exit 2, one line", r.returncode == 2 and words in r.stderr and len(r.stderr.strip().splitlines()) == 1)
 
-sys.exit(1 if failures else 0)
+finish()

@@ -2,19 +2,15 @@
 """analysis/model.py on synthetic results with a known tau and known clocks: both methods
 recover tau, each stage's own tau is what was built in, and the predictions meet the measured
 speed-ups; capacity arithmetic."""
+import os
 import pathlib
 import sys
 
 sys.path.insert(0, str(pathlib.Path(sys.argv[1]) / "analysis"))
 import model  # noqa: E402
 
-failures = 0
-
-
-def check(name, ok):
-    global failures
-    print(("ok   " if ok else "FAIL ") + name)
-    failures += not ok
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from checks import check, finish  # noqa: E402
 
 
 # The scalar run's shares of time per stage; tau is the vectorised stages' share.
@@ -105,4 +101,4 @@ for c in mixes["cells"]:
 pts = next(iter(occupancy.curves([mixes, upgrade2]).values()))["points"]
 check("occupancy: the 0.1 s K = 1 point is short, the others not",
       [p["pileup_mix"] for p in occupancy.short_points(pts)] == [1] and "K=1 at 1800 hits/event (0.10 s)" in occupancy.short_note(pts))
-sys.exit(1 if failures else 0)
+finish()

@@ -14,13 +14,8 @@ import tempfile
 src = sys.argv[1]
 tool = os.path.join(src, "analysis", "report.py")
 golden = os.path.join(src, "tests", "analysis", "data", "small-matrix.json")
-failures = 0
-
-
-def check(name, ok):
-    global failures
-    print(("ok   " if ok else "FAIL ") + name)
-    failures += not ok
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from checks import check, finish  # noqa: E402
 
 
 def run(*args):
@@ -101,4 +96,4 @@ with tempfile.TemporaryDirectory() as d:
     check("an older schema version: refused, one line naming the file and both versions",
           r.returncode == 2 and "old.json" in r.stderr and "version 0" in r.stderr and len(r.stderr.strip().splitlines()) == 1)
 
-sys.exit(1 if failures else 0)
+finish()
