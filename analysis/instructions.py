@@ -14,8 +14,8 @@ Reconstruction::run is the input's hits per event. Stages: preparation (clusterE
 hitsFromTruth, computePhi), seeding (seedTriplets), extending (the rest of findTracks: plane loads
 and the extension; '-' with the seeding where the compiler inlined the seeding, and tracking their
 sum), fit (fitTracks) and merging (the rest of Reconstruction::run: the merging stage and its
-bookkeeping). Template instantiations share a row (f<>). Functions are those Reconstruction::run reaches, with every call
-counted (some are called from elsewhere too).
+bookkeeping). Template instantiations share a row (f<>). Functions are those Reconstruction::run
+reaches, with every call counted (some are called from elsewhere too).
 
 --events picks other callgrind events: with valgrind's cache and branch simulation
 (scripts/instructions-per-hit --simulate) D1mr (first-level data read misses), DLmr (last-level
@@ -24,11 +24,10 @@ callgrind's model of a cache and a predictor, not this machine's: a hint where t
 instruction goes, not a measurement of it.
 """
 import argparse
-import json
-import math
 import re
 import sys
 
+import results
 from occupancy import exponent
 
 RUN = "velobench::Reconstruction::run"
@@ -80,10 +79,10 @@ def grouped_name(name):
     return "".join(out)
 
 
-def parse(path, event="Ir"):
-    """{"self": {fn: cost}, "calls": {(caller, callee): (count, inclusive cost)}} of one event of a callgrind file
-    (the format of valgrind's docs, 'Callgrind Format Specification': compressed names, any
-    number of positions and events)."""
+def parse(path):
+    """{"path", "events": [name], "self": {fn: [cost per event]}, "calls": {(caller, callee): (count,
+    [inclusive cost per event])}} of a callgrind file (the format of valgrind's docs, 'Callgrind
+    Format Specification': compressed names, any number of positions and events)."""
     names = {}
     selfcost, calls = {}, {}
     try:
@@ -107,6 +106,16 @@ def parse(path, event="Ir"):
             raise ProfileError(f"{path}: name ({m.group(1)}) used before it is defined")
         return names[m.group(1)]
 
+    def costs(line, number, what):
+        """The events' costs of a cost line, after its positions (0 for those it leaves out)."""
+        if events is None:
+            raise ProfileError(f"{path}: costs before the 'events:' line")
+        fields = line.split()[positions:positions + len(events)]
+        try:
+            return [int(f) for f in fields] + [0] * (len(events) - len(fields))
+        except ValueError:
+            raise ProfileError(f"{path}:{number}: {what} is not a number: {line[:60]}")
+
     for number, line in enumerate(lines, 1):
         if not line or line[0] == "#":
             continue
@@ -115,19 +124,11 @@ def parse(path, event="Ir"):
             continue
         if line.startswith("events:"):
             events = line.split()[1:]
-            if event not in events:
-                raise ProfileError(f"{path}: no {event} event (events: {' '.join(events)}; the cache and branch events need --simulate)")
-            column = positions + events.index(event)
             continue
         if pending is not None:
-            fields = line.split()
-            try:
-                cost = int(fields[column]) if len(fields) > column else 0
-            except ValueError:
-                raise ProfileError(f"{path}:{number}: a call's cost is not a number: {line[:60]}")
-            key = (fn, callee)
-            count, total = calls.get(key, (0, 0))
-            calls[key] = (count + pending, total + cost)
+            cost = costs(line, number, "a call's cost")
+            count, total = calls.get((fn, callee), (0, [0] * len(events)))
+            calls[(fn, callee)] = (count + pending, [a + b for a, b in zip(total, cost)])
             pending = None
             continue
         if line.startswith("fn="):
@@ -142,27 +143,25 @@ def parse(path, event="Ir"):
             if fn is None or callee is None:
                 raise ProfileError(f"{path}:{number}: a call outside a function")
         elif line[0] in "0123456789+-*" and fn is not None:
-            if events is None:
-                raise ProfileError(f"{path}: costs before the 'events:' line")
-            fields = line.split()
-            if len(fields) > column:
-                try:
-                    selfcost[fn] = selfcost.get(fn, 0) + int(fields[column])
-                except ValueError:
-                    raise ProfileError(f"{path}:{number}: a cost is not a number: {line[:60]}")
+            cost = costs(line, number, "a cost")
+            selfcost[fn] = [a + b for a, b in zip(selfcost.get(fn, [0] * len(events)), cost)]
         # Other lines (ob=, fl=, fi=, fe=, cob=, cfi=, summary:, totals:, ...) name no cost.
     if events is None:
         raise ProfileError(f"{path}: not a callgrind profile (no 'events:' line)")
-    return {"self": selfcost, "calls": calls}
+    return {"path": path, "events": events, "self": selfcost, "calls": calls}
 
 
-def inclusive(profile):
-    """{fn: inclusive cost}: its own cost and that of the calls it makes to other functions (a
-    call to itself, or to another function of the same short name, is already in its own)."""
-    out = dict(profile["self"])
+def inclusive(profile, event):
+    """{fn: inclusive cost of the event}: its own cost and that of the calls it makes to other
+    functions (a call to itself, or to another function of the same short name, is already in its
+    own)."""
+    if event not in profile["events"]:
+        raise ProfileError(f"{profile['path']}: no {event} event (events: {' '.join(profile['events'])}; the cache and branch events need --simulate)")
+    k = profile["events"].index(event)
+    out = {fn: cost[k] for fn, cost in profile["self"].items()}
     for (caller, callee), (_, cost) in profile["calls"].items():
         if caller != callee:
-            out[caller] = out.get(caller, 0) + cost
+            out[caller] = out.get(caller, 0) + cost[k]
     return out
 
 
@@ -199,24 +198,29 @@ def stage_costs(incl):
             "tracking": find, "merging": run - prep - find - fit, "fit": fit, "total": run}
 
 
-def point(profile_path, results_path, event="Ir"):
-    profile = parse(profile_path, event)
+def occupancy_of(results_path):
+    """(hits per event, pileup mix, sample) of a velobench run results file."""
     try:
-        data = json.load(open(results_path))
+        data = results.load(results_path)
         occ = data["cells"][0]["occupancy"]
         hits = float(occ["hits_per_event"])
         mix = occ.get("pileup_mix", 1)
         sample = data.get("input", {}).get("file", "?")
-    except OSError as e:
-        raise ProfileError(f"{results_path}: cannot read ({e.strerror})")
+    except results.ResultsError as e:
+        raise ProfileError(str(e))
     except (ValueError, KeyError, IndexError, TypeError) as e:
         raise ProfileError(f"{results_path}: not a velobench run results file with occupancy ({e.__class__.__name__}: {e})")
-    calls = run_calls(profile)
-    if calls == 0:
-        raise ProfileError(f"{profile_path}: {RUN} is never called (not a profile of velobench run?)")
     if not hits > 0:
         raise ProfileError(f"{results_path}: no hits per event")
-    incl = inclusive(profile)
+    return hits, mix, sample
+
+
+def point(profile, occupancy, event="Ir"):
+    hits, mix, sample = occupancy
+    calls = run_calls(profile)
+    if calls == 0:
+        raise ProfileError(f"{profile['path']}: {RUN} is never called (not a profile of velobench run?)")
+    incl = inclusive(profile, event)
     reached = reached_from(profile, RUN)
     per_hit = lambda cost: cost / calls / hits
     return {"hits_per_event": hits, "pileup_mix": mix, "sample": sample, "events": calls,
@@ -255,14 +259,14 @@ def main(argv):
     a = ap.parse_args(argv)
     tables = []
     try:
+        inputs = []  # each profile and results file read once, for every event
+        for spec in a.points:
+            if ":" not in spec:
+                raise ProfileError(f"{spec}: give PROFILE:RESULTS")
+            prof, res = spec.rsplit(":", 1)
+            inputs.append((parse(prof), occupancy_of(res)))
         for event in a.events.split(","):
-            pts = []
-            for spec in a.points:
-                if ":" not in spec:
-                    raise ProfileError(f"{spec}: give PROFILE:RESULTS")
-                prof, res = spec.rsplit(":", 1)
-                pts.append(point(prof, res, event))
-            tables.append((event, pts))
+            tables.append((event, [point(profile, occ, event) for profile, occ in inputs]))
     except ProfileError as e:
         print(f"velobench: {e}", file=sys.stderr)
         return 2

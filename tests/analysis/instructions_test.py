@@ -75,7 +75,7 @@ fn=(7)
 
 
 def results(hits):
-    return {"schema": "velobench-results", "cells": [{"occupancy": {"hits_per_event": hits, "pileup_mix": 1}}], "input": {"file": "x.vpev"}}
+    return {"schema": "velobench-results", "schema_version": 1, "cells": [{"occupancy": {"hits_per_event": hits, "pileup_mix": 1}}], "input": {"file": "x.vpev"}}
 
 
 def row(out, name):
@@ -134,7 +134,7 @@ with tempfile.TemporaryDirectory() as d:
         ("a missing profile", [f"{os.path.join(d, 'none')}:{r1}"], "cannot read"),
         ("not a callgrind file", [f"{r1}:{r1}"], "not a callgrind profile"),
         ("no PROFILE:RESULTS", [p1], "give PROFILE:RESULTS"),
-        ("a results file without occupancy", [f"{p1}:{write('e.json', json.dumps({'cells': [{}]}))}"], "not a velobench run results file"),
+        ("a results file without occupancy", [f"{p1}:{write('e.json', json.dumps({'schema': 'velobench-results', 'schema_version': 1, 'cells': [{}]}))}"], "not a velobench run results file"),
         ("a profile that never calls Reconstruction::run", [f"{write('n.callgrind', '# callgrind format' + chr(10) + 'events: Ir' + chr(10) + 'fn=(1) main' + chr(10) + '0 5' + chr(10))}:{r1}"], "never called"),
         ("a name used before it is defined", [f"{write('u.callgrind', '# callgrind format' + chr(10) + 'events: Ir' + chr(10) + 'fn=(9)' + chr(10) + '0 5' + chr(10))}:{r1}"], "used before it is defined"),
     ]
