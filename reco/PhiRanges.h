@@ -35,22 +35,50 @@ struct PhiRanges {
     ++count;
   }
 };
-inline void addPhiRanges(PhiRanges& r, const PlaneHits& p, int from, int to, float lo, float hi) {
+// Where the previous window's bounds in a module fell (plane indices): the next window's
+// searches start there (firstNotBelowFrom, firstAboveFrom) and move it. Any values give the same
+// ranges; near ones (windows taken in phi order) give them sooner.
+struct PhiHint {
+  int lower = 0, upper = 0;
+  static PhiHint at(int i) { return {i, i}; }
+};
+
+// The bounds of a module [from, to) of the plane's phis: over the whole module, or from a hint.
+struct WholeModuleBounds {
+  const float* phi;
+  int from, to;
+  int lower(float v) const { return from + static_cast<int>(firstNotBelow(phi + from, to - from, v)); }
+  int upper(float v) const { return from + static_cast<int>(firstAbove(phi + from, to - from, v)); }
+};
+struct HintedModuleBounds {
+  const float* phi;
+  int from, to;
+  PhiHint& hint;
+  int lower(float v) const { return hint.lower = from + static_cast<int>(firstNotBelowFrom(phi + from, to - from, v, hint.lower - from)); }
+  int upper(float v) const { return hint.upper = from + static_cast<int>(firstAboveFrom(phi + from, to - from, v, hint.upper - from)); }
+};
+
+template <class Bounds>
+inline void addPhiRangesWith(PhiRanges& r, const Bounds& m, float lo, float hi) {
   constexpr float kPi = 3.14159265f, kTwoPi = 6.28318531f;
-  const float* phi = p.phi.get();
-  auto lower = [&](float v) { return from + static_cast<int>(firstNotBelow(phi + from, to - from, v)); };
-  auto upper = [&](float v) { return from + static_cast<int>(firstAbove(phi + from, to - from, v)); };
   if (!(hi - lo < kTwoPi)) {
-    r.add(from, to);
+    r.add(m.from, m.to);
   } else if (lo < -kPi) {
-    r.add(from, upper(hi));
-    r.add(lower(lo + kTwoPi), to);
+    r.add(m.from, m.upper(hi));
+    r.add(m.lower(lo + kTwoPi), m.to);
   } else if (hi > kPi) {
-    r.add(from, upper(hi - kTwoPi));
-    r.add(lower(lo), to);
+    r.add(m.from, m.upper(hi - kTwoPi));
+    r.add(m.lower(lo), m.to);
   } else {
-    r.add(lower(lo), upper(hi));
+    r.add(m.lower(lo), m.upper(hi));
   }
+}
+inline void addPhiRanges(PhiRanges& r, const PlaneHits& p, int from, int to, float lo, float hi) {
+  addPhiRangesWith(r, WholeModuleBounds{p.phi.get(), from, to}, lo, hi);
+}
+// The same ranges, searched from the module's hint (PhiHint).
+inline void addPhiRanges(PhiRanges& r, const PlaneHits& p, int from, int to, float lo, float hi, PhiHint& hint) {
+  addPhiRangesWith(r, HintedModuleBounds{p.phi.get(), from, to, hint}, lo, hi);
 }
 
 // Index ranges of the hits [from, to) (one module, sorted by phi) that hold the n nearest in phi

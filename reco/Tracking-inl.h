@@ -535,7 +535,8 @@ void bestHitIn(const PlaneHits& plane, int begin, int end, s::Vf x1, s::Vf y1, s
 // candidates searches only the hits of its lanes' phi window per module, from the reach of the
 // larger of the extension and overlap cuts (widenByReach), so the same hits are chosen. The
 // union over a vector's lanes is narrow because the traversal puts the candidates in phi order
-// before such a plane (sortCandidatesByPhi).
+// before such a plane (sortCandidatesByPhi), and its bounds are searched from the previous
+// vector's (PhiHint).
 template <bool Timed, bool Windowed = false>
 void extendCandidates(Candidates& in, PlaneHits& plane, const TrackingParameters& params, TrackingWorkspace& ws, Candidates& next) {
   next.n = 0;
@@ -551,6 +552,8 @@ void extendCandidates(Candidates& in, PlaneHits& plane, const TrackingParameters
   // it, the other is attached too when close (a particle crossing where the halves overlap).
   const int split = firstOfSecondModule(plane);
   [[maybe_unused]] const float reach = std::sqrt(std::max(params.maxScatterExtending, params.overlapHits ? params.maxScatterOverlap : 0.f));
+  const bool windowed = Windowed && extendedByWindows(plane, params);
+  PhiHint hint[2] = {PhiHint::at(0), PhiHint::at(split)};  // the candidates come in phi order (sortCandidatesByPhi)
   for (int i = 0; i < in.n; i += s::kLanes) {
     const s::Mask tail = s::firstN(in.n - i);
     const s::Vf x0 = s::loadF(in.x0.get() + i, tail, s::setF(0.f)), y0 = s::loadF(in.y0.get() + i, tail, s::setF(0.f));
@@ -566,12 +569,12 @@ void extendCandidates(Candidates& in, PlaneHits& plane, const TrackingParameters
       frame = {s::loadF(in.zBeam.get() + i, tail, s::setF(0.f)), s::loadF(in.flightPerZ.get() + i, tail, s::setF(0.f))};
     }
     BestHit a{s::setF(1e30f), s::setI(0)}, b{s::setF(1e30f), s::setI(0)};
-    if (Windowed && extendedByWindows(plane, params)) {
+    if (windowed) {
       for (int m = 0; m < 2; ++m) {
         PhiWindow w;
         widenByReach(w, tail, x1, y1, z1, tx, ty, plane.zMin[m], plane.zMax[m], reach, plane.rMin[m]);
         PhiRanges r;
-        addPhiRanges(r, plane, m ? split : 0, m ? plane.n : split, w.lo, w.hi);
+        addPhiRanges(r, plane, m ? split : 0, m ? plane.n : split, w.lo, w.hi, hint[m]);
         for (int q = 0; q < r.count; ++q) bestHitIn<Timed>(plane, r.begin[q], r.end[q], x1, y1, z1, tx, ty, frame, time, window, m ? b : a);
       }
     } else {

@@ -35,6 +35,7 @@ add_executable(velobench_tests
   reco/TrackingWindowSearchTest.cpp
   reco/ExtensionHitSharingTest.cpp
   reco/TrackMergingTest.cpp
+  reco/PhiRangesTest.cpp
   reco/PlaneLoadingTest.cpp
   topology/BindingTest.cpp
   topology/PlacementTest.cpp
