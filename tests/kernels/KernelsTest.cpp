@@ -304,29 +304,17 @@ TEST_P(EveryBackend, SharedHitPairSearchesKeepTheHitsTheirCutsPass) {
 
 TEST(SortedBounds, AreStdLowerAndUpperBoundOnSortedArraysWithTies) {
   // Sorted arrays of every length to 70 with runs of equal values, searched for every value in
-  // them, between them and beyond both ends.
+  // them, between them and beyond both ends; the searches from a hint from every hint, inside the
+  // array, at its ends and beyond them (clamped), the answer on either side of it, near or far.
   std::mt19937 rng(7);
   for (int n = 0; n <= 70; ++n) {
     std::vector<float> a(static_cast<std::size_t>(n));
     for (auto& v : a) v = float(std::uniform_int_distribution<int>(0, n / 2 + 1)(rng)) * 0.5f - 3.f;
     std::sort(a.begin(), a.end());
     for (float v = -5.f; v <= float(n) * 0.25f + 3.f; v += 0.25f) {
-      ASSERT_EQ(firstNotBelow(a.data(), n, v), std::lower_bound(a.begin(), a.end(), v) - a.begin()) << n << " " << v;
-      ASSERT_EQ(firstAbove(a.data(), n, v), std::upper_bound(a.begin(), a.end(), v) - a.begin()) << n << " " << v;
-    }
-  }
-}
-
-TEST(SortedBounds, SearchedFromAnyHintAreTheSameBounds) {
-  // The searches from a hint give the bounds for every hint, inside the array, at its ends and
-  // beyond them (clamped), the answer on either side of the hint, near or far.
-  std::mt19937 rng(11);
-  for (int n = 0; n <= 40; ++n) {
-    std::vector<float> a(static_cast<std::size_t>(n));
-    for (auto& v : a) v = float(std::uniform_int_distribution<int>(0, n / 2 + 1)(rng)) * 0.5f - 3.f;
-    std::sort(a.begin(), a.end());
-    for (float v = -5.f; v <= float(n) * 0.25f + 3.f; v += 0.25f) {
       const auto lower = std::lower_bound(a.begin(), a.end(), v) - a.begin(), upper = std::upper_bound(a.begin(), a.end(), v) - a.begin();
+      ASSERT_EQ(firstNotBelow(a.data(), n, v), lower) << n << " " << v;
+      ASSERT_EQ(firstAbove(a.data(), n, v), upper) << n << " " << v;
       for (int hint = -3; hint <= n + 3; ++hint) {
         ASSERT_EQ(firstNotBelowFrom(a.data(), n, v, hint), lower) << n << " " << v << " from " << hint;
         ASSERT_EQ(firstAboveFrom(a.data(), n, v, hint), upper) << n << " " << v << " from " << hint;
