@@ -179,7 +179,14 @@ void addRunCommand(CLI::App& app, Common& common) {
         if (physics) validator.addEvent(source[i].truth, reco.trackMcClusters(source[i].truth));
       }
       cell["tracks"] = tracks;
-      // The first pass over the events, on cold buffers: if anything slower than the timed ones.
+      // --min-time's time per event: the faster of this pass (on cold buffers) and a second one,
+      // so that one preemption or a burst of another process's work in a pass of a few tens of
+      // ms does not cut the timed events by a large factor.
+      if (o.minTime > 0) {
+        const auto r0 = std::chrono::steady_clock::now();
+        for (std::size_t i = 0; i < source.size(); ++i) reco.run(source[i]);
+        recoSeconds = std::min(recoSeconds, std::chrono::duration<double>(std::chrono::steady_clock::now() - r0).count());
+      }
       total = o.eventsPerProcess(source.size(), recoSeconds / static_cast<double>(source.size()));
       spec.events = total;
       cell["config"]["events_per_process"] = total;

@@ -20,7 +20,7 @@ void RunOptions::add(CLI::App* cmd) {
   cmd->add_option("--events,-e", events, "Events per process and repetition, cycling over the input (default: 20 x input, at least 2000)")
       ->check(CLI::Range(0.0, 1e8));
   cmd->add_option("--min-time", minTime,
-                  "Events enough for about this many seconds per repetition, at the physics pass's time per event; --events the least, default one pass (default 0: --events alone)")
+                  "Events enough for about this many seconds per repetition, at the time per event of the faster of two passes over the input; --events the least, default one pass (default 0: --events alone)")
       ->check(finiteRange(0.0, 3600.0));
   cmd->add_option("--repetitions,-r", repetitions, "Repetitions (median, min, max, coefficient of variation)")
       ->capture_default_str()

@@ -52,7 +52,7 @@ check "direct source, uninstrumented" "valid $tmp/direct.json && $py -c 'import 
 # 200 events over the 100 bundled ones (GEC off): two passes, each with the physics pass's tracks.
 check "the timed events' tracks are twice the one pass's" "$py -c 'import json; j=json.load(open(\"$tmp/direct.json\")); c=j[\"cells\"][0]; assert j[\"input\"][\"events_after_gec\"]==100 and c[\"repetitions\"][0][\"tracks\"]==2*c[\"tracks\"]>0'"
 
-# --min-time: the events from the first pass's time per event (100 bundled events take a few tens
+# --min-time: the events from the time per event of the faster of two passes (100 bundled events take a few tens
 # of ms here, so 0.5 s is several passes), --events the least; a group's processes run the
 # parent's count; the matrix passes it on, so its faster cell runs more events.
 "$vb" run --gec off --no-probe --no-physics --min-time 0.5 --json "$tmp/mt.json" >/dev/null
