@@ -43,6 +43,11 @@ struct KernelSet {
   // For each of n1 hits, the N nearest in phi of the n0 others: indices (-1 when fewer), N per
   // hit. The seeding's nearestInPhi<N>, with its lanes written out.
   void (*nearestPhi)(int N, const float* phi1, int n1, const float* phi0, int n0, std::int32_t* outIndex);
+  // std::lower_bound (upper: std::upper_bound) of `value` in a[0, n), sorted, whose `blocks` full
+  // blocks of kSortedBlock end with blockLast[0, blocks) (indexSortedBlocks, kernels/SortedBounds.h):
+  // the window searches' bounds over a plane sorted by phi (reco/PhiRanges.h, BlockedModuleBounds).
+  // Both arrays are read in whole vectors: they need kSlack elements of slack.
+  int (*blockedBound)(bool upper, const float* a, int n, const float* blockLast, int blocks, float value);
   // phi = fastAtan2(y, x) over n hits.
   void (*atan2)(const float* y, const float* x, float* out, int n);
   // Index in [0, n) of the hit flagged available (1) closest to the straight line through

@@ -1,7 +1,8 @@
 #pragma once
 // The window search's index ranges over a plane whose modules are each sorted by phi
-// (loadPlaneByPhi): scalar, shared by every backend's seeding and extension and by the sharing of
-// extension hits.
+// (loadPlaneByPhi), from the bounds of a module: scalar binary searches here (the sharing of
+// extension hits), counted with vectors in every backend's seeding and extension
+// (BlockedModuleBounds, reco/Tracking-inl.h).
 #include <algorithm>
 
 #include "kernels/SortedBounds.h"
@@ -35,29 +36,14 @@ struct PhiRanges {
     ++count;
   }
 };
-// Where the previous window's bounds in a module fell (plane indices): the next window's
-// searches start there (firstNotBelowFrom, firstAboveFrom) and move it. Any values give the same
-// ranges; near ones (windows taken in phi order) give them sooner.
-struct PhiHint {
-  int lower = 0, upper = 0;
-  static PhiHint at(int i) { return {i, i}; }
-};
-
-// The bounds of a module [from, to) of the plane's phis: over the whole module, or from a hint.
+// The bounds of a module [from, to) of the plane's phis by binary searches over the module (the
+// tracking's vector code counts them from an index of blocks instead: BlockedModuleBounds).
 struct WholeModuleBounds {
   const float* phi;
   int from, to;
   int lower(float v) const { return from + static_cast<int>(firstNotBelow(phi + from, to - from, v)); }
   int upper(float v) const { return from + static_cast<int>(firstAbove(phi + from, to - from, v)); }
 };
-struct HintedModuleBounds {
-  const float* phi;
-  int from, to;
-  PhiHint& hint;
-  int lower(float v) const { return hint.lower = from + static_cast<int>(firstNotBelowFrom(phi + from, to - from, v, hint.lower - from)); }
-  int upper(float v) const { return hint.upper = from + static_cast<int>(firstAboveFrom(phi + from, to - from, v, hint.upper - from)); }
-};
-
 template <class Bounds>
 inline void addPhiRangesWith(PhiRanges& r, const Bounds& m, float lo, float hi) {
   constexpr float kPi = 3.14159265f, kTwoPi = 6.28318531f;
@@ -76,19 +62,15 @@ inline void addPhiRangesWith(PhiRanges& r, const Bounds& m, float lo, float hi) 
 inline void addPhiRanges(PhiRanges& r, const PlaneHits& p, int from, int to, float lo, float hi) {
   addPhiRangesWith(r, WholeModuleBounds{p.phi.get(), from, to}, lo, hi);
 }
-// The same ranges, searched from the module's hint (PhiHint).
-inline void addPhiRanges(PhiRanges& r, const PlaneHits& p, int from, int to, float lo, float hi, PhiHint& hint) {
-  addPhiRangesWith(r, HintedModuleBounds{p.phi.get(), from, to, hint}, lo, hi);
-}
-
-// Index ranges of the hits [from, to) (one module, sorted by phi) that hold the n nearest in phi
+// Index ranges of the hits [m.from, m.to) (one module, sorted by phi) that hold the n nearest in phi
 // (circular) to every phi in [lo, hi]: those within n places of where [lo, hi] falls, around the
 // circle, so a nearest-in-phi search over them finds what the module's whole scan finds. In
 // index order, as the whole scan meets them.
-inline void addNearestRanges(PhiRanges& r, const PlaneHits& p, int from, int to, float lo, float hi, int n) {
-  const float* phi = p.phi.get();
-  int b = from + static_cast<int>(firstNotBelow(phi + from, to - from, lo)) - n;
-  int e = from + static_cast<int>(firstAbove(phi + from, to - from, hi)) + n;
+template <class Bounds>
+inline void addNearestRangesWith(PhiRanges& r, const Bounds& m, float lo, float hi, int n) {
+  const int from = m.from, to = m.to;
+  int b = m.lower(lo) - n;
+  int e = m.upper(hi) + n;
   if (!(lo <= hi) || e - b >= to - from) {
     r.add(from, to);
     return;

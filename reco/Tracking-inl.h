@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <utility>
 
+#include "kernels/BlockedBounds-inl.h"
 #include "kernels/CandidateCounts.h"
 #include "kernels/CompressStore-inl.h"
 #include "kernels/FastAtan2-inl.h"
@@ -56,7 +57,26 @@ inline void removeUsedHits(PlaneHits& p) {
   }
   const int k = compressHitsWith<CompressMethod::Default>(std::as_const(p).columns(), p.used.get(), p.n, p.columns());
   for (int i = 0; i < p.n; ++i) p.used[i] = 0;
+  const bool removed = k != p.n;
   p.n = k;
+  if (removed) indexPhiBlocks(p);
+}
+
+// The bounds of a module [from, to) of a sorted plane from its blocks' index (indexPhiBlocks):
+// the vector count of blockedBound (kernels/BlockedBounds-inl.h), the same index as the binary
+// search of WholeModuleBounds, which a plane indexed for another n takes.
+struct BlockedModuleBounds {
+  const float* phi;
+  int from, to;
+  const float* last;  // the module's block ends, `blocks` of them; null: not indexed
+  int blocks;
+  int lower(float v) const { return last ? from + blockedBound<false>(phi + from, to - from, last, blocks, v) : WholeModuleBounds{phi, from, to}.lower(v); }
+  int upper(float v) const { return last ? from + blockedBound<true>(phi + from, to - from, last, blocks, v) : WholeModuleBounds{phi, from, to}.upper(v); }
+};
+inline BlockedModuleBounds blockedModuleBounds(const PlaneHits& p, int module, int from, int to) {
+  const bool indexed = p.blocksFor == p.n;
+  return {p.phi.get(), from, to, indexed ? p.blockLastPhi.get() + p.blockFrom[module] : nullptr,
+          indexed ? p.blockFrom[module + 1] - p.blockFrom[module] : 0};
 }
 
 // The lanes' line through (x, y, z) with slopes (tx, ty): its beam point and flight time per mm
@@ -209,7 +229,7 @@ inline void searchSortedPairs(const PlaneHits& p2, const TrackingParameters& par
       const s::Vf centre = s::gatherF((m ? pairs.centre1 : pairs.centre0).get(), idx), half = s::gatherF((m ? pairs.half1 : pairs.half0).get(), idx);
       PhiWindow w;
       w.add(tail & (half > s::setF(-0.5f)), centre - half, centre + half);
-      if (w.lo <= w.hi) addPhiRanges(thirds, p2, m ? split2 : 0, m ? p2.n : split2, w.lo, w.hi);
+      if (w.lo <= w.hi) addPhiRangesWith(thirds, blockedModuleBounds(p2, m, m ? split2 : 0, m ? p2.n : split2), w.lo, w.hi);
     }
     // Two chains of compares, over the even and the odd places of the scan (one chain is bound by
     // the compare's latency), merged after: the lower index wins among equal scatters. The lanes
@@ -287,8 +307,8 @@ void bestTriplets(const PlaneHits& p0, const PlaneHits& p1, const PlaneHits& p2,
     if (p0ByWindows) {
       cand = noPhiCandidates<N>(p0.n);
       PhiRanges r;
-      addNearestRanges(r, p0, 0, split0, span1.lo, span1.hi, N);
-      addNearestRanges(r, p0, split0, p0.n, span1.lo, span1.hi, N);
+      addNearestRangesWith(r, blockedModuleBounds(p0, 0, 0, split0), span1.lo, span1.hi, N);
+      addNearestRangesWith(r, blockedModuleBounds(p0, 1, split0, p0.n), span1.lo, span1.hi, N);
       for (int q = 0; q < r.count; ++q) nearestInPhiOver(cand, phi1, p0.phi.get(), r.begin[q], r.end[q]);
     } else {
       cand = nearestInPhi<N>(phi1, p0.phi.get(), p0.n);
@@ -395,7 +415,7 @@ void bestTriplets(const PlaneHits& p0, const PlaneHits& p1, const PlaneHits& p2,
       }
       PhiRanges thirds;
       for (int m = 0; m < 2; ++m)
-        if (here[m].lo <= here[m].hi) addPhiRanges(thirds, p2, m ? split2 : 0, m ? p2.n : split2, here[m].lo, here[m].hi);
+        if (here[m].lo <= here[m].hi) addPhiRangesWith(thirds, blockedModuleBounds(p2, m, m ? split2 : 0, m ? p2.n : split2), here[m].lo, here[m].hi);
       beginScans(searchHere);
       for (int q = 0; q < thirds.count; ++q) scanThirds(thirds.begin[q], thirds.end[q]);
       endScans(searchHere);
@@ -535,8 +555,8 @@ void bestHitIn(const PlaneHits& plane, int begin, int end, s::Vf x1, s::Vf y1, s
 // candidates searches only the hits of its lanes' phi window per module, from the reach of the
 // larger of the extension and overlap cuts (widenByReach), so the same hits are chosen. The
 // union over a vector's lanes is narrow because the traversal puts the candidates in phi order
-// before such a plane (sortCandidatesByPhi), and its bounds are searched from the previous
-// vector's (PhiHint).
+// before such a plane (sortCandidatesByPhi); its bounds are counted from the plane's block index
+// (BlockedModuleBounds).
 template <bool Timed, bool Windowed = false>
 void extendCandidates(Candidates& in, PlaneHits& plane, const TrackingParameters& params, TrackingWorkspace& ws, Candidates& next) {
   next.n = 0;
@@ -553,7 +573,6 @@ void extendCandidates(Candidates& in, PlaneHits& plane, const TrackingParameters
   const int split = firstOfSecondModule(plane);
   [[maybe_unused]] const float reach = std::sqrt(std::max(params.maxScatterExtending, params.overlapHits ? params.maxScatterOverlap : 0.f));
   const bool windowed = Windowed && extendedByWindows(plane, params);
-  PhiHint hint[2] = {PhiHint::at(0), PhiHint::at(split)};  // the candidates come in phi order (sortCandidatesByPhi)
   for (int i = 0; i < in.n; i += s::kLanes) {
     const s::Mask tail = s::firstN(in.n - i);
     const s::Vf x0 = s::loadF(in.x0.get() + i, tail, s::setF(0.f)), y0 = s::loadF(in.y0.get() + i, tail, s::setF(0.f));
@@ -574,7 +593,7 @@ void extendCandidates(Candidates& in, PlaneHits& plane, const TrackingParameters
         PhiWindow w;
         widenByReach(w, tail, x1, y1, z1, tx, ty, plane.zMin[m], plane.zMax[m], reach, plane.rMin[m]);
         PhiRanges r;
-        addPhiRanges(r, plane, m ? split : 0, m ? plane.n : split, w.lo, w.hi, hint[m]);
+        addPhiRangesWith(r, blockedModuleBounds(plane, m, m ? split : 0, m ? plane.n : split), w.lo, w.hi);
         for (int q = 0; q < r.count; ++q) bestHitIn<Timed>(plane, r.begin[q], r.end[q], x1, y1, z1, tx, ty, frame, time, window, m ? b : a);
       }
     } else {

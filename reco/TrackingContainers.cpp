@@ -4,6 +4,7 @@
 #include <numeric>
 
 #include "reco/EventHits.h"
+#include "reco/PhiRanges.h"
 #include "reco/Tracking.h"
 
 namespace velobench {
@@ -84,6 +85,7 @@ void loadPlane(const EventHits& h, int plane, PlaneHits& p) {
   if (h.hasTimes()) std::copy_n(h.t.data() + begin, n, p.t.get());
   p.n = n;
   p.byPhi = false;
+  p.blocksFor = -1;
 }
 
 void setZRange(PlaneHits& p) {
@@ -165,6 +167,18 @@ void loadPlaneByPhi(const EventHits& h, int plane, PlaneHits& p, std::vector<Phi
   p.n = n;
   p.byPhi = true;
   setZRange(p);
+  indexPhiBlocks(p);
+}
+
+void indexPhiBlocks(PlaneHits& p) {
+  p.blocksFor = -1;
+  if (!p.byPhi) return;
+  const int split = firstOfSecondModule(p);
+  p.blockLastPhi.reserve(static_cast<std::size_t>(p.n / kSortedBlock + 2));
+  p.blockFrom[0] = 0;
+  p.blockFrom[1] = indexSortedBlocks(p.phi.get(), split, p.blockLastPhi.get());
+  p.blockFrom[2] = p.blockFrom[1] + indexSortedBlocks(p.phi.get() + split, p.n - split, p.blockLastPhi.get() + p.blockFrom[1]);
+  p.blocksFor = p.n;
 }
 
 void reservePhi(EventHits& hits) { hits.phi.resize(hits.size() + kSlack); }

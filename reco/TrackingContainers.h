@@ -26,6 +26,12 @@ struct PlaneHits {
   bool byPhi = false;  // each module's hits sorted by phi (loadPlaneByPhi), with the ranges below
   float zMin[2] = {0, 0}, zMax[2] = {0, 0};  // z range of each module's hits as loaded (the window search)
   float rMin[2] = {0, 0};  // mm, the least distance of each module's hits from the beam axis, as loaded (the window search)
+  // Sorted planes: the last phi of every full block of kSortedBlock hits of each module
+  // (indexSortedBlocks; made at the load and after each removal), from blockFrom[m] for module m,
+  // for the window searches' bounds (BlockedModuleBounds). Made for blocksFor hits; -1: not made.
+  PaddedArray<float> blockLastPhi;
+  int blockFrom[3] = {0, 0, 0};
+  int blocksFor = -1;
   void reserve(std::size_t cap);
   HitColumns columns() { return {x.get(), y.get(), z.get(), phi.get(), hit.get(), module.get()}; }
   ConstHitColumns columns() const { return {x.get(), y.get(), z.get(), phi.get(), hit.get(), module.get()}; }
@@ -40,6 +46,9 @@ struct Candidates {
   int n = 0;
   void reserve(std::size_t cap);
 };
+
+// Indexes the blocks of a plane loaded by phi (PlaneHits::blockLastPhi); none for the others.
+void indexPhiBlocks(PlaneHits& p);
 
 struct PhiKey {
   float phi;

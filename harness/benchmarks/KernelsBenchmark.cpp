@@ -23,6 +23,7 @@
 #include "harness/benchmarks/HwyCompress.h"
 #include "kernels/CandidateCounts.h"
 #include "kernels/KernelSet.h"
+#include "kernels/SortedBounds.h"
 #include "reco/Clustering.h"
 #include "reco/Pipeline.h"
 #include "reco/SharedHitSeeding.h"
@@ -226,6 +227,48 @@ void nearestPhiSortedWindow(benchmark::State& state, int N) {
     benchmark::ClobberMemory();
   }
   perItem(state, n1);
+}
+
+// --- bounds of a window ---------------------------------------------------------------------
+// The window searches' bounds (reco/PhiRanges.h) over the busiest plane's phis, sorted, for every
+// phi of the plane after it, lower and upper: blockedBound from the plane's block index, as the
+// tracking counts them, and the branch-free binary searches it replaced (the peer). Items are
+// the searches.
+struct SortedPhis {
+  std::vector<float> sorted, last, values;
+  int blocks = 0;
+};
+SortedPhis sortedPhis() {
+  const auto p = phiPair();
+  SortedPhis s;
+  s.sorted.assign(p.p1.begin(), p.p1.end() - kSlack);
+  std::sort(s.sorted.begin(), s.sorted.end());
+  s.last.resize(s.sorted.size() / kSortedBlock + kSlack);
+  s.blocks = indexSortedBlocks(s.sorted.data(), int(s.sorted.size()), s.last.data());
+  s.sorted.resize(s.sorted.size() + kSlack);
+  s.values = p.p0;
+  return s;
+}
+void sortedBoundsBench(benchmark::State& state, Backend b) {
+  const auto s = sortedPhis();
+  const int n = int(s.sorted.size()) - kSlack;
+  const auto& kernels = kernelSet(b);
+  for (auto _ : state)
+    for (float v : s.values) {
+      benchmark::DoNotOptimize(kernels.blockedBound(false, s.sorted.data(), n, s.last.data(), s.blocks, v));
+      benchmark::DoNotOptimize(kernels.blockedBound(true, s.sorted.data(), n, s.last.data(), s.blocks, v));
+    }
+  perItem(state, 2 * std::int64_t(s.values.size()));
+}
+void sortedBoundsBinarySearch(benchmark::State& state) {
+  const auto s = sortedPhis();
+  const std::ptrdiff_t n = std::ptrdiff_t(s.sorted.size()) - kSlack;
+  for (auto _ : state)
+    for (float v : s.values) {
+      benchmark::DoNotOptimize(firstNotBelow(s.sorted.data(), n, v));
+      benchmark::DoNotOptimize(firstAbove(s.sorted.data(), n, v));
+    }
+  perItem(state, 2 * std::int64_t(s.values.size()));
 }
 
 // --- fast atan2 -----------------------------------------------------------------------------
@@ -532,6 +575,7 @@ int main(int argc, char** argv) {
       benchmark::RegisterBenchmark(("seeding/" + name + "/N:" + std::to_string(n)).c_str(), seedBench, b, n);
     benchmark::RegisterBenchmark(("extending/" + name).c_str(), extendBench, b);
     benchmark::RegisterBenchmark(("closest_hit/" + name).c_str(), closestHitBench, b);
+    benchmark::RegisterBenchmark(("sorted_bounds/" + name).c_str(), sortedBoundsBench, b);
     benchmark::RegisterBenchmark(("overlap_pairs/" + name).c_str(), overlapPairsBench, b);
     benchmark::RegisterBenchmark(("shared_hit_pairs/" + name).c_str(), sharedHitPairsBench, b);
   }
@@ -543,6 +587,7 @@ int main(int argc, char** argv) {
     benchmark::RegisterBenchmark(("nearest_phi/peer_sorted_window/N:" + std::to_string(n)).c_str(), nearestPhiSortedWindow, n);
   }
   benchmark::RegisterBenchmark("atan2/peer/std_atan2", atan2Std);
+  benchmark::RegisterBenchmark("sorted_bounds/peer/binary_search", sortedBoundsBinarySearch);
   benchmark::RegisterBenchmark("sp_clustering/tables", clusteringTables);
   benchmark::RegisterBenchmark("sp_clustering/tables/no_isolated_flags", clusteringWithoutIsolatedFlags);
   benchmark::RegisterBenchmark("sp_clustering/peer/reference_pixels", clusteringReference);

@@ -1,5 +1,6 @@
 // The body of every generated kernels/backends/<name>.cpp: the kernels compiled for the backend
 // VELOBENCH_TARGET names, and its KernelSet object for the dispatch (kernels/KernelSet.cpp).
+#include "kernels/BlockedBounds-inl.h"
 #include "kernels/ClosestHit-inl.h"
 #include "kernels/CompressStore-inl.h"
 #include "kernels/FastAtan2-inl.h"
@@ -20,6 +21,7 @@ const KernelSet VELOBENCH_CAT(kKernels_, VELOBENCH_TARGET) = {
     &VELOBENCH_TARGET_NS::hasCompressMethod,
     &VELOBENCH_TARGET_NS::compressHits,
     &VELOBENCH_TARGET_NS::nearestPhi,
+    &VELOBENCH_TARGET_NS::blockedBoundOf,
     &VELOBENCH_TARGET_NS::atan2Array,
     &VELOBENCH_TARGET_NS::closestHit,
     &VELOBENCH_TARGET_NS::hitsInBox,

@@ -302,10 +302,10 @@ TEST_P(EveryBackend, SharedHitPairSearchesKeepTheHitsTheirCutsPass) {
   }
 }
 
-TEST(SortedBounds, AreStdLowerAndUpperBoundOnSortedArraysWithTies) {
-  // Sorted arrays of every length to 70 with runs of equal values, searched for every value in
-  // them, between them and beyond both ends; the searches from a hint from every hint, inside the
-  // array, at its ends and beyond them (clamped), the answer on either side of it, near or far.
+// Sorted arrays of every length to 70 with runs of equal values, searched for every value in
+// them, between them and beyond both ends.
+template <class Check>
+void forSortedArraysWithTies(Check check) {
   std::mt19937 rng(7);
   for (int n = 0; n <= 70; ++n) {
     std::vector<float> a(static_cast<std::size_t>(n));
@@ -313,12 +313,38 @@ TEST(SortedBounds, AreStdLowerAndUpperBoundOnSortedArraysWithTies) {
     std::sort(a.begin(), a.end());
     for (float v = -5.f; v <= float(n) * 0.25f + 3.f; v += 0.25f) {
       const auto lower = std::lower_bound(a.begin(), a.end(), v) - a.begin(), upper = std::upper_bound(a.begin(), a.end(), v) - a.begin();
-      ASSERT_EQ(firstNotBelow(a.data(), n, v), lower) << n << " " << v;
-      ASSERT_EQ(firstAbove(a.data(), n, v), upper) << n << " " << v;
-      for (int hint = -3; hint <= n + 3; ++hint) {
-        ASSERT_EQ(firstNotBelowFrom(a.data(), n, v, hint), lower) << n << " " << v << " from " << hint;
-        ASSERT_EQ(firstAboveFrom(a.data(), n, v, hint), upper) << n << " " << v << " from " << hint;
-      }
+      check(a, v, lower, upper);
     }
   }
+}
+
+TEST(SortedBounds, AreStdLowerAndUpperBoundOnSortedArraysWithTies) {
+  int searched = 0;
+  forSortedArraysWithTies([&](const std::vector<float>& a, float v, std::ptrdiff_t lower, std::ptrdiff_t upper) {
+    const auto n = static_cast<std::ptrdiff_t>(a.size());
+    ASSERT_EQ(firstNotBelow(a.data(), n, v), lower) << n << " " << v;
+    ASSERT_EQ(firstAbove(a.data(), n, v), upper) << n << " " << v;
+    ++searched;
+  });
+  EXPECT_GT(searched, 1000);
+}
+
+// The vector count from the block index: the same bounds, with the block index the tracking makes
+// (indexSortedBlocks: a last value per full block) and the slack its arrays have; values past the
+// ends read (slack filled with numbers below every value) must not count.
+TEST_P(EveryBackend, BlockedBoundsAreStdLowerAndUpperBound) {
+  int searched = 0;
+  forSortedArraysWithTies([&](const std::vector<float>& a, float v, std::ptrdiff_t lower, std::ptrdiff_t upper) {
+    const int n = static_cast<int>(a.size());
+    std::vector<float> padded(a);
+    padded.resize(a.size() + kSlack, -100.f);
+    std::vector<float> last(static_cast<std::size_t>(n / kSortedBlock) + kSlack, -100.f);
+    const int blocks = indexSortedBlocks(padded.data(), n, last.data());
+    ASSERT_EQ(blocks, n / kSortedBlock);
+    for (int b = 0; b < blocks; ++b) ASSERT_EQ(last[std::size_t(b)], a[std::size_t(b * kSortedBlock + kSortedBlock - 1)]);
+    ASSERT_EQ(kernels().blockedBound(false, padded.data(), n, last.data(), blocks, v), lower) << n << " " << v;
+    ASSERT_EQ(kernels().blockedBound(true, padded.data(), n, last.data(), blocks, v), upper) << n << " " << v;
+    ++searched;
+  });
+  EXPECT_GT(searched, 1000);
 }

@@ -1,12 +1,17 @@
-// The window search's index ranges (reco/PhiRanges.h): searched from a hint, the same ranges as
-// searched over the whole module, for windows anywhere on the circle and hints anywhere.
+// The window search's bounds (reco/PhiRanges.h): counted from a sorted plane's block index
+// (indexPhiBlocks, kernels/BlockedBounds-inl.h) on every backend, the binary searches' bounds.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 #include <vector>
 
+#include "kernels/SortedBounds.h"
+#include "kernels/KernelSet.h"
 #include "reco/PhiRanges.h"
+#include "reco/TrackingContainers.h"
+#include "tests/EveryBackend.h"
 
 namespace velobench {
 namespace {
@@ -33,36 +38,79 @@ void expectSameRanges(const PhiRanges& a, const PhiRanges& b) {
   }
 }
 
-TEST(PhiRanges, FromAHintTheSameAsOverTheWholeModule) {
+// Each module's bounds counted from the plane's block index (indexPhiBlocks, as the tracking's
+// BlockedModuleBounds counts them) against the binary searches, at every hit's phi, beside it and
+// beyond the ends; again after a removal of hits, which must index the plane anew.
+TEST_P(EveryBackend, ThePlanesBlockIndexGivesTheWholeSearchsBounds) {
   std::mt19937 rng(5);
-  std::uniform_real_distribution<float> phi(-3.14159f, 3.14159f), width(0.f, 1.5f);
+  std::uniform_real_distribution<float> phi(-3.14159f, 3.14159f);
   std::vector<float> first(300), second(257);
   for (auto& v : first) v = phi(rng);
   for (auto& v : second) v = std::round(phi(rng) * 20.f) / 20.f;  // ties
-  const PlaneHits p = planeOf(first, second);
+  PlaneHits p = planeOf(first, second);
+  int checked = 0;
+  auto expectSameBounds = [&] {
+    indexPhiBlocks(p);
+    ASSERT_EQ(p.blocksFor, p.n);
+    const int split = firstOfSecondModule(p);
+    for (int m = 0; m < 2; ++m) {
+      const int from = m ? split : 0, to = m ? p.n : split, blocks = p.blockFrom[m + 1] - p.blockFrom[m];
+      ASSERT_EQ(blocks, (to - from) / kSortedBlock) << "module " << m;
+      const WholeModuleBounds whole{p.phi.get(), from, to};
+      for (int i = from - 1; i <= to; ++i) {
+        const float at = i < from ? -4.f : i == to ? 4.f : p.phi[std::size_t(i)];
+        for (float v : {at, std::nextafter(at, -5.f), std::nextafter(at, 5.f)}) {
+          const float* last = p.blockLastPhi.get() + p.blockFrom[m];
+          ASSERT_EQ(from + kernels().blockedBound(false, p.phi.get() + from, to - from, last, blocks, v), whole.lower(v)) << m << " " << v;
+          ASSERT_EQ(from + kernels().blockedBound(true, p.phi.get() + from, to - from, last, blocks, v), whole.upper(v)) << m << " " << v;
+          ++checked;
+        }
+      }
+    }
+  };
+  expectSameBounds();
+  // The windows' ranges from those bounds, for windows in increasing phi, as the tracking searches
+  // them, then anywhere; some across +-pi, some wider than the circle, a few inverted (lo > hi).
+  struct Blocked {
+    const KernelSet& kernels;
+    const PlaneHits& p;
+    int module, from, to;
+    int bound(bool upper, float v) const {
+      return from + kernels.blockedBound(upper, p.phi.get() + from, to - from, p.blockLastPhi.get() + p.blockFrom[module],
+                                         p.blockFrom[module + 1] - p.blockFrom[module], v);
+    }
+    int lower(float v) const { return bound(false, v); }
+    int upper(float v) const { return bound(true, v); }
+  };
+  std::uniform_real_distribution<float> width(0.f, 1.5f);
   const int split = firstOfSecondModule(p);
-  ASSERT_EQ(split, 300);
-  PhiHint hint[2] = {PhiHint::at(0), PhiHint::at(split)};
   int wrapped = 0, nonEmpty = 0;
   for (int k = 0; k < 3000; ++k) {
-    // Windows in increasing phi, as the tracking searches them, then anywhere; some across +-pi,
-    // some wider than the circle, a few inverted (lo > hi).
     const float lo = k < 1500 ? -3.5f + 7.f * float(k) / 1500.f : phi(rng) - 0.3f, hi = lo + width(rng) - (k % 97 == 0 ? 2.f : 0.f);
     const float wide = k % 101 == 0 ? 7.f : 0.f;
     for (int m = 0; m < 2; ++m) {
       const int from = m ? split : 0, to = m ? p.n : split;
-      PhiRanges whole, fromHint;
+      PhiRanges whole, blocked;
       addPhiRanges(whole, p, from, to, lo, hi + wide);
-      addPhiRanges(fromHint, p, from, to, lo, hi + wide, hint[m]);
-      expectSameRanges(whole, fromHint);
-      ASSERT_GE(hint[m].lower, from);
-      ASSERT_LE(hint[m].upper, to);
+      addPhiRangesWith(blocked, Blocked{kernels(), p, m, from, to}, lo, hi + wide);
+      expectSameRanges(whole, blocked);
       wrapped += whole.count > 1;
       nonEmpty += whole.count > 0;
     }
   }
   EXPECT_GT(wrapped, 100);  // the windows across +-pi were tried
   EXPECT_GT(nonEmpty, 4000);
+  // Every third hit removed, in order (as removeUsedHits compacts a plane).
+  int k = 0;
+  for (int i = 0; i < p.n; ++i)
+    if (i % 3) p.phi[std::size_t(k)] = p.phi[std::size_t(i)], p.module[std::size_t(k++)] = p.module[std::size_t(i)];
+  p.n = k;
+  expectSameBounds();
+  EXPECT_GT(checked, 3 * (557 + 371));  // three values at each hit of both passes, and beyond the ends
+  // A plane not sorted by phi has no index.
+  p.byPhi = false;
+  indexPhiBlocks(p);
+  EXPECT_EQ(p.blocksFor, -1);
 }
 
 }  // namespace
