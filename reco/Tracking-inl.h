@@ -144,7 +144,10 @@ struct LanePhiWindow {
   const s::Vf xm = s::fmadd(tx, dz, x1), ym = s::fmadd(ty, dz, y1);
   const s::Vf radius = s::sqrtF(s::fmadd(tx, tx, ty * ty)) * s::setF(0.5f * (zMax - zMin)) + s::setF(reach * 1.001f + 1e-4f);
   const s::Vf r2 = s::fmadd(xm, xm, ym * ym), radius2 = radius * radius;
-  const s::Vf half = s::select(r2 > radius2, fastAtan2(radius, s::sqrtF(s::maxF(r2 - radius2, s::setF(0.f)))) + s::setF(1e-3f),
+  // The angle is atan(radius / sqrt(r2 - radius2)); its tangent, never smaller, is the half-width
+  // (a window a little wider, where it is wide, is as exact), without the atan2's polynomial.
+  const s::Vf tangent = radius / s::sqrtF(s::maxF(r2 - radius2, s::setF(0.f)));
+  const s::Vf half = s::select(r2 > radius2, s::minF(tangent + s::setF(1e-3f), s::setF(10.f)),
                                s::setF(10.f));  // the beam axis within reach: every phi
   // A hit at radius rho is at least rho - |m| from the circle's middle m: none is within the
   // circle where |m| + radius < rMin (1 um of slack for rounding).
