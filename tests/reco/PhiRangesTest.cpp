@@ -7,8 +7,8 @@
 #include <random>
 #include <vector>
 
-#include "kernels/SortedBounds.h"
 #include "kernels/KernelSet.h"
+#include "kernels/SortedBounds.h"
 #include "reco/PhiRanges.h"
 #include "reco/TrackingContainers.h"
 #include "tests/EveryBackend.h"
@@ -48,29 +48,7 @@ TEST_P(EveryBackend, ThePlanesBlockIndexGivesTheWholeSearchsBounds) {
   for (auto& v : first) v = phi(rng);
   for (auto& v : second) v = std::round(phi(rng) * 20.f) / 20.f;  // ties
   PlaneHits p = planeOf(first, second);
-  int checked = 0;
-  auto expectSameBounds = [&] {
-    indexPhiBlocks(p);
-    ASSERT_EQ(p.blocksFor, p.n);
-    const int split = firstOfSecondModule(p);
-    for (int m = 0; m < 2; ++m) {
-      const int from = m ? split : 0, to = m ? p.n : split, blocks = p.blockFrom[m + 1] - p.blockFrom[m];
-      ASSERT_EQ(blocks, (to - from) / kSortedBlock) << "module " << m;
-      const WholeModuleBounds whole{p.phi.get(), from, to};
-      for (int i = from - 1; i <= to; ++i) {
-        const float at = i < from ? -4.f : i == to ? 4.f : p.phi[std::size_t(i)];
-        for (float v : {at, std::nextafter(at, -5.f), std::nextafter(at, 5.f)}) {
-          const float* last = p.blockLastPhi.get() + p.blockFrom[m];
-          ASSERT_EQ(from + kernels().blockedBound(false, p.phi.get() + from, to - from, last, blocks, v), whole.lower(v)) << m << " " << v;
-          ASSERT_EQ(from + kernels().blockedBound(true, p.phi.get() + from, to - from, last, blocks, v), whole.upper(v)) << m << " " << v;
-          ++checked;
-        }
-      }
-    }
-  };
-  expectSameBounds();
-  // The windows' ranges from those bounds, for windows in increasing phi, as the tracking searches
-  // them, then anywhere; some across +-pi, some wider than the circle, a few inverted (lo > hi).
+  // A module's bounds from the plane's index, as BlockedModuleBounds takes them.
   struct Blocked {
     const KernelSet& kernels;
     const PlaneHits& p;
@@ -82,6 +60,29 @@ TEST_P(EveryBackend, ThePlanesBlockIndexGivesTheWholeSearchsBounds) {
     int lower(float v) const { return bound(false, v); }
     int upper(float v) const { return bound(true, v); }
   };
+  int checked = 0;
+  auto expectSameBounds = [&] {
+    indexPhiBlocks(p);
+    ASSERT_EQ(p.blocksFor, p.n);
+    const int split = firstOfSecondModule(p);
+    for (int m = 0; m < 2; ++m) {
+      const int from = m ? split : 0, to = m ? p.n : split, blocks = p.blockFrom[m + 1] - p.blockFrom[m];
+      ASSERT_EQ(blocks, (to - from) / kSortedBlock) << "module " << m;
+      const WholeModuleBounds whole{p.phi.get(), from, to};
+      const Blocked blocked{kernels(), p, m, from, to};
+      for (int i = from - 1; i <= to; ++i) {
+        const float at = i < from ? -4.f : i == to ? 4.f : p.phi[std::size_t(i)];
+        for (float v : {at, std::nextafter(at, -5.f), std::nextafter(at, 5.f)}) {
+          ASSERT_EQ(blocked.lower(v), whole.lower(v)) << m << " " << v;
+          ASSERT_EQ(blocked.upper(v), whole.upper(v)) << m << " " << v;
+          ++checked;
+        }
+      }
+    }
+  };
+  expectSameBounds();
+  // The windows' ranges from those bounds, for windows in increasing phi, as the tracking searches
+  // them, then anywhere; some across +-pi, some wider than the circle, a few inverted (lo > hi).
   std::uniform_real_distribution<float> width(0.f, 1.5f);
   const int split = firstOfSecondModule(p);
   int wrapped = 0, nonEmpty = 0;
