@@ -117,7 +117,7 @@ void sortByPhi(const float* phi, std::int32_t firstHit, std::size_t n, PhiKey* o
     keyMin = phi[i] < keyMin ? phi[i] : keyMin;
     keyMax = phi[i] > keyMax ? phi[i] : keyMax;
   }
-  const std::int32_t buckets = keyMax > keyMin ? static_cast<std::int32_t>(2 * n) : 1;
+  const std::int32_t buckets = keyMax > keyMin ? static_cast<std::int32_t>(4 * n) : 1;
   const float scale = buckets > 1 ? static_cast<float>(buckets) / (keyMax - keyMin) : 0.f;
   const float lastBucket = static_cast<float>(buckets - 1);
   b.bucketStart.assign(static_cast<std::size_t>(buckets) + 1, 0);

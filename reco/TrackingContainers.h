@@ -55,12 +55,16 @@ struct PhiKey {
   std::int32_t hit;
 };
 // Sorts the n phis phi[0, n) into out[0, n) as (phi, firstHit + index) keys, equal phis in index
-// order (stable): a counting sort into twice as many buckets as keys over the keys' own range (a
-// module sees half the circle), then an insertion sort that finishes each bucket, linear in the
-// count where the keys spread (std::sort's n log n compares cost more than the windows save on
-// planes of a few hundred hits; with a quarter as many buckets as keys over the whole circle, the
-// insertion's moves and mispredicted exits cost as much as the rest). A NaN (never a hit's) goes
-// to the first bucket: the keys are then still each given once, in no defined order.
+// order (stable): a counting sort into four times as many buckets as keys over the keys' own
+// range (a module sees half the circle), then an insertion sort that finishes each bucket, linear
+// in the count where the keys spread (std::sort's n log n compares cost more than the windows save
+// on planes of a few hundred hits; with a quarter as many buckets as keys over the whole circle,
+// the insertion's moves and mispredicted exits cost as much as the rest). Four rather than two:
+// fewer keys share a bucket, so fewer insertions move and mispredict (the extension, which loads
+// the planes, took 343 against 353 us per event at K = 8 overlays, avx512 on a Zen 5 VM; with one
+// bucket a key 378, eight 352, sixteen 384, where clearing and summing the counts cost more). A
+// NaN (never a hit's) goes to the first bucket: the keys are then still each given once, in no
+// defined order.
 struct PhiSortBuffers {
   std::vector<std::int32_t> bucketStart, bucket;
 };
