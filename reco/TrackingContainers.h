@@ -105,6 +105,7 @@ struct SeedChoices {
   PaddedArray<float> scatter;              // kNoSeedScatter where no triplet passes
   PaddedArray<std::int32_t> p0, p2, accepted;  // indices into P0 and P2; accepted: 0 or 1
   std::vector<std::uint64_t> order;  // (scatter's bits, P1 index) as one sort key
+  std::vector<std::uint64_t> orderScratch;  // sortByHighHalf's
   SeedPairs pairs;
   void reserve(std::size_t cap);
 };

@@ -28,6 +28,7 @@ add_executable(velobench_tests
   reco/PipelineTest.cpp
   reco/FitTest.cpp
   reco/SearchByPairTest.cpp
+  reco/SeedAcceptanceTest.cpp
   reco/SelectedHitsTest.cpp
   reco/SharedHitSeedingTest.cpp
   reco/TrackTimeTest.cpp
