@@ -1,6 +1,7 @@
 #include "reco/SharedHitSeeding.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <utility>
@@ -26,25 +27,41 @@ int seedFromTrackFirstHits(const KernelSet& kernels, const EventHits& hits, cons
                            TrackList& tracks) {
   if (!params.sharedHitSeeds) return 0;
   // The first hit of every track and the slopes to its next hit in z (the track's first segment),
-  // by plane (a counting sort).
+  // by plane (a counting sort). A track's planes never increase along its hits (traversal order,
+  // reco/Tracking.h), so both hits are found from its end back, up to the hit whose plane and the
+  // ones above lie wholly above the best so far (zFloor): a few hits a track, where the scans of
+  // every hit took 2.8 us of the MDF events' 34.5 (avx512, Zen 5 VM).
+  std::array<float, kNumPlanes + 1> zFloor;  // the least z of the event's hits in plane p or above
+  zFloor[kNumPlanes] = std::numeric_limits<float>::infinity();
+  for (int p = kNumPlanes - 1; p >= 0; --p) {
+    // Four running minima: one waits on the compare's latency at every hit.
+    float m[4] = {zFloor[p + 1], zFloor[p + 1], zFloor[p + 1], zFloor[p + 1]};
+    std::uint32_t k = hits.planePrefix[p];
+    for (; k + 4 <= hits.planePrefix[p + 1]; k += 4)
+      for (int l = 0; l < 4; ++l) m[l] = std::min(m[l], hits.z[k + l]);
+    for (; k < hits.planePrefix[p + 1]; ++k) m[0] = std::min(m[0], hits.z[k]);
+    zFloor[p] = std::min(std::min(m[0], m[1]), std::min(m[2], m[3]));
+  }
   ws.firstStart.fill(0);
   ws.firstHit.resize(tracks.size());
   ws.firstTx.resize(tracks.size());
   ws.firstTy.resize(tracks.size());
   for (std::size_t t = 0; t < tracks.size(); ++t) {
-    // The z of the hits found so far are kept at hand: the loops then carry no reload through
-    // the hit they chose.
-    std::int32_t first = tracks.hits[tracks.offset[t]];
+    const std::int32_t* const h = tracks.hits.data() + tracks.offset[t];
+    const int n = static_cast<int>(tracks.offset[t + 1] - tracks.offset[t]);
+    auto floorAt = [&](int k) { return zFloor[planeOfModule(hits.module[h[k]])]; };
+    // The lowest hit, the earliest of equals (so <= going back), as a scan of every hit gives.
+    std::int32_t first = h[n - 1];
     float zFirst = hits.z[first];
-    for (auto k = tracks.offset[t]; k < tracks.offset[t + 1]; ++k) {
-      const std::int32_t h = tracks.hits[k];
-      if (hits.z[h] < zFirst) first = h, zFirst = hits.z[h];
+    for (int k = n - 2; k >= 0 && !(floorAt(k) > zFirst); --k) {
+      const float z = hits.z[h[k]];
+      if (z <= zFirst) first = h[k], zFirst = z;
     }
     std::int32_t second = -1;  // the lowest hit more than 1 mm above the first (not its overlap partner)
     float zSecond = std::numeric_limits<float>::infinity();
-    for (auto k = tracks.offset[t]; k < tracks.offset[t + 1]; ++k) {
-      const std::int32_t h = tracks.hits[k];
-      if (hits.z[h] > zFirst + 1.f && hits.z[h] < zSecond) second = h, zSecond = hits.z[h];
+    for (int k = n - 1; k >= 0 && !(floorAt(k) > zSecond); --k) {
+      const float z = hits.z[h[k]];
+      if (z > zFirst + 1.f && z <= zSecond) second = h[k], zSecond = z;
     }
     ws.firstHit[t] = first;
     ws.firstTx[t] = ws.firstTy[t] = kNoSlope;

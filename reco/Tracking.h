@@ -15,7 +15,9 @@
 
 namespace velobench {
 
-// Found tracks: hits are indices into EventHits, in traversal order (decreasing z).
+// Found tracks: hits are indices into EventHits, in traversal order: decreasing z, plane by
+// plane (a track's planes never increase along its hits; within a plane its hits, one or two
+// modules', may come in either order of z).
 struct TrackList {
   std::vector<std::uint32_t> offset{0};
   std::vector<std::int32_t> hits;

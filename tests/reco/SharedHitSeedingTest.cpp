@@ -1,6 +1,8 @@
 // Shared-hit seeds (reco/SharedHitSeeding.h) on hand-made inputs.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "reco/Pipeline.h"
 #include "tests/BundledSample.h"
 #include "tests/EveryBackend.h"
@@ -90,4 +92,47 @@ TEST_P(EveryBackend, SharedHitSeedsOfTheWindowSearchAreTheSameOnOverlaidEvents) 
   EXPECT_GT(seeds, 50);  // enough seeds for the comparison to mean something
   EXPECT_GT(seedsWithoutOpening, seeds);  // and the opening took some
   EXPECT_GT(windowedEvents, 3);  // and the windows were used
+}
+
+TEST_P(EveryBackend, SharedHitSeedsFindEachTracksFirstSegmentAsAScanOfEveryHitWould) {
+  // The first hit (least z, the earliest of equals) and the second (least z more than 1 mm above
+  // it) are looked for from a track's end back, which holds because a track's planes never
+  // increase along its hits: both asserted here on overlaid events, where some tracks end on the
+  // higher of their last plane's hits, so that the search must look past the last hit.
+  int tracksSeen = 0, lastNotLowest = 0;
+  onOverlaidEvents(GetParam(), [](TrackingParameters& p) { p.sharedHitSeeds = false; }, [&](const Reconstruction& reco) {
+    const EventHits& hits = reco.hits();
+    TrackList tracks = reco.tracks();
+    for (std::size_t t = 0; t < tracks.size(); ++t)
+      for (auto k = tracks.offset[t] + 1; k < tracks.offset[t + 1]; ++k)
+        ASSERT_LE(planeOfModule(hits.module[tracks.hits[k]]), planeOfModule(hits.module[tracks.hits[k - 1]])) << "track " << t;
+    const std::size_t found = tracks.size();
+    SharedHitSeedWorkspace ws;
+    FreeHits free;
+    free.collect(hits, tracks);
+    seedFromTrackFirstHits(kernels(), hits, TrackingParameters{}, free, ws, tracks);
+    ASSERT_GE(ws.firstHit.size(), found);
+    for (std::size_t t = 0; t < found; ++t) {
+      const auto begin = tracks.offset[t], end = tracks.offset[t + 1];
+      std::int32_t first = tracks.hits[begin], second = -1;
+      for (auto k = begin; k < end; ++k)
+        if (hits.z[tracks.hits[k]] < hits.z[first]) first = tracks.hits[k];
+      for (auto k = begin; k < end; ++k) {
+        const std::int32_t h = tracks.hits[k];
+        if (hits.z[h] > hits.z[first] + 1.f && (second < 0 || hits.z[h] < hits.z[second])) second = h;
+      }
+      ASSERT_EQ(ws.firstHit[t], first) << "track " << t;
+      if (second < 0) {
+        EXPECT_TRUE(std::isnan(ws.firstTx[t]) && std::isnan(ws.firstTy[t])) << "track " << t;
+      } else {
+        const float dz = hits.z[second] - hits.z[first];
+        EXPECT_EQ(ws.firstTx[t], (hits.x[second] - hits.x[first]) / dz) << "track " << t;
+        EXPECT_EQ(ws.firstTy[t], (hits.y[second] - hits.y[first]) / dz) << "track " << t;
+      }
+      lastNotLowest += first != tracks.hits[end - 1];
+      ++tracksSeen;
+    }
+  });
+  EXPECT_GT(tracksSeen, 1000);
+  EXPECT_GT(lastNotLowest, 0);
 }
