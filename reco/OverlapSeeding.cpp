@@ -21,22 +21,55 @@ int seedOverlapPairs(const KernelSet& kernels, const EventHits& hits, const Trac
   for (int plane = 0; plane < kNumPlanes; ++plane) {
     const std::int32_t begin = f.planeStart[plane], end = f.planeStart[plane + 1];
     // The pairs: a hit a of the plane's first module (2 plane) with a hit b of its second. In hit
-    // order the first module's hits come first and b is any of the rest; in x order (--search
-    // window) b is one of the other module within a's x window.
+    // order the first module's hits come first and b is any of the rest. In x order (--search
+    // window) the modules' hits share the bins: they are parted here, the first's listed and the
+    // second's copied with their own bin starts, so that b is one of the other module within a's
+    // x window (at K = 8 overlays the window tested 29.5 hits of both modules for 0.4 of the
+    // other's in the box, and looked up the module of each hit in the box).
+    const int firstModule = f.byX ? 2 * plane : begin < end ? hits.module[f.hit[begin]] : 0;
+    std::int32_t firstCount = 0;
+    const std::int32_t* firstHits = nullptr;  // with byX, the first module's hits (indices into f)
+    if (f.byX) {
+      const std::size_t n = static_cast<std::size_t>(end - begin) + kSlack;
+      for (auto* v : {&ws.firstModuleHits, &ws.otherHit}) v->resize(n);
+      for (auto* v : {&ws.otherX, &ws.otherY}) v->resize(n);
+      const auto& start = f.binStart[plane];
+      std::int32_t others = 0;
+      for (int bin = 0; bin < SelectedHits::kXBins; ++bin) {
+        ws.otherStart[bin] = others;
+        // Every hit written to both lists, each count moved by its module: no branch on it.
+        for (std::int32_t k = begin + start[bin]; k < begin + start[bin + 1]; ++k) {
+          const bool first = hits.module[f.hit[k]] == firstModule;
+          ws.firstModuleHits[firstCount] = k;
+          ws.otherX[others] = f.x[k];
+          ws.otherY[others] = f.y[k];
+          ws.otherHit[others] = k;
+          firstCount += first;
+          others += !first;
+        }
+      }
+      ws.otherStart[SelectedHits::kXBins] = others;
+      firstHits = ws.firstModuleHits.data();
+    }
     std::int32_t second = begin;
     if (!f.byX)
       while (second < end && hits.module[f.hit[second]] == hits.module[f.hit[begin]]) ++second;
-    const int firstModule = f.byX ? 2 * plane : begin < end ? hits.module[f.hit[begin]] : 0;
-    for (std::int32_t ia = begin; ia < (f.byX ? end : second); ++ia) {
-      if (f.byX && hits.module[f.hit[ia]] != firstModule) continue;
-      const auto [bBegin, bEnd] = f.byX ? f.xRange(plane, f.x[ia] - window, f.x[ia] + window) : std::pair{second, end};
-      // The window first, in lanes: at K = 8 overlays 0.4 of the x range's 29.5 hits pass it and
-      // lie in the other module.
-      const int inWindow =
-          kernels.hitsInBox(f.x.data() + bBegin, f.y.data() + bBegin, bEnd - bBegin, f.x[ia], f.y[ia], window, ws.inWindow.data());
+    const std::int32_t aCount = f.byX ? firstCount : second - begin;
+    for (std::int32_t k = 0; k < aCount; ++k) {
+      const std::int32_t ia = f.byX ? firstHits[k] : begin + k;
+      // The window first, in lanes, over the other module's hits of a's x bins (with byX) or of
+      // the plane.
+      std::int32_t bBegin = second, bEnd = end;
+      const float* bx = f.x.data();
+      const float* by = f.y.data();
+      if (f.byX) {
+        bBegin = ws.otherStart[SelectedHits::xBinOf(f.x[ia] - window)];
+        bEnd = ws.otherStart[SelectedHits::xBinOf(f.x[ia] + window) + 1];
+        bx = ws.otherX.data(), by = ws.otherY.data();
+      }
+      const int inWindow = kernels.hitsInBox(bx + bBegin, by + bBegin, bEnd - bBegin, f.x[ia], f.y[ia], window, ws.inWindow.data());
       for (int q = 0; q < inWindow; ++q) {
-        const std::int32_t ib = bBegin + ws.inWindow[q];
-        if (f.byX && hits.module[f.hit[ib]] == firstModule) continue;
+        const std::int32_t ib = f.byX ? ws.otherHit[bBegin + ws.inWindow[q]] : bBegin + ws.inWindow[q];
         const float dz = f.z[ib] - f.z[ia];
         if (std::abs(dz) < 1.f) continue;  // the two modules of a plane are 12.5 mm apart
         const std::int32_t a = f.hit[ia], b = f.hit[ib];

@@ -14,6 +14,7 @@
 // value is tuned on the shared Bs->phi phi events (docs/tuning.md).
 // Triplets are taken in increasing scatter while their hits are free. Returns the number of
 // tracks added.
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -26,6 +27,11 @@ namespace velobench {
 
 struct OverlapSeedWorkspace {
   std::vector<std::int32_t> inWindow;  // KernelSet::hitsInBox's output, with kSlack
+  // A plane's hits parted by module where they are in x bins (SelectedHits::byX): the first
+  // module's, and the other's positions, indices and bin starts (indices into the selection).
+  std::vector<std::int32_t> firstModuleHits, otherHit;
+  std::vector<float> otherX, otherY;
+  std::array<std::int32_t, SelectedHits::kXBins + 1> otherStart{};
   std::vector<ScoredTriplet> triplets;
 };
 
