@@ -57,7 +57,7 @@ TEST(SortByHighHalf, GivesStdSortsOrderAboveAndBelowTheRadixThreshold) {
 }
 
 TEST(AcceptSeedsBestFirst, TakesSeedsInIncreasingScatterWhileTheirHitsAreFree) {
-  // Four P1 hits; P1 hit 1 (scatter 1) takes P0 hit 0 and P2 hit 1 first, so P1 hit 0 (scatter 2,
+  // Six P1 hits; P1 hit 1 (scatter 1) takes P0 hit 0 and P2 hit 1 first, so P1 hit 0 (scatter 2,
   // P0 hit 0) loses its P0 hit; P1 hit 2 has no triplet; P1 hit 3 (scatter 3) shares nothing.
   // P1 hits 4 and 5 tie (scatter 5) for P2 hit 2: the lower index wins.
   PlaneHits p0, p1, p2;
