@@ -30,7 +30,7 @@ int seedFromTrackFirstHits(const KernelSet& kernels, const EventHits& hits, cons
   // by plane (a counting sort). A track's planes never increase along its hits (traversal order,
   // reco/Tracking.h), so both hits are found from its end back, up to the hit whose plane and the
   // ones above lie wholly above the best so far (zFloor): a few hits a track, where the scans of
-  // every hit took 2.8 us of the MDF events' 34.5 (avx512, Zen 5 VM).
+  // every hit took 2.8 us of the MDF events' merging stage, 34.6 (avx512, Zen 5 VM).
   std::array<float, kNumPlanes + 1> zFloor;  // the least z of the event's hits in plane p or above
   zFloor[kNumPlanes] = std::numeric_limits<float>::infinity();
   for (int p = kNumPlanes - 1; p >= 0; --p) {
