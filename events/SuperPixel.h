@@ -31,6 +31,9 @@ constexpr bool spIsolated(std::uint32_t w) { return (w & kSpIsolatedBit) != 0; }
 constexpr SuperPixel decodeSuperPixel(std::uint32_t w) {
   return {spMask(w), std::uint8_t(spRow(w)), std::uint16_t(spColumn(w)), spIsolated(w)};
 }
+// The SP's address, column above row (bits 8-22): ordered as the front end writes a bank, column by
+// column and row by row within one.
+constexpr std::uint32_t spAddress(std::uint32_t w) { return w & 0x7FFF00u; }
 // Bits 23-30 must be zero in a well-formed word.
 constexpr bool spReservedBitsClear(std::uint32_t w) { return (w & 0x7F800000u) == 0; }
 

@@ -42,9 +42,10 @@ inline unsigned laterLinkedNeighbours(const std::uint64_t* linked, int c, int r)
 }
 
 // One sensor's clusters onto the stage. Isolated SPs (flagged by the front end, about half of
-// them) are resolved from the lookup tables in the same pass that validates the words; the others
-// go to the grid and the union-find. Timed is a template argument so that the untimed banks of
-// every Run 3 event carry no time branch in the loops.
+// them) are resolved from the lookup tables; the others go to the grid and the union-find. Timed
+// is a template argument so that the untimed banks of every Run 3 event carry no time branch in
+// the loops. Where the bank's addresses strictly increase, the duplicate check is dropped and the
+// isolated SPs are resolved in a loop of their own.
 template <bool Timed>
 void clusterSensorOnto(int sensor, std::span<const std::uint32_t> bank, const VeloGeometry& geometry, ClusteringWorkspace& ws,
                        BankErrors& errors, std::span<const float> times) {
@@ -60,7 +61,11 @@ void clusterSensorOnto(int sensor, std::span<const std::uint32_t> bank, const Ve
     ws.linked.assign(kSpColumns + 1, 0);
   }
   // Room for every SP of the bank, at most two components each: written by index below.
-  if (ws.usedColumns.size() < count) ws.usedColumns.resize(count);
+  if (ws.usedColumns.size() < count) {
+    ws.usedColumns.resize(count);
+    ws.isolatedAt.resize(count);
+    ws.linkedAt.resize(count);
+  }
   if (ws.subs.size() < 2 * count) {
     ws.subs.resize(2 * count);
     ws.parent.resize(2 * count);
@@ -102,47 +107,84 @@ void clusterSensorOnto(int sensor, std::span<const std::uint32_t> bank, const Ve
     return channelId(sensor, 2 * spCol + (bit >> 2), 4 * spRow + (bit & 3));
   };
 
-  // Pass 1: validate words, resolve isolated SPs, register the others in the grid (every SP is
-  // marked there, for the duplicate check).
+  // Pass 1: validate words, resolve isolated SPs, register the others in the grid.
   std::size_t used = 0, nSub = 0;
-  for (std::size_t k = 1; k <= count; ++k) {
-    const std::uint32_t w = bank[k];
+  // The checks of a word's fields; its mask, or 0 where the word is counted as an error.
+  auto validMask = [&](std::uint32_t w) -> std::uint8_t {
     if (!spReservedBitsClear(w) || spColumn(w) >= kSpColumns) {
       ++errors.outOfRange;
-      continue;
+      return 0;
     }
     const std::uint8_t mask = spMask(w);
-    if (mask == 0) {
-      ++errors.emptySpWords;
-      continue;
+    if (mask == 0) ++errors.emptySpWords;
+    return mask;
+  };
+  auto placeIsolated = [&](int c, int r, const SpPatternInfo& p, float time) {
+    // The centroid from the table: no division, and the column known before any arithmetic.
+    for (int j = 0; j < p.components; ++j) {
+      const SpCentroid& centroid = p.componentCentroid[j];
+      place(geometry.localXOfColumn(2 * c + centroid.column, centroid.columnFraction),
+            VeloGeometry::localYOfRow(float(4 * r) + centroid.row), minChannelOf(c, r, p.componentMask[j]), time);
     }
-    const int c = spColumn(w), r = spRow(w);
-    const std::uint64_t bit = std::uint64_t(1) << r;
-    if (occupied[c] & bit) {
-      ++errors.duplicatedSps;
-      continue;
-    }
-    occupied[c] |= bit;
-    ws.usedColumns[used++] = std::uint32_t(c);
-    const float time = Timed ? times[k] : 0.f;
-    const SpPatternInfo& p = t.pattern[mask];
-    if (spIsolated(w)) {
-      // The centroid from the table: no division, and the column known before any arithmetic.
-      for (int j = 0; j < p.components; ++j) {
-        const SpCentroid& centroid = p.componentCentroid[j];
-        place(geometry.localXOfColumn(2 * c + centroid.column, centroid.columnFraction),
-              VeloGeometry::localYOfRow(float(4 * r) + centroid.row), minChannelOf(c, r, p.componentMask[j]), time);
-      }
-      continue;
-    }
+  };
+  auto registerLinked = [&](int c, int r, const SpPatternInfo& p, float time) {
     const std::uint32_t cell = gridCell(c, r);
-    linked[c] |= bit;
+    linked[c] |= std::uint64_t(1) << r;
     grid[cell] = static_cast<std::int32_t>(nSub);
     for (int j = 0; j < p.components; ++j) {
       ws.subs[nSub] = {cell, p.componentMask[j]};
       ws.parent[nSub] = static_cast<std::int32_t>(nSub);
       if constexpr (Timed) ws.subTime[nSub] = time;
       ++nSub;
+    }
+  };
+  // The words parted by the front end's isolated flag without a branch (a branch on it, random
+  // for about half the SPs, mispredicts often), each list kept in bank order; and whether the
+  // addresses strictly increase, as the front end writes them (every bank of the MDF events).
+  std::uint32_t* const isolatedAt = ws.isolatedAt.data();
+  std::uint32_t* const linkedAt = ws.linkedAt.data();
+  std::size_t nIsolated = 0, nLinked = 0;
+  bool increasing = true;
+  for (std::size_t k = 1; k <= count; ++k) {
+    const bool isolated = spIsolated(bank[k]);
+    isolatedAt[nIsolated] = linkedAt[nLinked] = std::uint32_t(k);
+    nIsolated += isolated;
+    nLinked += !isolated;
+    increasing &= k == 1 || spAddress(bank[k]) > spAddress(bank[k - 1]);
+  }
+  if (increasing) {
+    // No SP can be a duplicate. Each list in a loop of its own: the isolated SPs' clusters come
+    // out in the same order as in the one pass below.
+    for (std::size_t i = 0; i < nIsolated; ++i) {
+      const std::uint32_t w = bank[isolatedAt[i]];
+      const std::uint8_t mask = validMask(w);
+      if (mask == 0) continue;
+      placeIsolated(spColumn(w), spRow(w), t.pattern[mask], Timed ? times[isolatedAt[i]] : 0.f);
+    }
+    for (std::size_t i = 0; i < nLinked; ++i) {
+      const std::uint32_t w = bank[linkedAt[i]];
+      const std::uint8_t mask = validMask(w);
+      if (mask == 0) continue;
+      ws.usedColumns[used++] = std::uint32_t(spColumn(w));
+      registerLinked(spColumn(w), spRow(w), t.pattern[mask], Timed ? times[linkedAt[i]] : 0.f);
+    }
+  } else {
+    // Every SP is marked in `occupied`, for the duplicate check.
+    for (std::size_t k = 1; k <= count; ++k) {
+      const std::uint32_t w = bank[k];
+      const std::uint8_t mask = validMask(w);
+      if (mask == 0) continue;
+      const int c = spColumn(w), r = spRow(w);
+      const std::uint64_t bit = std::uint64_t(1) << r;
+      if (occupied[c] & bit) {
+        ++errors.duplicatedSps;
+        continue;
+      }
+      occupied[c] |= bit;
+      ws.usedColumns[used++] = std::uint32_t(c);
+      const float time = Timed ? times[k] : 0.f;
+      if (spIsolated(w)) placeIsolated(c, r, t.pattern[mask], time);
+      else registerLinked(c, r, t.pattern[mask], time);
     }
   }
 

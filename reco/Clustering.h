@@ -57,11 +57,13 @@ struct ClusterSums {
 struct ClusteringWorkspace {
   ClusterStage stage;
   // One sensor's SPs as a bit per row in a word per column (64 rows), so that the duplicate check
-  // and the neighbour search read a few words that stay in L1: every SP (`occupied`) and the
-  // non-isolated ones (`linked`), one column past the last always empty.
+  // and the neighbour search read a few words that stay in L1: every SP (`occupied`, needed only
+  // where a bank's addresses do not increase) and the non-isolated ones (`linked`), one column
+  // past the last always empty.
   std::vector<std::uint64_t> occupied, linked;
   std::vector<std::int32_t> grid;  // 384 x 64 cells: a linked SP's first sub-SP (valid where linked)
   std::vector<std::uint32_t> usedColumns;  // of the SPs taken, to clear their words after
+  std::vector<std::uint32_t> isolatedAt, linkedAt;  // bank indices of the words, parted by the isolated flag
   std::vector<SubSp> subs;
   std::vector<float> subTime;  // used when the banks carry SP times
   std::vector<std::int32_t> parent;

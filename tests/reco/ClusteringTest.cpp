@@ -99,6 +99,69 @@ TEST(Clustering, CountsBadBanksInsteadOfCrashing) {
   EXPECT_EQ(clusterEvent(banks, g, ws, hits).errors.unknownVersion, 1u);
 }
 
+TEST(Clustering, BanksInAddressOrderGiveTheHitsOfTheDuplicateCheckedPass) {
+  // A bank whose addresses strictly increase (the front end's order) skips the duplicate check
+  // and resolves its isolated SPs in a loop of their own; a bank that does not is resolved in one
+  // pass in bank order. Each real bank, once with a copy of its first word appended (a duplicate:
+  // the second path, which drops it), must give the same hits bit for bit, in the same order.
+  const VeloGeometry g = VeloGeometry::load(dataPath("velo_geometry.bin"));
+  MdfReader mdf(dataPath("minbias_2018_10events.mdf"));
+  ClusteringWorkspace ws;
+  for (std::size_t e = 0; e < mdf.eventCount(); ++e) {
+    const Event ev = mdf.vpEvent(e);
+    RawBanks duplicated;
+    duplicated.clear();
+    std::size_t banksWithWords = 0;
+    for (int sensor = 0; sensor < kNumSensors; ++sensor) {
+      const auto bank = ev.banks.bank(sensor);
+      duplicated.offset[sensor] = static_cast<std::uint32_t>(duplicated.words.size());
+      if (bank.empty()) continue;
+      ASSERT_EQ(bank[0] + 1, bank.size()) << "event " << e << " sensor " << sensor;
+      for (std::size_t k = 2; k < bank.size(); ++k)
+        ASSERT_GT(spAddress(bank[k]), spAddress(bank[k - 1])) << "event " << e << " sensor " << sensor << ": the MDF banks are in address order";
+      duplicated.words.insert(duplicated.words.end(), bank.begin(), bank.end());
+      if (bank.size() > 1) {
+        duplicated.words.push_back(bank[1]);
+        ++duplicated.words[duplicated.offset[sensor]];
+        ++banksWithWords;
+      }
+    }
+    duplicated.offset[kNumSensors] = static_cast<std::uint32_t>(duplicated.words.size());
+    ASSERT_GT(banksWithWords, 100u);
+    EventHits ordered, checked;
+    clusterEvent(ev.banks, g, ws, ordered);
+    EXPECT_EQ(clusterEvent(duplicated, g, ws, checked).errors.duplicatedSps, banksWithWords);
+    ASSERT_EQ(ordered.size(), checked.size()) << "event " << e;
+    for (std::size_t i = 0; i < ordered.size(); ++i) {
+      ASSERT_EQ(ordered.id[i], checked.id[i]) << "event " << e << " hit " << i;
+      ASSERT_EQ(ordered.module[i], checked.module[i]) << "event " << e << " hit " << i;
+      ASSERT_EQ(ordered.x[i], checked.x[i]) << "event " << e << " hit " << i;
+      ASSERT_EQ(ordered.y[i], checked.y[i]) << "event " << e << " hit " << i;
+      ASSERT_EQ(ordered.z[i], checked.z[i]) << "event " << e << " hit " << i;
+    }
+    EXPECT_EQ(ordered.planePrefix, checked.planePrefix) << "event " << e;
+  }
+}
+
+TEST(Clustering, CountsBadWordsOfABankInAddressOrder) {
+  // The same checks as above in the path for banks whose addresses increase: an empty SP word, a
+  // reserved bit, a column past 383, in that order of address around one good isolated SP.
+  const VeloGeometry g = VeloGeometry::load(dataPath("velo_geometry.bin"));
+  RawBanks banks;
+  banks.clear();
+  banks.words = {4, 0u | (2u << 8), encodeSuperPixel({0x01, 1, 1, true}), encodeSuperPixel({0x01, 2, 1, true}) | (1u << 25),
+                 encodeSuperPixel({1, 0, 0, false}) | (400u << 14)};
+  for (int s = 1; s <= kNumSensors; ++s) banks.offset[s] = static_cast<std::uint32_t>(banks.words.size());
+  ClusteringWorkspace ws;
+  EventHits hits;
+  const auto r = clusterEvent(banks, g, ws, hits);
+  EXPECT_EQ(r.clusters, 1u);
+  EXPECT_EQ(r.errors.emptySpWords, 1u);
+  EXPECT_EQ(r.errors.outOfRange, 2u);
+  EXPECT_EQ(r.errors.duplicatedSps, 0u);
+  EXPECT_EQ(r.errors.total(), 3u);
+}
+
 TEST(Clustering, ClusterTimeIsItsEarliestSuperPixels) {
   // A cluster spanning two neighbouring SPs takes the earlier SP time (a front end time-stamps
   // the first hit); an isolated SP keeps its own; banks without times give hits without times.
