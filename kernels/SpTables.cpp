@@ -31,9 +31,10 @@ SpTables build() {
       left = std::uint8_t(left & ~comp);
     }
     t.pattern[m].components = std::uint8_t(k);
-    SpMoments mo{0, 0, 0};
+    SpMoments mo{0, 0, 0, 0};
     for (int b = 0; b < 8; ++b)
       if (m >> b & 1) {
+        if (mo.pixels == 0) mo.firstPixelChannel = std::uint16_t(colOf(b) << 8 | rowOf(b));
         ++mo.pixels;
         mo.sumCol = std::uint8_t(mo.sumCol + colOf(b));
         mo.sumRow = std::uint8_t(mo.sumRow + rowOf(b));

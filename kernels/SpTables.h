@@ -12,6 +12,9 @@ struct SpMoments {
   std::uint8_t pixels;   // number of pixels
   std::uint8_t sumCol;   // sum of column offsets (0..1) over pixels
   std::uint8_t sumRow;   // sum of row offsets (0..3) over pixels
+  // The first pixel (least column, then least row) as the low bits of a channel id: column offset
+  // << 8 | row offset. Or'ed with the channel of the SP's pixel (0, 0), the component's channel.
+  std::uint16_t firstPixelChannel;
 };
 
 // A component's mean pixel position within its SP, split as the geometry's column tables want

@@ -102,10 +102,9 @@ void clusterSensorOnto(int sensor, std::span<const std::uint32_t> bank, const Ve
   auto emit = [&](float sumCol, float sumRow, float n, std::uint32_t minChannel, float time) {
     place(geometry.localXOfColumn(sumCol / n), VeloGeometry::localYOfRow(sumRow / n), minChannel, time);
   };
-  auto minChannelOf = [&](int spCol, int spRow, std::uint8_t mask) {
-    const int bit = __builtin_ctz(mask);
-    return channelId(sensor, 2 * spCol + (bit >> 2), 4 * spRow + (bit & 3));
-  };
+  // The channel of an SP's pixel (0, 0): a component's least channel is it or'ed with the table's
+  // offset of the component's first pixel.
+  auto spChannel = [sensor](int spCol, int spRow) { return channelId(sensor, 2 * spCol, 4 * spRow); };
 
   // Pass 1: validate words, resolve isolated SPs, register the others in the grid.
   std::size_t used = 0, nSub = 0;
@@ -121,11 +120,13 @@ void clusterSensorOnto(int sensor, std::span<const std::uint32_t> bank, const Ve
   };
   auto placeIsolated = [&](int c, int r, const SpPatternInfo& p, float time) {
     // The centroid from the table: no division, and the column known before any arithmetic.
-    for (int j = 0; j < p.components; ++j) {
+    auto placeComponent = [&](int j) {
       const SpCentroid& centroid = p.componentCentroid[j];
       place(geometry.localXOfColumn(2 * c + centroid.column, centroid.columnFraction),
-            VeloGeometry::localYOfRow(float(4 * r) + centroid.row), minChannelOf(c, r, p.componentMask[j]), time);
-    }
+            VeloGeometry::localYOfRow(float(4 * r) + centroid.row), spChannel(c, r) | p.componentMoments[j].firstPixelChannel, time);
+    };
+    placeComponent(0);  // a valid word's mask is not empty
+    if (p.components > 1) [[unlikely]] placeComponent(1);
   };
   auto registerLinked = [&](int c, int r, const SpPatternInfo& p, float time) {
     const std::uint32_t cell = gridCell(c, r);
@@ -143,15 +144,19 @@ void clusterSensorOnto(int sensor, std::span<const std::uint32_t> bank, const Ve
   // addresses strictly increase, as the front end writes them (every bank of the MDF events).
   std::uint32_t* const isolatedAt = ws.isolatedAt.data();
   std::uint32_t* const linkedAt = ws.linkedAt.data();
-  std::size_t nIsolated = 0, nLinked = 0;
+  static_assert(kSpIsolatedBit == 1u << 31);
+  std::uint32_t nIsolated = 0;
   bool increasing = true;
-  for (std::size_t k = 1; k <= count; ++k) {
-    const bool isolated = spIsolated(bank[k]);
-    isolatedAt[nIsolated] = linkedAt[nLinked] = std::uint32_t(k);
-    nIsolated += isolated;
-    nLinked += !isolated;
-    increasing &= k == 1 || spAddress(bank[k]) > spAddress(bank[k - 1]);
+  std::uint32_t previousAddress = 0;  // + 1: below every address
+  for (std::uint32_t k = 1; k <= count; ++k) {
+    const std::uint32_t w = bank[k];
+    isolatedAt[nIsolated] = k;
+    linkedAt[k - 1 - nIsolated] = k;
+    nIsolated += w >> 31;  // the isolated flag
+    increasing &= spAddress(w) + 1 > previousAddress;
+    previousAddress = spAddress(w) + 1;
   }
+  const std::size_t nLinked = count - nIsolated;
   if (increasing) {
     // No SP can be a duplicate. Each list in a loop of its own: the isolated SPs' clusters come
     // out in the same order as in the one pass below.
@@ -222,7 +227,7 @@ void clusterSensorOnto(int sensor, std::span<const std::uint32_t> bank, const Ve
     const int c = columnOfCell(subs[i].cell), r = rowOfCell(subs[i].cell);
     const SpMoments& m = t.moments[subs[i].mask];
     const ClusterSums own{std::uint32_t(2 * c * m.pixels + m.sumCol), std::uint32_t(4 * r * m.pixels + m.sumRow), m.pixels,
-                          minChannelOf(c, r, subs[i].mask), Timed ? ws.subTime[i] : 0.f};
+                          spChannel(c, r) | m.firstPixelChannel, Timed ? ws.subTime[i] : 0.f};
     if (std::size_t(root) == i) {
       sums[i] = own;
       continue;

@@ -28,6 +28,18 @@ TEST(SpTables, AgreeWithBruteForcePixelClusteringForEveryPattern) {
     const auto ref = referenceClusters(banks, g, {.keepPixels = true});
     ASSERT_EQ(int(ref.size()), t.pattern[m].components) << "mask " << m;
     ASSERT_EQ(t.moments[m].pixels, __builtin_popcount(m));
+    // The least channel of the pattern's pixels, and of each component's as the reference finds it.
+    int leastChannel = 1 << 16;
+    for (int bit = 0; bit < 8; ++bit)
+      if (m >> bit & 1) leastChannel = std::min(leastChannel, (bit >> 2) << 8 | (bit & 3));
+    ASSERT_EQ(t.moments[m].firstPixelChannel, leastChannel) << "mask " << m;
+    std::vector<std::uint32_t> fromTable, fromReference;
+    for (int j = 0; j < t.pattern[m].components; ++j)
+      fromTable.push_back(channelId(5, 2 * 20, 4 * 10) | t.pattern[m].componentMoments[j].firstPixelChannel);
+    for (const auto& r : ref) fromReference.push_back(r.channel);
+    std::sort(fromTable.begin(), fromTable.end());
+    std::sort(fromReference.begin(), fromReference.end());
+    ASSERT_EQ(fromTable, fromReference) << "mask " << m;
     // Each component's moments, as the isolated SPs read them, from its own pixels.
     for (int j = 0; j < t.pattern[m].components; ++j) {
       const int c = t.pattern[m].componentMask[j];
