@@ -39,16 +39,30 @@ void expectSameClustersAsReference(const RawBanks& banks, const VeloGeometry& g,
     ASSERT_NEAR(hits.y[i], it->y, 1e-4) << what;
   }
 }
+
+// f(index, event, geometry) for every event of the bundled MDF file.
+template <class F>
+void forEachMdfEvent(F&& f) {
+  const VeloGeometry g = VeloGeometry::load(dataPath("velo_geometry.bin"));
+  MdfReader mdf(dataPath("minbias_2018_10events.mdf"));
+  for (std::size_t e = 0; e < mdf.eventCount(); ++e) f(e, mdf.vpEvent(e), g);
+}
+
+// The banks of an event whose one bank is sensor 0's: `words`, its count first.
+RawBanks sensorZeroBanks(std::vector<std::uint32_t> words) {
+  RawBanks banks;
+  banks.clear();
+  banks.words = std::move(words);
+  for (int s = 1; s <= kNumSensors; ++s) banks.offset[s] = static_cast<std::uint32_t>(banks.words.size());
+  return banks;
+}
 }  // namespace
 
 TEST(Clustering, MatchesReferenceOnEverySensorOfTheRealMdfEvents) {
-  const VeloGeometry g = VeloGeometry::load(dataPath("velo_geometry.bin"));
-  MdfReader mdf(dataPath("minbias_2018_10events.mdf"));
   ClusteringWorkspace ws;
-  for (std::size_t e = 0; e < mdf.eventCount(); ++e) {
-    const Event ev = mdf.vpEvent(e);
+  forEachMdfEvent([&](std::size_t e, const Event& ev, const VeloGeometry& g) {
     expectSameClustersAsReference(ev.banks, g, ws, ("event " + std::to_string(e)).c_str());
-  }
+  });
 }
 
 TEST(Clustering, MatchesReferenceWhateverTheOrderOfTheWords) {
@@ -81,12 +95,9 @@ TEST(Clustering, MatchesReferenceWhateverTheOrderOfTheWords) {
 
 TEST(Clustering, CountsBadBanksInsteadOfCrashing) {
   const VeloGeometry g = VeloGeometry::load(dataPath("velo_geometry.bin"));
-  RawBanks banks;
-  banks.clear();
   // Sensor 0: count past the end, an empty SP word, a reserved bit, a column past 383, a duplicate.
-  banks.words = {10, encodeSuperPixel({0x01, 1, 1, true}), 0u | (2u << 8), (1u << 25) | 1u, encodeSuperPixel({1, 0, 0, false}) | (400u << 14),
-                 encodeSuperPixel({0x01, 1, 1, true})};
-  for (int s = 1; s <= kNumSensors; ++s) banks.offset[s] = static_cast<std::uint32_t>(banks.words.size());
+  RawBanks banks = sensorZeroBanks({10, encodeSuperPixel({0x01, 1, 1, true}), 0u | (2u << 8), (1u << 25) | 1u,
+                                    encodeSuperPixel({1, 0, 0, false}) | (400u << 14), encodeSuperPixel({0x01, 1, 1, true})});
   ClusteringWorkspace ws;
   EventHits hits;
   const auto r = clusterEvent(banks, g, ws, hits);
@@ -104,11 +115,8 @@ TEST(Clustering, BanksInAddressOrderGiveTheHitsOfTheDuplicateCheckedPass) {
   // and resolves its isolated SPs in a loop of their own; a bank that does not is resolved in one
   // pass in bank order. Each real bank, once with a copy of its first word appended (a duplicate:
   // the second path, which drops it), must give the same hits bit for bit, in the same order.
-  const VeloGeometry g = VeloGeometry::load(dataPath("velo_geometry.bin"));
-  MdfReader mdf(dataPath("minbias_2018_10events.mdf"));
   ClusteringWorkspace ws;
-  for (std::size_t e = 0; e < mdf.eventCount(); ++e) {
-    const Event ev = mdf.vpEvent(e);
+  forEachMdfEvent([&](std::size_t e, const Event& ev, const VeloGeometry& g) {
     RawBanks duplicated;
     duplicated.clear();
     std::size_t banksWithWords = 0;
@@ -140,21 +148,18 @@ TEST(Clustering, BanksInAddressOrderGiveTheHitsOfTheDuplicateCheckedPass) {
       ASSERT_EQ(ordered.z[i], checked.z[i]) << "event " << e << " hit " << i;
     }
     EXPECT_EQ(ordered.planePrefix, checked.planePrefix) << "event " << e;
-  }
+  });
 }
 
 TEST(Clustering, CountsBadWordsOfABankInAddressOrder) {
   // The same checks as above in the path for banks whose addresses increase: an empty SP word, a
   // reserved bit, a column past 383, in that order of address around one good isolated SP.
   const VeloGeometry g = VeloGeometry::load(dataPath("velo_geometry.bin"));
-  RawBanks banks;
-  banks.clear();
-  banks.words = {4, 0u | (2u << 8), encodeSuperPixel({0x01, 1, 1, true}), encodeSuperPixel({0x01, 2, 1, true}) | (1u << 25),
-                 encodeSuperPixel({1, 0, 0, false}) | (400u << 14)};
-  for (int s = 1; s <= kNumSensors; ++s) banks.offset[s] = static_cast<std::uint32_t>(banks.words.size());
   ClusteringWorkspace ws;
   EventHits hits;
-  const auto r = clusterEvent(banks, g, ws, hits);
+  const auto r = clusterEvent(sensorZeroBanks({4, 0u | (2u << 8), encodeSuperPixel({0x01, 1, 1, true}),
+                                               encodeSuperPixel({0x01, 2, 1, true}) | (1u << 25), encodeSuperPixel({1, 0, 0, false}) | (400u << 14)}),
+                              g, ws, hits);
   EXPECT_EQ(r.clusters, 1u);
   EXPECT_EQ(r.errors.emptySpWords, 1u);
   EXPECT_EQ(r.errors.outOfRange, 2u);
