@@ -144,15 +144,14 @@ void clusterSensorOnto(int sensor, std::span<const std::uint32_t> bank, const Ve
   // addresses strictly increase, as the front end writes them (every bank of the MDF events).
   std::uint32_t* const isolatedAt = ws.isolatedAt.data();
   std::uint32_t* const linkedAt = ws.linkedAt.data();
-  static_assert(kSpIsolatedBit == 1u << 31);
   std::uint32_t nIsolated = 0;
   bool increasing = true;
-  std::uint32_t previousAddress = 0;  // + 1: below every address
+  std::uint32_t previousAddress = 0;  // the last word's address + 1: the first word's is above it
   for (std::uint32_t k = 1; k <= count; ++k) {
     const std::uint32_t w = bank[k];
     isolatedAt[nIsolated] = k;
     linkedAt[k - 1 - nIsolated] = k;
-    nIsolated += w >> 31;  // the isolated flag
+    nIsolated += spIsolated(w);
     increasing &= spAddress(w) + 1 > previousAddress;
     previousAddress = spAddress(w) + 1;
   }
