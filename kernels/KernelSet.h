@@ -76,6 +76,10 @@ struct KernelSet {
   int (*linesPassingNearEach)(const float* x, const float* y, const float* z, const std::int32_t* b, const std::int32_t* aBegin,
                               const std::int32_t* aEnd, int nb, float cx, float cy, float cz, float maxSlope, float maxScatter,
                               std::int32_t* outB, std::int32_t* outA, float* outScatter);
+  // The indices i in [begin, end), in order, whose flags[i] is not 0; returns how many. The
+  // selections of the hits the steps after the tracking may take (reco/SelectedHits.h,
+  // kernels/FlaggedIndices-inl.h). out needs end - begin + kSlack.
+  int (*flaggedIndices)(const std::int32_t* flags, int begin, int end, std::int32_t* out);
 };
 
 const KernelSet& kernelSet(Backend b);

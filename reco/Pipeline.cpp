@@ -56,7 +56,7 @@ void Reconstruction::run(const Event& ev, StageTicks* ticks) {
   mergeSplitTracks(m_hits, m_config.params, m_merging, m_tracks);
   extendTrackEnds(m_kernels, m_hits, m_config.params, m_merging, m_tracks);
   if (m_config.params.overlapSeeds || m_config.params.sharedHitSeeds)
-    m_freeHits.collect(m_hits, m_tracks, m_config.params.search == Search::Window);
+    m_freeHits.collect(m_kernels, m_hits, m_tracks, m_config.params.search == Search::Window);
   seedOverlapPairs(m_kernels, m_hits, m_config.params, m_freeHits, m_overlapSeeds, m_tracks);
   seedFromTrackFirstHits(m_kernels, m_hits, m_config.params, m_freeHits, m_sharedHitSeeds, m_tracks);
   const std::uint64_t t2m = __rdtsc();

@@ -9,6 +9,8 @@
 #include <utility>
 #include <vector>
 
+#include "kernels/KernelSet.h"
+#include "kernels/PaddedArray.h"
 #include "reco/EventHits.h"
 #include "reco/Tracking.h"
 
@@ -73,27 +75,19 @@ struct SelectedHits {
     return inner <= 0.f || xm * xm + ym * ym >= inner * inner;
   }
 
-  // Keeps the hits h with keep(h), every one available; with xOrder, in bins of x (byX) where
-  // they are kXOrderMinHitsPerPlane per plane or more.
-  template <typename Keep>
-  void select(const EventHits& hits, Keep keep, bool xOrder = false) {
+  // Keeps the hits h whose keep[h] is not 0, every one available; with xOrder, in bins of x (byX)
+  // where they are kXOrderMinHitsPerPlane per plane or more. The kept indices are the backend's
+  // selection (KernelSet::flaggedIndices), plane by plane.
+  void select(const KernelSet& kernels, const EventHits& hits, const std::int32_t* keep, bool xOrder = false) {
     for (auto* v : {&x, &y, &z}) v->resize(hits.size());
     t.resize(hits.hasTimes() ? hits.size() : 0);
-    hit.resize(hits.size());
-    // Every hit's index is written and the count moves by the keep flag: no branch on it. Only
-    // the kept hits' positions are copied after, with each plane's z range and innermost radius
-    // (the same minima and maxima in any order, so before the sort by x).
-    // (The plane's bounds in locals: the stores to `hit` might change them, as far as the
-    // compiler knows, and it reloaded the end after each.)
+    hit.resize(hits.size() + kSlack);
+    // Only the kept hits' positions are copied after, with each plane's z range and innermost
+    // radius (the same minima and maxima in any order, so before the sort by x).
     std::int32_t n = 0;
-    std::int32_t* kept = hit.data();
     for (int plane = 0; plane < kNumPlanes; ++plane) {
       planeStart[plane] = n;
-      const auto begin = static_cast<std::int32_t>(hits.planePrefix[plane]), end = static_cast<std::int32_t>(hits.planePrefix[plane + 1]);
-      for (std::int32_t h = begin; h < end; ++h) {
-        kept[n] = h;
-        n += keep(h) ? 1 : 0;
-      }
+      n += kernels.flaggedIndices(keep, static_cast<int>(hits.planePrefix[plane]), static_cast<int>(hits.planePrefix[plane + 1]), hit.data() + n);
     }
     planeStart[kNumPlanes] = n;
     for (int plane = 0; plane < kNumPlanes; ++plane) {
@@ -153,10 +147,10 @@ struct FreeHits {
   SelectedHits byPlane;
 
   // xOrder: byPlane in bins of x (SelectedHits::select) for the window search.
-  void collect(const EventHits& hits, const TrackList& tracks, bool xOrder = false) {
+  void collect(const KernelSet& kernels, const EventHits& hits, const TrackList& tracks, bool xOrder = false) {
     available.assign(hits.size(), 1);
     for (std::int32_t h : tracks.hits) available[h] = 0;
-    byPlane.select(hits, [&](std::int32_t h) { return available[h] != 0; }, xOrder);
+    byPlane.select(kernels, hits, available.data(), xOrder);
   }
 };
 

@@ -1,6 +1,7 @@
 #include "reco/TrackMerging.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 
 namespace velobench {
@@ -42,15 +43,17 @@ int mergeSplitTracks(const EventHits& hits, const TrackingParameters& params, Me
   ws.bucket.resize(nTracks);
   ws.next.assign(nTracks, -1);
   ws.prev.assign(nTracks, -1);
-  // Tracks bucketed by the plane they start at, and in it by their head's slope dx/dz in bins
-  // twice as wide as the slope cut, so that a tail meets the heads of two bins at most.
-  constexpr int kSlopeBins = MergeWorkspace::kSlopeBins;
-  const float binWidth = 2.f * std::max(params.mergeMaxSlopeDifference, 1e-3f);
+  // Tracks bucketed by the plane they start at, and in it by their head's slope dx/dz in bins at
+  // least twice as wide as the slope cut, so that a tail meets the heads of two bins at most. The
+  // bins span the same slopes however many: about one track in each of a plane's bins keeps both
+  // the bins' prefix sum and the heads a tail tests short.
+  const int slopeBins = std::clamp(static_cast<int>(std::bit_floor(static_cast<unsigned>(nTracks) / 16u)), 8, MergeWorkspace::kMaxSlopeBins);
+  const float binWidth = 2.f * std::max(params.mergeMaxSlopeDifference, 1e-3f) * static_cast<float>(MergeWorkspace::kMaxSlopeBins / slopeBins);
   auto slopeBin = [&](float tx) {  // clamped as a float first (a NaN to bin 0)
-    const float f = tx / binWidth + 0.5f * kSlopeBins;
-    return f > 0.f ? static_cast<int>(std::min(f, float(kSlopeBins - 1))) : 0;
+    const float f = tx / binWidth + 0.5f * static_cast<float>(slopeBins);
+    return f > 0.f ? static_cast<int>(std::min(f, float(slopeBins - 1))) : 0;
   };
-  ws.bucketStart.assign(kNumPlanes * kSlopeBins + 1, 0);
+  ws.bucketStart.assign(kNumPlanes * slopeBins + 1, 0);
   const bool timed = usesTimes(hits, params);
   ws.times.resize(timed ? nTracks : 0);
   for (int t = 0; t < nTracks; ++t) {
@@ -62,10 +65,10 @@ int mergeSplitTracks(const EventHits& hits, const TrackingParameters& params, Me
     ws.firstPlane[t] = planeOfModule(hits.module[h[0]]);
     ws.lastPlane[t] = planeOfModule(hits.module[h[n - 1]]);
     if (timed) ws.times[t] = trackTimeOf(hits, h, n);
-    ws.bucket[t] = ws.firstPlane[t] * kSlopeBins + slopeBin(ws.head[t].tx);
+    ws.bucket[t] = ws.firstPlane[t] * slopeBins + slopeBin(ws.head[t].tx);
     ++ws.bucketStart[ws.bucket[t] + 1];
   }
-  for (int k = 0; k < kNumPlanes * kSlopeBins; ++k) ws.bucketStart[k + 1] += ws.bucketStart[k];
+  for (int k = 0; k < kNumPlanes * slopeBins; ++k) ws.bucketStart[k + 1] += ws.bucketStart[k];
   ws.byBucket.resize(nTracks);
   ws.fill.assign(ws.bucketStart.begin(), ws.bucketStart.end() - 1);
   for (int t = 0; t < nTracks; ++t) ws.byBucket[ws.fill[ws.bucket[t]]++] = t;
@@ -78,7 +81,7 @@ int mergeSplitTracks(const EventHits& hits, const TrackingParameters& params, Me
     // The bins of the heads whose slope can be within the cut (the margin for rounding).
     const int lo = slopeBin(ea.tx - params.mergeMaxSlopeDifference - 1e-6f), hi = slopeBin(ea.tx + params.mergeMaxSlopeDifference + 1e-6f);
     for (int p = last - 1; p >= std::max(0, last - 1 - params.mergeMaxPlaneGap); --p) {
-      for (auto i = ws.bucketStart[p * kSlopeBins + lo]; i < ws.bucketStart[p * kSlopeBins + hi + 1]; ++i) {
+      for (auto i = ws.bucketStart[p * slopeBins + lo]; i < ws.bucketStart[p * slopeBins + hi + 1]; ++i) {
         const int b = ws.byBucket[i];
         const auto& eb = ws.head[b];
         const float dtx = ea.tx - eb.tx, dty = ea.ty - eb.ty;
@@ -209,16 +212,16 @@ int extendTrackEnds(const KernelSet& kernels, const EventHits& hits, const Track
   // selection then reads one flag a hit, in order, not an owner and then its length.
   ws.mayTake.assign(hits.size(), 1);
   {
-    // In locals: a byte store may alias anything, and the members were reloaded after each.
+    // In locals: the members were reloaded after each store.
     std::int32_t* owner = ws.owner.data();
     std::int32_t* length = ws.length.data();
-    std::uint8_t* mayTake = ws.mayTake.data();
+    std::int32_t* mayTake = ws.mayTake.data();
     const std::int32_t* trackHits = tracks.hits.data();
     const std::uint32_t* offset = tracks.offset.data();
     for (int t = 0; t < nTracks; ++t) {
       const std::uint32_t begin = offset[t], end = offset[t + 1];
       length[t] = static_cast<std::int32_t>(end - begin);
-      const std::uint8_t lends = end - begin == 3;
+      const std::int32_t lends = end - begin == 3;
       for (auto k = begin; k < end; ++k) {
         owner[trackHits[k]] = t;
         mayTake[trackHits[k]] = lends;
@@ -226,11 +229,7 @@ int extendTrackEnds(const KernelSet& kernels, const EventHits& hits, const Track
     }
   }
   // Free hits, and those of 3-hit tracks, may be taken.
-  // (Without a branch: a free hit is as likely as not, and mispredicted it cost more than the copy.)
-  ws.takeable.select(
-      hits,
-      [&](std::int32_t h) { return ws.mayTake[h] != 0; },
-      params.search == Search::Window);
+  ws.takeable.select(kernels, hits, ws.mayTake.data(), params.search == Search::Window);
   // Longest first, ties in track order: a counting sort on the length (capped; order among
   // the longest does not matter), which allocates nothing once warm.
   constexpr int kLengthBuckets = 64;

@@ -33,7 +33,7 @@ struct MergeWorkspace {
   std::vector<TrackTime> times;  // with hit times (reco/TrackTime.h)
   std::vector<std::int32_t> firstPlane, lastPlane, next, prev;
   // The joining's candidates: tracks by (first plane, slope bin of the head), a counting sort.
-  static constexpr int kSlopeBins = 64;
+  static constexpr int kMaxSlopeBins = 64;
   std::vector<std::int32_t> bucket, byBucket, bucketStart;
   std::vector<Pair> pairs;
   TrackList merged;
@@ -42,7 +42,8 @@ struct MergeWorkspace {
   // 3-hit track).
   std::vector<std::int32_t> owner, order, length, addedHead, addedTail, headStart, tailStart, fill, headHits, tailHits;
   SelectedHits takeable;  // the hits an end may take: free, or on a 3-hit track
-  std::vector<std::uint8_t> dropped, mayTake;
+  std::vector<std::uint8_t> dropped;
+  std::vector<std::int32_t> mayTake;  // per hit: 1 where it may be taken (SelectedHits::select's flags)
 };
 
 // Joins split tracks of `tracks` in place. Returns the number of joins made.

@@ -364,6 +364,24 @@ void closestHitBench(benchmark::State& state, Backend b) {
   perItem(state, std::int64_t(fromEnd - fromBegin) * n);
 }
 
+// --- flagged indices ------------------------------------------------------------------------
+// The selection of the free hits of the busy event (those no track took), plane by plane as
+// SelectedHits::select calls it; items are the hits tested.
+void flaggedIndicesBench(benchmark::State& state, Backend b) {
+  auto& in = inputs();
+  const auto& h = in.hits;
+  std::vector<std::int32_t> free(h.size()), out(h.size() + kSlack);
+  for (std::size_t i = 0; i < h.size(); ++i) free[i] = !in.used[i];
+  const auto& kernels = kernelSet(b);
+  for (auto _ : state) {
+    int n = 0;
+    for (int p = 0; p < kNumPlanes; ++p) n += kernels.flaggedIndices(free.data(), int(h.planePrefix[p]), int(h.planePrefix[p + 1]), out.data() + n);
+    benchmark::DoNotOptimize(n);
+    benchmark::ClobberMemory();
+  }
+  perItem(state, std::int64_t(h.size()));
+}
+
 // --- overlap pairs --------------------------------------------------------------------------
 // The overlap seeds' pair search with every hit of the busiest plane as the first hit, over the
 // whole plane (the pipeline searches the free hits of an x range); items are the hits tested.
@@ -576,6 +594,7 @@ int main(int argc, char** argv) {
     benchmark::RegisterBenchmark(("extending/" + name).c_str(), extendBench, b);
     benchmark::RegisterBenchmark(("closest_hit/" + name).c_str(), closestHitBench, b);
     benchmark::RegisterBenchmark(("sorted_bounds/" + name).c_str(), sortedBoundsBench, b);
+    benchmark::RegisterBenchmark(("flagged_indices/" + name).c_str(), flaggedIndicesBench, b);
     benchmark::RegisterBenchmark(("overlap_pairs/" + name).c_str(), overlapPairsBench, b);
     benchmark::RegisterBenchmark(("shared_hit_pairs/" + name).c_str(), sharedHitPairsBench, b);
   }

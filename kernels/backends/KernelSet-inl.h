@@ -4,6 +4,7 @@
 #include "kernels/ClosestHit-inl.h"
 #include "kernels/CompressStore-inl.h"
 #include "kernels/FastAtan2-inl.h"
+#include "kernels/FlaggedIndices-inl.h"
 #include "kernels/HitsInBox-inl.h"
 #include "kernels/KernelSet.h"
 #include "kernels/NearestPhi-inl.h"
@@ -27,5 +28,6 @@ const KernelSet VELOBENCH_CAT(kKernels_, VELOBENCH_TARGET) = {
     &VELOBENCH_TARGET_NS::hitsInBox,
     &VELOBENCH_TARGET_NS::hitsInCone,
     &VELOBENCH_TARGET_NS::linesPassingNearEach,
+    &VELOBENCH_TARGET_NS::flaggedIndices,
 };
 }  // namespace velobench

@@ -221,6 +221,32 @@ TEST_P(EveryBackend, BoxSearchKeepsTheHitsWithinTheWindowInBothXAndY) {
   }
 }
 
+TEST_P(EveryBackend, FlaggedIndicesAreTheSetFlagsOfTheRangeInOrder) {
+  // Random flags (any value but 0 counts as set, as the selections' flags are 0 or 1), ranges
+  // starting and ending off the vector boundaries and sizes around every backend's lane count; a
+  // sentinel after the output's slack must stay.
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<int> flag(-2, 2);
+  for (int begin : {0, 3, 17}) {
+    for (int n : {0, 1, 3, 4, 5, 8, 15, 16, 17, 31, 33, 100}) {
+      std::vector<std::int32_t> flags(begin + n);
+      for (auto& f : flags) f = flag(rng) > 0 ? flag(rng) + 3 : 0;
+      std::vector<std::int32_t> expected;
+      for (int i = begin; i < begin + n; ++i)
+        if (flags[i] != 0) expected.push_back(i);
+      std::vector<std::int32_t> out(n + kSlack + 1, -7);
+      const int k = kernels().flaggedIndices(flags.data(), begin, begin + n, out.data());
+      ASSERT_EQ(std::vector<std::int32_t>(out.begin(), out.begin() + k), expected) << "begin " << begin << " n " << n;
+      EXPECT_EQ(out.back(), -7);
+    }
+  }
+  const std::vector<std::int32_t> all(40, 1), none(40, 0);
+  std::vector<std::int32_t> out(40 + kSlack);
+  EXPECT_EQ(kernels().flaggedIndices(all.data(), 5, 40, out.data()), 35);
+  EXPECT_EQ(out[34], 39);
+  EXPECT_EQ(kernels().flaggedIndices(none.data(), 0, 40, out.data()), 0);
+}
+
 TEST_P(EveryBackend, SharedHitPairSearchesKeepTheHitsTheirCutsPass) {
   // Free hits spread over a plane at z = 50 mm (b) or 75 mm (a), c at the origin's side of them
   // (z = 25 mm); the plain loops below are the cuts as reco/SharedHitSeeding.h states them. Sizes

@@ -44,7 +44,7 @@ TEST_P(EveryBackend, OverlapSeedsMakeThreeHitTracksFromAPairInOnePlane) {
   TrackingParameters params;
   OverlapSeedWorkspace ws;
   FreeHits free;
-  free.collect(hits, tracks);
+  free.collect(kernels(), hits, tracks);
   params.overlapSeeds = false;
   EXPECT_EQ(seedOverlapPairs(kernels(), hits, params, free, ws, tracks), 0);
   params.overlapSeeds = true;
@@ -66,9 +66,9 @@ TEST_P(EveryBackend, OverlapSeedsInXOrderAreTheSameOnOverlaidEvents) {
     TrackingParameters params;
     OverlapSeedWorkspace ws;
     FreeHits free;
-    free.collect(reco.hits(), inHitOrder);
+    free.collect(kernels(), reco.hits(), inHitOrder);
     const int n = seedOverlapPairs(kernels(), reco.hits(), params, free, ws, inHitOrder);
-    free.collect(reco.hits(), inXOrder, true);
+    free.collect(kernels(), reco.hits(), inXOrder, true);
     xOrdered += free.byPlane.byX;
     EXPECT_EQ(seedOverlapPairs(kernels(), reco.hits(), params, free, ws, inXOrder), n);
     EXPECT_EQ(inHitOrder.hits, inXOrder.hits);

@@ -28,7 +28,8 @@ TEST(SelectedHits, ALinePastTheBeamAxisReachesNoHitAndOneThroughAHitDoes) {
   }
   for (int p = 11; p <= kNumPlanes; ++p) hits.planePrefix[p] = 8;  // plane 10 holds them
   SelectedHits s;
-  s.select(hits, [](std::int32_t) { return true; });
+  const std::vector<std::int32_t> every(hits.size(), 1);
+  s.select(kernelSet(defaultBackend().selected), hits, every.data());
   EXPECT_FLOAT_EQ(s.rMin[10], 6.f);
   EXPECT_FALSE(s.mayReach(10, 1.f, 0.f, 120.f, 0.05f, 0.f, 0.3f));   // at z = 100: x = 0, y = 0
   EXPECT_FALSE(s.mayReach(10, 4.f, 0.f, 100.f, 0.f, 0.f, 0.3f));     // 4 mm + 0.3 < 6
@@ -53,7 +54,8 @@ TEST(SelectedHits, WhereNoHitIsInReachTheClosestHitSearchFindsNone) {
     const EventHits& h = reco.hits();
     const TrackList& tracks = reco.tracks();
     SelectedHits s;
-    s.select(h, [](std::int32_t) { return true; });
+    const std::vector<std::int32_t> every(h.size(), 1);
+    s.select(kernels, h, every.data());
     for (std::size_t t = 0; t < tracks.size(); ++t) {
       const std::int32_t* hit = tracks.hits.data() + tracks.offset[t];
       const int n = static_cast<int>(tracks.offset[t + 1] - tracks.offset[t]);
@@ -86,14 +88,16 @@ TEST(SelectedHits, InXOrderEachPlaneHoldsTheSameHitsAndAnXRangeEveryHitInIt) {
   // holds every hit whose x is in it, and that of a line every hit within the reach of it.
   const auto [events, geometry] = bundledSample("bsphiphi.vpev", 8, 4);
   Reconstruction reco(geometry, PipelineConfig{});
+  const KernelSet& kernels = kernelSet(defaultBackend().selected);
   std::size_t windows = 0, inWindows = 0;
   for (const auto& ev : events) {
     reco.run(ev);
     const EventHits& h = reco.hits();
-    auto keep = [](std::int32_t hit) { return hit % 3 != 0; };
+    std::vector<std::int32_t> keep(h.size());
+    for (std::size_t hit = 0; hit < h.size(); ++hit) keep[hit] = hit % 3 != 0;
     SelectedHits inHitOrder, inXOrder;
-    inHitOrder.select(h, keep);
-    inXOrder.select(h, keep, true);
+    inHitOrder.select(kernels, h, keep.data());
+    inXOrder.select(kernels, h, keep.data(), true);
     ASSERT_FALSE(inHitOrder.byX);
     ASSERT_TRUE(inXOrder.byX);
     ASSERT_EQ(inHitOrder.planeStart, inXOrder.planeStart);
@@ -101,6 +105,10 @@ TEST(SelectedHits, InXOrderEachPlaneHoldsTheSameHitsAndAnXRangeEveryHitInIt) {
       const std::int32_t begin = inXOrder.planeStart[p], end = inXOrder.planeStart[p + 1];
       std::vector<std::int32_t> a(inHitOrder.hit.begin() + begin, inHitOrder.hit.begin() + end);
       std::vector<std::int32_t> b(inXOrder.hit.begin() + begin, inXOrder.hit.begin() + end);
+      std::vector<std::int32_t> kept;  // in hit order: the plane's hits whose flag is set
+      for (auto hit = h.planePrefix[p]; hit < h.planePrefix[p + 1]; ++hit)
+        if (keep[hit]) kept.push_back(static_cast<std::int32_t>(hit));
+      ASSERT_EQ(a, kept) << "plane " << p;
       for (std::int32_t k = begin + 1; k < end; ++k) {
         const int binBefore = SelectedHits::xBinOf(inXOrder.x[k - 1]), bin = SelectedHits::xBinOf(inXOrder.x[k]);
         ASSERT_TRUE(binBefore < bin || (binBefore == bin && inXOrder.hit[k - 1] < inXOrder.hit[k]));

@@ -29,7 +29,7 @@ TEST_P(EveryBackend, SharedHitSeedsPairFreeHitsWithTheFirstHitOfATrack) {
   TrackingParameters params;
   SharedHitSeedWorkspace ws;
   FreeHits free;
-  free.collect(ev.hits, tracks);
+  free.collect(kernels(), ev.hits, tracks);
   params.sharedHitSeeds = false;
   EXPECT_EQ(seedFromTrackFirstHits(kernels(), ev.hits, params, free, ws, tracks), 0);
   params.sharedHitSeeds = true;
@@ -55,7 +55,7 @@ TEST_P(EveryBackend, SharedHitSeedsOpenFromTheTrackWithinTheOpening) {
   FreeHits free;
   for (const auto& [opening, seeded] : std::vector<std::pair<float, std::vector<int>>>{{0.f, {1, 2}}, {0.08f, {1, 2}}, {0.05f, {1}}, {0.02f, {}}}) {
     TrackList tracks = base;
-    free.collect(ev.hits, tracks);
+    free.collect(kernels(), ev.hits, tracks);
     params.sharedHitSeedMaxOpening = opening;
     EXPECT_EQ(seedFromTrackFirstHits(kernels(), ev.hits, params, free, ws, tracks), int(seeded.size())) << "opening " << opening;
     std::vector<std::vector<std::int32_t>> expected = tracksOf(base);
@@ -78,10 +78,10 @@ TEST_P(EveryBackend, SharedHitSeedsOfTheWindowSearchAreTheSameOnOverlaidEvents) 
       params.sharedHitSeedMaxOpening = opening;
       SharedHitSeedWorkspace ws;
       FreeHits free;
-      free.collect(reco.hits(), all);
+      free.collect(kernels(), reco.hits(), all);
       const int n = seedFromTrackFirstHits(kernels(), reco.hits(), params, free, ws, all);
       params.search = Search::Window;
-      free.collect(reco.hits(), windowed, true);
+      free.collect(kernels(), reco.hits(), windowed, true);
       windowedEvents += free.byPlane.byX;
       EXPECT_EQ(seedFromTrackFirstHits(kernels(), reco.hits(), params, free, ws, windowed), n);
       EXPECT_EQ(all.hits, windowed.hits);
@@ -109,7 +109,7 @@ TEST_P(EveryBackend, SharedHitSeedsFindEachTracksFirstSegmentAsAScanOfEveryHitWo
     const std::size_t found = tracks.size();
     SharedHitSeedWorkspace ws;
     FreeHits free;
-    free.collect(hits, tracks);
+    free.collect(kernels(), hits, tracks);
     seedFromTrackFirstHits(kernels(), hits, TrackingParameters{}, free, ws, tracks);
     ASSERT_GE(ws.firstHit.size(), found);
     for (std::size_t t = 0; t < found; ++t) {
