@@ -18,7 +18,10 @@ namespace {
     const double z = hits.z[h[i]], x = hits.x[h[i]], y = hits.y[h[i]];
     sz += z, szz += z * z, sx += x, sxz += x * z, sy += y, syz += y * z;
   }
-  const double s = n, invS = 1.0 / s, det = s * szz - sz * sz;
+  // 1/n from a table (n <= kEndHits; the same correctly rounded quotients): the divider is busy
+  // enough with the determinant's.
+  static constexpr double kInverse[] = {0.0, 1.0 / 1.0, 1.0 / 2.0, 1.0 / 3.0};
+  const double s = n, invS = n < 4 ? kInverse[n] : 1.0 / s, det = s * szz - sz * sz;
   MergeWorkspace::End e{};
   e.z = static_cast<float>(sz * invS);
   e.x = static_cast<float>(sx * invS);
@@ -49,8 +52,11 @@ int mergeSplitTracks(const EventHits& hits, const TrackingParameters& params, Me
   // the bins' prefix sum and the heads a tail tests short.
   const int slopeBins = std::clamp(static_cast<int>(std::bit_floor(static_cast<unsigned>(nTracks) / 16u)), 8, MergeWorkspace::kMaxSlopeBins);
   const float binWidth = 2.f * std::max(params.mergeMaxSlopeDifference, 1e-3f) * static_cast<float>(MergeWorkspace::kMaxSlopeBins / slopeBins);
+  // By a reciprocal: the bins need only be monotonic in the slope, which a product by a positive
+  // constant is, and three divisions a track waited on the divider.
+  const float perBin = 1.f / binWidth;
   auto slopeBin = [&](float tx) {  // clamped as a float first (a NaN to bin 0)
-    const float f = tx / binWidth + 0.5f * static_cast<float>(slopeBins);
+    const float f = tx * perBin + 0.5f * static_cast<float>(slopeBins);
     return f > 0.f ? static_cast<int>(std::min(f, float(slopeBins - 1))) : 0;
   };
   ws.bucketStart.assign(kNumPlanes * slopeBins + 1, 0);

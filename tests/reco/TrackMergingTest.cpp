@@ -43,6 +43,46 @@ TEST(TrackMerging, JoinsTheSegmentsOfOneLineAndNothingElse) {
   EXPECT_EQ(tracksOf(again), before);
 }
 
+TEST(TrackMerging, JoinsTheSameSegmentsHoweverManyTracksSetTheSlopeBins) {
+  // Segments split between planes 18 and 17, each pair meeting at the gap's middle with slopes
+  // 0.0035 apart (the cut is 0.004): on either side of 0.064, a bin edge for every number of
+  // bins; steeper than the bins span (0.3, -0.4), in the end bins; and near 0. Beside them,
+  // segments of no partner: at plane 17 with the same slopes 5 mm away (the distance cut), and
+  // 0, 300 or 1,500 far away above, so that the joining sorts into 8, 16 and 64 slope bins.
+  const float zMiddle = 25.f * 17.5f, dtx = 0.0035f;
+  const std::vector<float> slopes = {0.062f, 0.3f, -0.4f, 0.f};
+  for (int fillers : {0, 300, 1500}) {
+    std::vector<std::array<float, 4>> lines;
+    for (float t : slopes) {
+      lines.push_back({1.f, t, 2.f, 0.01f});                                  // the upper segment's line
+      lines.push_back({1.f + t * zMiddle - (t + dtx) * zMiddle, t + dtx, 2.f, 0.01f});  // the lower's
+      lines.push_back({6.f + t * zMiddle - (t + dtx) * zMiddle, t + dtx, 2.f, 0.01f});  // 5 mm away
+    }
+    for (int f = 0; f < fillers; ++f) lines.push_back({-40.f + 0.05f * float(f), 0.f, 30.f, 0.f});
+    const LineEvent ev(lines);
+    TrackList tracks;
+    std::vector<std::vector<std::int32_t>> expected;
+    for (int k = 0; k < int(slopes.size()); ++k) {
+      addTrack(tracks, ev.segment(3 * k, 25, 18));
+      addTrack(tracks, ev.segment(3 * k + 1, 17, 10));
+      addTrack(tracks, ev.segment(3 * k + 2, 17, 10));
+      auto joined = ev.segment(3 * k, 25, 18);
+      const auto lower = ev.segment(3 * k + 1, 17, 10);
+      joined.insert(joined.end(), lower.begin(), lower.end());
+      expected.push_back(joined);
+      expected.push_back(ev.segment(3 * k + 2, 17, 10));
+    }
+    for (int f = 0; f < fillers; ++f) {
+      addTrack(tracks, ev.segment(3 * int(slopes.size()) + f, 25, 20));
+      expected.push_back(ev.segment(3 * int(slopes.size()) + f, 25, 20));
+    }
+    std::sort(expected.begin(), expected.end());
+    MergeWorkspace ws;
+    EXPECT_EQ(mergeSplitTracks(ev.hits, TrackingParameters{}, ws, tracks), int(slopes.size())) << fillers << " fillers";
+    EXPECT_EQ(tracksOf(tracks), expected) << fillers << " fillers";
+  }
+}
+
 TEST(TrackList, AppendFromCopiesARunOfTracksWithTheirOffsetsAndScatters) {
   TrackList in;
   for (const auto& hits : std::vector<std::vector<std::int32_t>>{{1, 2, 3}, {4, 5}, {6, 7, 8, 9}, {10}}) addTrack(in, hits);
