@@ -8,6 +8,32 @@
 
 namespace velobench {
 
+int partPlaneByModule(const EventHits& hits, const SelectedHits& f, int plane, OverlapSeedWorkspace& ws) {
+  const std::int32_t begin = f.planeStart[plane], end = f.planeStart[plane + 1];
+  const int firstModule = 2 * plane;
+  const std::size_t n = static_cast<std::size_t>(end - begin) + kSlack;
+  for (auto* v : {&ws.firstModuleHits, &ws.otherHit, &ws.othersBefore}) v->resize(n);
+  for (auto* v : {&ws.otherX, &ws.otherY}) v->resize(n);
+  // Every hit written to both lists, each count moved by its module: no branch on it. One loop
+  // over the plane's hits (in bin order), the bins' starts read off the running count after: a
+  // loop per bin, of a few hits at most, ended in a mispredicted exit 128 times a plane.
+  std::int32_t firstCount = 0, others = 0;
+  for (std::int32_t k = begin; k < end; ++k) {
+    const bool first = hits.module[f.hit[k]] == firstModule;
+    ws.othersBefore[k - begin] = others;
+    ws.firstModuleHits[firstCount] = k;
+    ws.otherX[others] = f.x[k];
+    ws.otherY[others] = f.y[k];
+    ws.otherHit[others] = k;
+    firstCount += first;
+    others += !first;
+  }
+  ws.othersBefore[end - begin] = others;
+  const auto& start = f.binStart[plane];
+  for (int bin = 0; bin <= SelectedHits::kXBins; ++bin) ws.otherStart[bin] = ws.othersBefore[start[bin]];
+  return firstCount;
+}
+
 int seedOverlapPairs(const KernelSet& kernels, const EventHits& hits, const TrackingParameters& params, FreeHits& free,
                      OverlapSeedWorkspace& ws, TrackList& tracks) {
   if (!params.overlapSeeds) return 0;
@@ -26,29 +52,10 @@ int seedOverlapPairs(const KernelSet& kernels, const EventHits& hits, const Trac
     // second's copied with their own bin starts, so that b is one of the other module within a's
     // x window (at K = 8 overlays the window tested 29.5 hits of both modules for 0.4 of the
     // other's in the box, and looked up the module of each hit in the box).
-    const int firstModule = f.byX ? 2 * plane : begin < end ? hits.module[f.hit[begin]] : 0;
     std::int32_t firstCount = 0;
     const std::int32_t* firstHits = nullptr;  // with byX, the first module's hits (indices into f)
     if (f.byX) {
-      const std::size_t n = static_cast<std::size_t>(end - begin) + kSlack;
-      for (auto* v : {&ws.firstModuleHits, &ws.otherHit}) v->resize(n);
-      for (auto* v : {&ws.otherX, &ws.otherY}) v->resize(n);
-      const auto& start = f.binStart[plane];
-      std::int32_t others = 0;
-      for (int bin = 0; bin < SelectedHits::kXBins; ++bin) {
-        ws.otherStart[bin] = others;
-        // Every hit written to both lists, each count moved by its module: no branch on it.
-        for (std::int32_t k = begin + start[bin]; k < begin + start[bin + 1]; ++k) {
-          const bool first = hits.module[f.hit[k]] == firstModule;
-          ws.firstModuleHits[firstCount] = k;
-          ws.otherX[others] = f.x[k];
-          ws.otherY[others] = f.y[k];
-          ws.otherHit[others] = k;
-          firstCount += first;
-          others += !first;
-        }
-      }
-      ws.otherStart[SelectedHits::kXBins] = others;
+      firstCount = partPlaneByModule(hits, f, plane, ws);
       firstHits = ws.firstModuleHits.data();
     }
     std::int32_t second = begin;

@@ -28,12 +28,19 @@ namespace velobench {
 struct OverlapSeedWorkspace {
   std::vector<std::int32_t> inWindow;  // KernelSet::hitsInBox's output, with kSlack
   // A plane's hits parted by module where they are in x bins (SelectedHits::byX): the first
-  // module's, and the other's positions, indices and bin starts (indices into the selection).
-  std::vector<std::int32_t> firstModuleHits, otherHit;
+  // module's, and the other's positions, indices and bin starts (indices into the selection);
+  // othersBefore: per hit of the plane, how many of the other module's come before it.
+  std::vector<std::int32_t> firstModuleHits, otherHit, othersBefore;
   std::vector<float> otherX, otherY;
   std::array<std::int32_t, SelectedHits::kXBins + 1> otherStart{};
   std::vector<ScoredTriplet> triplets;
 };
+
+// A plane of a selection in x bins (f.byX) parted by module, as the pair search reads it: the
+// first module's hits (indices into f, in f's order; their count is returned), the other's
+// positions and indices in f's order, and otherStart[bin], the first of the other's in that bin or
+// later.
+int partPlaneByModule(const EventHits& hits, const SelectedHits& f, int plane, OverlapSeedWorkspace& ws);
 
 // `free` holds the hits on no track (FreeHits::collect); the hits taken are cleared from it.
 int seedOverlapPairs(const KernelSet& kernels, const EventHits& hits, const TrackingParameters& params, FreeHits& free,

@@ -78,3 +78,36 @@ TEST_P(EveryBackend, OverlapSeedsInXOrderAreTheSameOnOverlaidEvents) {
   EXPECT_GT(seeds, 50);     // enough seeds for the comparison to mean something
   EXPECT_GT(xOrdered, 3);   // and the x order was used
 }
+
+TEST(OverlapSeeding, APlaneInXBinsIsPartedByModuleWithEachBinsStartOfTheOther) {
+  // The free hits of overlaid bundled events in x bins: each plane's first-module hits, in the
+  // selection's order, and the other module's, with otherStart[bin] counting the other's hits in
+  // the bins below, as a plain count over the selection gives them.
+  int planes = 0;
+  onOverlaidEvents(defaultBackend().selected, [](TrackingParameters&) {}, [&](const Reconstruction& reco) {
+    FreeHits free;
+    free.collect(kernelSet(defaultBackend().selected), reco.hits(), reco.tracks(), true);
+    const SelectedHits& f = free.byPlane;
+    if (!f.byX) return;
+    OverlapSeedWorkspace ws;
+    for (int plane = 0; plane < kNumPlanes; ++plane) {
+      const int firstCount = partPlaneByModule(reco.hits(), f, plane, ws);
+      std::vector<std::int32_t> first, other;
+      std::array<std::int32_t, SelectedHits::kXBins + 1> start{};
+      for (std::int32_t k = f.planeStart[plane]; k < f.planeStart[plane + 1]; ++k) {
+        if (reco.hits().module[f.hit[k]] == 2 * plane) {
+          first.push_back(k);
+        } else {
+          other.push_back(k);
+          for (int bin = SelectedHits::xBinOf(f.x[k]) + 1; bin <= SelectedHits::kXBins; ++bin) ++start[bin];
+        }
+      }
+      ASSERT_EQ(std::vector<std::int32_t>(ws.firstModuleHits.begin(), ws.firstModuleHits.begin() + firstCount), first) << "plane " << plane;
+      ASSERT_EQ(std::vector<std::int32_t>(ws.otherHit.begin(), ws.otherHit.begin() + std::ptrdiff_t(other.size())), other) << "plane " << plane;
+      for (std::size_t q = 0; q < other.size(); ++q) ASSERT_EQ(ws.otherX[q], f.x[other[q]]);
+      ASSERT_EQ(ws.otherStart, start) << "plane " << plane;
+      planes += !other.empty() && firstCount > 0;
+    }
+  });
+  EXPECT_GT(planes, 20);  // planes with hits in both modules were parted
+}
