@@ -70,6 +70,7 @@ void clusterSensorOnto(int sensor, std::span<const std::uint32_t> bank, const Ve
     ws.subs.resize(2 * count);
     ws.parent.resize(2 * count);
     ws.sums.resize(2 * count);
+    ws.roots.resize(2 * count);
   }
   if (Timed && ws.subTime.size() < ws.subs.size()) ws.subTime.resize(ws.subs.size());
   ClusterStage& out = ws.stage;
@@ -218,8 +219,14 @@ void clusterSensorOnto(int sensor, std::span<const std::uint32_t> bank, const Ve
   }
   // Sums at the roots: a root comes before the rest of its cluster, so it starts the sums. A
   // parent never comes after its child, so in this order a sub-SP's parent already points at
-  // the root: one read, no search.
+  // the root: one read, no search. No branch on whether a sub-SP is a root (as random as the
+  // clusters' sizes): a root's own sums replace what its slot held, the others add to their
+  // root's, and the roots are listed for the emission. In the pipeline this took the MDF events'
+  // preparation from 35.4 to 33.5 us an event, while a loop over the 10 events alone, which the
+  // branch predictor learns by heart, ran the branches faster (9.8 against 10.0 ns per SP).
   ClusterSums* const sums = ws.sums.data();
+  std::int32_t* const roots = ws.roots.data();
+  std::size_t nRoots = 0;
   for (std::size_t i = 0; i < nSub; ++i) {
     const std::int32_t root = parent[parent[i]];
     parent[i] = root;
@@ -227,19 +234,21 @@ void clusterSensorOnto(int sensor, std::span<const std::uint32_t> bank, const Ve
     const SpMoments& m = t.moments[subs[i].mask];
     const ClusterSums own{std::uint32_t(2 * c * m.pixels + m.sumCol), std::uint32_t(4 * r * m.pixels + m.sumRow), m.pixels,
                           spChannel(c, r) | m.firstPixelChannel, Timed ? ws.subTime[i] : 0.f};
-    if (std::size_t(root) == i) {
-      sums[i] = own;
-      continue;
-    }
+    const bool isRoot = std::size_t(root) == i;
+    const std::uint32_t keep = isRoot ? 0u : ~0u;
     ClusterSums& s = sums[root];
-    s.sumCol += own.sumCol;
-    s.sumRow += own.sumRow;
-    s.pixels += own.pixels;
-    s.minChannel = std::min(s.minChannel, own.minChannel);
-    if constexpr (Timed) s.minTime = std::min(s.minTime, own.minTime);
+    s.sumCol = (s.sumCol & keep) + own.sumCol;
+    s.sumRow = (s.sumRow & keep) + own.sumRow;
+    s.pixels = (s.pixels & keep) + own.pixels;
+    s.minChannel = std::min(s.minChannel | ~keep, own.minChannel);
+    if constexpr (Timed) s.minTime = isRoot ? own.minTime : std::min(s.minTime, own.minTime);
+    roots[nRoots] = static_cast<std::int32_t>(i);
+    nRoots += isRoot;
   }
-  for (std::size_t i = 0; i < nSub; ++i)
-    if (parent[i] == std::int32_t(i)) emit(float(sums[i].sumCol), float(sums[i].sumRow), float(sums[i].pixels), sums[i].minChannel, sums[i].minTime);
+  for (std::size_t k = 0; k < nRoots; ++k) {
+    const ClusterSums& s = sums[roots[k]];
+    emit(float(s.sumCol), float(s.sumRow), float(s.pixels), s.minChannel, s.minTime);
+  }
   out.n = nOut;
 
   // Leave the columns empty for the next sensor, touching only those used (the grid is read only

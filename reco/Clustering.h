@@ -68,6 +68,7 @@ struct ClusteringWorkspace {
   std::vector<float> subTime;  // used when the banks carry SP times
   std::vector<std::int32_t> parent;
   std::vector<ClusterSums> sums;
+  std::vector<std::int32_t> roots;  // the sub-SPs that are their cluster's root, in order
 };
 
 struct ClusteringSummary {
