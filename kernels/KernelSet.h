@@ -80,6 +80,13 @@ struct KernelSet {
   // selections of the hits the steps after the tracking may take (reco/SelectedHits.h,
   // kernels/FlaggedIndices-inl.h). out needs end - begin + kSlack.
   int (*flaggedIndices)(const std::int32_t* flags, int begin, int end, std::int32_t* out);
+  // The SP words words[begin, end) (events/SuperPixel.h) parted by their isolated flag: the
+  // indices of the flagged ones to isolatedAt, of the others to linkedAt, each in order; returns
+  // how many are flagged. *increasing: whether the words' addresses strictly increase. The
+  // clustering's first pass over a bank (reco/Clustering.cpp, kernels/IsolatedSpWords-inl.h).
+  // Both outputs need end - begin + kSlack; words[begin - 1] is read where begin > 0.
+  int (*partIsolatedSpWords)(const std::uint32_t* words, int begin, int end, std::int32_t* isolatedAt, std::int32_t* linkedAt,
+                             bool* increasing);
 };
 
 const KernelSet& kernelSet(Backend b);

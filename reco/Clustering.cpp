@@ -5,6 +5,8 @@
 #include <limits>
 
 #include "events/SuperPixel.h"
+#include "kernels/KernelSet.h"
+#include "kernels/PaddedArray.h"
 #include "kernels/SpTables.h"
 
 namespace velobench {
@@ -41,40 +43,45 @@ inline unsigned laterLinkedNeighbours(const std::uint64_t* linked, int c, int r)
   return above | right << 1;
 }
 
-// One sensor's clusters onto the stage. Isolated SPs (flagged by the front end, about half of
-// them) are resolved from the lookup tables; the others go to the grid and the union-find. Timed
-// is a template argument so that the untimed banks of every Run 3 event carry no time branch in
-// the loops. Where the bank's addresses strictly increase, the duplicate check is dropped and the
-// isolated SPs are resolved in a loop of their own.
-template <bool Timed>
-void clusterSensorOnto(int sensor, std::span<const std::uint32_t> bank, const VeloGeometry& geometry, ClusteringWorkspace& ws,
-                       BankErrors& errors, std::span<const float> times) {
-  const SpTables& t = spTables();
-  std::size_t count = bank[0];
-  if (count > bank.size() - 1) {
-    ++errors.countPastEnd;
-    count = bank.size() - 1;
-  }
+// Room in the workspace for banks of up to `words` SP words in all, and for two clusters each on
+// the stage: sized once per event, not per bank.
+void reserveFor(ClusteringWorkspace& ws, std::size_t words) {
   if (ws.grid.size() != std::size_t(kSpColumns) * kSpRows) {
     ws.grid.assign(std::size_t(kSpColumns) * kSpRows, -1);
     ws.occupied.assign(kSpColumns + 1, 0);
     ws.linked.assign(kSpColumns + 1, 0);
   }
-  // Room for every SP of the bank, at most two components each: written by index below.
-  if (ws.usedColumns.size() < count) {
-    ws.usedColumns.resize(count);
-    ws.isolatedAt.resize(count);
-    ws.linkedAt.resize(count);
+  // Written by index: every SP of a bank, at most two components each.
+  if (ws.usedColumns.size() < words) {
+    ws.usedColumns.resize(words);
+    ws.isolatedAt.resize(words + kSlack);  // compress-stored whole vectors
+    ws.linkedAt.resize(words + kSlack);
   }
-  if (ws.subs.size() < 2 * count) {
-    ws.subs.resize(2 * count);
-    ws.parent.resize(2 * count);
-    ws.sums.resize(2 * count);
-    ws.roots.resize(2 * count);
+  if (ws.subs.size() < 2 * words) {
+    ws.subs.resize(2 * words);
+    ws.parent.resize(2 * words);
+    ws.sums.resize(2 * words);
+    ws.roots.resize(2 * words);
+    ws.subTime.resize(2 * words);
   }
-  if (Timed && ws.subTime.size() < ws.subs.size()) ws.subTime.resize(ws.subs.size());
+  ws.stage.ensure(ws.stage.n + 2 * words);
+}
+
+// One sensor's clusters onto the stage, the workspace reserved for the bank (reserveFor). Isolated
+// SPs (flagged by the front end, about half of them) are resolved from the lookup tables; the
+// others go to the grid and the union-find. Timed is a template argument so that the untimed
+// banks of every Run 3 event carry no time branch in the loops. Where the bank's addresses
+// strictly increase, the duplicate check is dropped and the isolated SPs are resolved in a loop of
+// their own.
+template <bool Timed>
+void clusterSensorOnto(const KernelSet& kernels, const SpTables& t, int sensor, std::span<const std::uint32_t> bank, const VeloGeometry& geometry,
+                       ClusteringWorkspace& ws, BankErrors& errors, std::span<const float> times) {
+  std::size_t count = bank[0];
+  if (count > bank.size() - 1) {
+    ++errors.countPastEnd;
+    count = bank.size() - 1;
+  }
   ClusterStage& out = ws.stage;
-  out.ensure(out.n + 2 * count);
   const std::uint8_t module = static_cast<std::uint8_t>(moduleOfSensor(sensor));
   std::int32_t* const grid = ws.grid.data();
   std::uint64_t* const occupied = ws.occupied.data();
@@ -140,22 +147,14 @@ void clusterSensorOnto(int sensor, std::span<const std::uint32_t> bank, const Ve
       ++nSub;
     }
   };
-  // The words parted by the front end's isolated flag without a branch (a branch on it, random
-  // for about half the SPs, mispredicts often), each list kept in bank order; and whether the
-  // addresses strictly increase, as the front end writes them (every bank of the MDF events).
-  std::uint32_t* const isolatedAt = ws.isolatedAt.data();
-  std::uint32_t* const linkedAt = ws.linkedAt.data();
-  std::uint32_t nIsolated = 0;
+  // The words parted by the front end's isolated flag without a branch, each list in bank order,
+  // and whether the addresses strictly increase, as the front end writes them (every bank of the
+  // MDF events).
+  const std::int32_t* const isolatedAt = ws.isolatedAt.data();
+  const std::int32_t* const linkedAt = ws.linkedAt.data();
   bool increasing = true;
-  std::uint32_t previousAddress = 0;  // the last word's address + 1: the first word's is above it
-  for (std::uint32_t k = 1; k <= count; ++k) {
-    const std::uint32_t w = bank[k];
-    isolatedAt[nIsolated] = k;
-    linkedAt[k - 1 - nIsolated] = k;
-    nIsolated += spIsolated(w);
-    increasing &= spAddress(w) + 1 > previousAddress;
-    previousAddress = spAddress(w) + 1;
-  }
+  const std::size_t nIsolated =
+      std::size_t(kernels.partIsolatedSpWords(bank.data(), 1, int(count) + 1, ws.isolatedAt.data(), ws.linkedAt.data(), &increasing));
   const std::size_t nLinked = count - nIsolated;
   if (increasing) {
     // No SP can be a duplicate. Each list in a loop of its own: the isolated SPs' clusters come
@@ -257,33 +256,36 @@ void clusterSensorOnto(int sensor, std::span<const std::uint32_t> bank, const Ve
 }
 
 // Appends to the stage; false where the bank is skipped whole.
-bool clusterSensorOnto(int sensor, std::span<const std::uint32_t> bank, std::uint8_t version, const VeloGeometry& geometry, ClusteringWorkspace& ws,
-                       BankErrors& errors, std::span<const float> times) {
+bool clusterSensorOnto(const KernelSet& kernels, const SpTables& t, int sensor, std::span<const std::uint32_t> bank, std::uint8_t version,
+                       const VeloGeometry& geometry, ClusteringWorkspace& ws, BankErrors& errors, std::span<const float> times) {
   if (bank.empty()) return false;
   if (version != kVpBankVersion) {
     ++errors.unknownVersion;
     return false;
   }
-  if (times.size() == bank.size()) clusterSensorOnto<true>(sensor, bank, geometry, ws, errors, times);
-  else clusterSensorOnto<false>(sensor, bank, geometry, ws, errors, times);
+  if (times.size() == bank.size()) clusterSensorOnto<true>(kernels, t, sensor, bank, geometry, ws, errors, times);
+  else clusterSensorOnto<false>(kernels, t, sensor, bank, geometry, ws, errors, times);
   return true;
 }
 }  // namespace
 
-void clusterSensor(int sensor, std::span<const std::uint32_t> bank, std::uint8_t version, const VeloGeometry& geometry,
+void clusterSensor(const KernelSet& kernels, int sensor, std::span<const std::uint32_t> bank, std::uint8_t version, const VeloGeometry& geometry,
                    ClusteringWorkspace& ws, EventHits& hits, BankErrors& errors, std::span<const float> times) {
   ws.stage.n = 0;
-  if (clusterSensorOnto(sensor, bank, version, geometry, ws, errors, times)) ws.stage.appendTo(hits, times.size() == bank.size());
+  reserveFor(ws, bank.size());
+  if (clusterSensorOnto(kernels, spTables(), sensor, bank, version, geometry, ws, errors, times)) ws.stage.appendTo(hits, times.size() == bank.size());
 }
 
-ClusteringSummary clusterEvent(const RawBanks& banks, const VeloGeometry& geometry, ClusteringWorkspace& ws, EventHits& hits) {
+ClusteringSummary clusterEvent(const KernelSet& kernels, const RawBanks& banks, const VeloGeometry& geometry, ClusteringWorkspace& ws, EventHits& hits) {
   ClusteringSummary s;
   hits.clear();
   ws.stage.n = 0;
+  reserveFor(ws, banks.words.size());
+  const SpTables& t = spTables();
   for (int sensor = 0; sensor < kNumSensors; ++sensor) {
     const int plane = planeOfModule(moduleOfSensor(sensor));
     if (sensor % (2 * kSensorsPerModule) == 0) hits.planePrefix[plane] = static_cast<std::uint32_t>(ws.stage.n);
-    clusterSensorOnto(sensor, banks.bank(sensor), banks.version[sensor], geometry, ws, s.errors, banks.bankTimes(sensor));
+    clusterSensorOnto(kernels, t, sensor, banks.bank(sensor), banks.version[sensor], geometry, ws, s.errors, banks.bankTimes(sensor));
   }
   hits.planePrefix[kNumPlanes] = static_cast<std::uint32_t>(ws.stage.n);
   ws.stage.appendTo(hits, banks.hasTimes());  // one time per word, or none, for every bank
@@ -292,9 +294,9 @@ ClusteringSummary clusterEvent(const RawBanks& banks, const VeloGeometry& geomet
   return s;
 }
 
-ClusteringSummary clusterEvent(const RawBanks& banks, const VeloGeometry& geometry, ClusteringWorkspace& ws) {
+ClusteringSummary clusterEvent(const KernelSet& kernels, const RawBanks& banks, const VeloGeometry& geometry, ClusteringWorkspace& ws) {
   EventHits hits;
-  return clusterEvent(banks, geometry, ws, hits);
+  return clusterEvent(kernels, banks, geometry, ws, hits);
 }
 
 }  // namespace velobench

@@ -10,6 +10,7 @@
 
 #include "events/Geometry.h"
 #include "events/RawBanks.h"
+#include "kernels/KernelSet.h"
 #include "reco/EventHits.h"
 
 namespace velobench {
@@ -63,7 +64,7 @@ struct ClusteringWorkspace {
   std::vector<std::uint64_t> occupied, linked;
   std::vector<std::int32_t> grid;  // 384 x 64 cells: a linked SP's first sub-SP (valid where linked)
   std::vector<std::uint32_t> usedColumns;  // of the SPs taken, to clear their words after
-  std::vector<std::uint32_t> isolatedAt, linkedAt;  // bank indices of the words, parted by the isolated flag
+  std::vector<std::int32_t> isolatedAt, linkedAt;  // bank indices of the words, parted by the isolated flag
   std::vector<SubSp> subs;
   std::vector<float> subTime;  // used when the banks carry SP times
   std::vector<std::int32_t> parent;
@@ -78,13 +79,14 @@ struct ClusteringSummary {
 
 // Appends the clusters of sensor s to `hits` (id = smallest channel id of the cluster). With SP
 // times (`times`, one per bank word, or empty) each cluster's time is its earliest SP's.
-void clusterSensor(int sensor, std::span<const std::uint32_t> bank, std::uint8_t version, const VeloGeometry& geometry,
+void clusterSensor(const KernelSet& kernels, int sensor, std::span<const std::uint32_t> bank, std::uint8_t version, const VeloGeometry& geometry,
                    ClusteringWorkspace& ws, EventHits& hits, BankErrors& errors, std::span<const float> times = {});
 
 // Clusters every sensor; fills hits.planePrefix (phi is left to the tracking backend), and
-// hits.t when the banks carry SP times.
-ClusteringSummary clusterEvent(const RawBanks& banks, const VeloGeometry& geometry, ClusteringWorkspace& ws, EventHits& hits);
+// hits.t when the banks carry SP times. The backend's kernels part each bank's words by their
+// isolated flag (KernelSet::partIsolatedSpWords); the hits are the same on every backend.
+ClusteringSummary clusterEvent(const KernelSet& kernels, const RawBanks& banks, const VeloGeometry& geometry, ClusteringWorkspace& ws, EventHits& hits);
 // Same, counting only (for `velobench info`).
-ClusteringSummary clusterEvent(const RawBanks& banks, const VeloGeometry& geometry, ClusteringWorkspace& ws);
+ClusteringSummary clusterEvent(const KernelSet& kernels, const RawBanks& banks, const VeloGeometry& geometry, ClusteringWorkspace& ws);
 
 }  // namespace velobench

@@ -32,7 +32,7 @@ void Reconstruction::run(const Event& ev, StageTicks* ticks) {
   if (m_config.hits == HitSource::Mc) {
     hitsFromTruth(ev.truth, m_hits);
   } else {
-    m_errors += clusterEvent(ev.banks, m_geometry, m_clustering, m_hits).errors;
+    m_errors += clusterEvent(m_kernels, ev.banks, m_geometry, m_clustering, m_hits).errors;
   }
   m_tracker.computePhi(m_hits);
   const std::uint64_t t1 = __rdtsc();

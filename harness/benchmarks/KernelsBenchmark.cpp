@@ -56,7 +56,7 @@ Inputs& inputs() {
     const Event& ev = d.events[order[order.size() / 2]];
     // The pipeline's own clustering and phi, then one tracking pass to know which hits tracks take.
     ClusteringWorkspace cws;
-    clusterEvent(ev.banks, d.geometry, cws, d.hits);
+    clusterEvent(kernelSet(Backend::Scalar), ev.banks, d.geometry, cws, d.hits);
     const auto& scalar = trackingBackend(Backend::Scalar);
     scalar.computePhi(d.hits);
     TrackingWorkspace tws;
@@ -382,6 +382,35 @@ void flaggedIndicesBench(benchmark::State& state, Backend b) {
   perItem(state, std::int64_t(h.size()));
 }
 
+// --- SP words parted by the isolated flag -------------------------------------------------------
+// Every bank of the 10 MDF events parted as the clustering does it; items are the SP words.
+void spWordsPartedBench(benchmark::State& state, Backend b) {
+  auto& in = inputs();
+  const auto& kernels = kernelSet(b);
+  std::size_t most = 0;
+  std::int64_t words = 0;
+  for (const auto& ev : in.mdf)
+    for (int s = 0; s < kNumSensors; ++s) {
+      most = std::max(most, ev.banks.bank(s).size());
+      words += std::int64_t(ev.banks.bank(s).size()) - (ev.banks.bank(s).empty() ? 0 : 1);
+    }
+  std::vector<std::int32_t> isolatedAt(most + kSlack), linkedAt(most + kSlack);
+  for (auto _ : state) {
+    int n = 0;
+    bool increasing = true;
+    for (const auto& ev : in.mdf)
+      for (int s = 0; s < kNumSensors; ++s) {
+        const auto bank = ev.banks.bank(s);
+        if (bank.empty()) continue;
+        n += kernels.partIsolatedSpWords(bank.data(), 1, int(bank.size()), isolatedAt.data(), linkedAt.data(), &increasing);
+      }
+    benchmark::DoNotOptimize(n);
+    benchmark::DoNotOptimize(increasing);
+    benchmark::ClobberMemory();
+  }
+  perItem(state, words);
+}
+
 // --- overlap pairs --------------------------------------------------------------------------
 // The overlap seeds' pair search with every hit of the busiest plane as the first hit, over the
 // whole plane (the pipeline searches the free hits of an x range); items are the hits tested.
@@ -433,14 +462,19 @@ void sharedHitPairsBench(benchmark::State& state, Backend b) {
 }
 
 // --- super-pixel clustering -----------------------------------------------------------------
+// The clustering's backend kernel (partIsolatedSpWords) runs on the best backend this CPU has,
+// named in the context as sp_clustering_backend; sp_words_parted/<b> measures it per backend.
+const KernelSet& clusteringKernels() { return kernelSet(chooseBackend(nullptr).selected); }
+
 void clusteringTables(benchmark::State& state) {
   auto& in = inputs();
+  const KernelSet& kernels = clusteringKernels();
   ClusteringWorkspace ws;
   EventHits hits;
   std::int64_t sps = 0;
   for (const auto& ev : in.mdf) sps += ev.banks.superPixelCount();
   for (auto _ : state)
-    for (const auto& ev : in.mdf) benchmark::DoNotOptimize(clusterEvent(ev.banks, in.geometry, ws, hits).clusters);
+    for (const auto& ev : in.mdf) benchmark::DoNotOptimize(clusterEvent(kernels, ev.banks, in.geometry, ws, hits).clusters);
   perItem(state, sps);
 }
 
@@ -457,10 +491,11 @@ void clusteringWithoutIsolatedFlags(benchmark::State& state) {
     sps += banks.superPixelCount();
     unflagged.push_back(std::move(banks));
   }
+  const KernelSet& kernels = clusteringKernels();
   ClusteringWorkspace ws;
   EventHits hits;
   for (auto _ : state)
-    for (const auto& banks : unflagged) benchmark::DoNotOptimize(clusterEvent(banks, in.geometry, ws, hits).clusters);
+    for (const auto& banks : unflagged) benchmark::DoNotOptimize(clusterEvent(kernels, banks, in.geometry, ws, hits).clusters);
   perItem(state, sps);
 }
 
@@ -595,6 +630,7 @@ int main(int argc, char** argv) {
     benchmark::RegisterBenchmark(("closest_hit/" + name).c_str(), closestHitBench, b);
     benchmark::RegisterBenchmark(("sorted_bounds/" + name).c_str(), sortedBoundsBench, b);
     benchmark::RegisterBenchmark(("flagged_indices/" + name).c_str(), flaggedIndicesBench, b);
+    benchmark::RegisterBenchmark(("sp_words_parted/" + name).c_str(), spWordsPartedBench, b);
     benchmark::RegisterBenchmark(("overlap_pairs/" + name).c_str(), overlapPairsBench, b);
     benchmark::RegisterBenchmark(("shared_hit_pairs/" + name).c_str(), sharedHitPairsBench, b);
   }
@@ -610,6 +646,7 @@ int main(int argc, char** argv) {
   benchmark::RegisterBenchmark("sp_clustering/tables", clusteringTables);
   benchmark::RegisterBenchmark("sp_clustering/tables/no_isolated_flags", clusteringWithoutIsolatedFlags);
   benchmark::RegisterBenchmark("sp_clustering/peer/reference_pixels", clusteringReference);
+  benchmark::AddCustomContext("sp_clustering_backend", backendName(clusteringKernels().backend));
   benchmark::AddCustomContext("scalar_autovectorised", scalarAutoVectorised() ? "yes" : "no");
   for (Backend b : kAllBackends) benchmark::AddCustomContext(std::string("flags_") + backendName(b), backendCompileFlags(b));
   benchmark::AddCustomContext("highway_target", peers::hwyTargetName());

@@ -58,7 +58,7 @@ void addInfoCommand(CLI::App& app, Common& common) {
         refPixels += rc.pixelCount;
         ++sizeHistogram[std::min<std::uint32_t>(rc.pixelCount, kClusterSizeBins)];
       }
-      const auto fast = clusterEvent(ev.banks, geometry, workspace);
+      const auto fast = clusterEvent(kernelSet(defaultBackend().selected), ev.banks, geometry, workspace);
       found.push_back(fast.clusters);
       bankErrors += fast.errors.total();
       if (ev.hasTruth) {

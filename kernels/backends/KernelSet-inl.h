@@ -6,6 +6,7 @@
 #include "kernels/FastAtan2-inl.h"
 #include "kernels/FlaggedIndices-inl.h"
 #include "kernels/HitsInBox-inl.h"
+#include "kernels/IsolatedSpWords-inl.h"
 #include "kernels/KernelSet.h"
 #include "kernels/NearestPhi-inl.h"
 #include "kernels/SharedHitPairs-inl.h"
@@ -29,5 +30,6 @@ const KernelSet VELOBENCH_CAT(kKernels_, VELOBENCH_TARGET) = {
     &VELOBENCH_TARGET_NS::hitsInCone,
     &VELOBENCH_TARGET_NS::linesPassingNearEach,
     &VELOBENCH_TARGET_NS::flaggedIndices,
+    &VELOBENCH_TARGET_NS::partIsolatedSpWords,
 };
 }  // namespace velobench

@@ -247,6 +247,49 @@ TEST_P(EveryBackend, FlaggedIndicesAreTheSetFlagsOfTheRangeInOrder) {
   EXPECT_EQ(kernels().flaggedIndices(none.data(), 0, 40, out.data()), 0);
 }
 
+TEST_P(EveryBackend, IsolatedSpWordsArePartedInBankOrderAndTheirOrderChecked) {
+  // Against the plain loop's definition: the indices of the words with bit 31 set, of the others,
+  // each in order, and whether the addresses (bits 8-22) strictly increase; lengths around every
+  // backend's lane count, starting past a count word that is not an SP, a sentinel past the slack.
+  std::mt19937 rng(5);
+  std::bernoulli_distribution half(0.5);
+  for (int n : {0, 1, 2, 3, 4, 5, 7, 8, 9, 15, 16, 17, 31, 32, 33, 70}) {
+    std::vector<std::uint32_t> words(n + 1);
+    words[0] = 0xFFFFFFFFu;  // above every address, flagged: the first word must not be compared with it
+    std::uint32_t address = 0;
+    for (int k = 1; k <= n; ++k) {
+      address += 1 + rng() % 3;
+      words[k] = (address << 8 & 0x7FFF00u) | (rng() & 0xFFu) | (half(rng) ? 0x80000000u : 0u);
+    }
+    auto check = [&](const std::string& what) {
+      std::vector<std::int32_t> isolated, linked;
+      bool increasing = true;
+      for (int k = 1; k <= n; ++k) {
+        (words[k] >> 31 ? isolated : linked).push_back(k);
+        if (k > 1) increasing &= (words[k] & 0x7FFF00u) > (words[k - 1] & 0x7FFF00u);
+      }
+      std::vector<std::int32_t> isolatedAt(n + kSlack + 1, -7), linkedAt(n + kSlack + 1, -7);
+      bool got = !increasing;
+      const int k = kernels().partIsolatedSpWords(words.data(), 1, n + 1, isolatedAt.data(), linkedAt.data(), &got);
+      ASSERT_EQ(std::vector<std::int32_t>(isolatedAt.begin(), isolatedAt.begin() + k), isolated) << what;
+      ASSERT_EQ(std::vector<std::int32_t>(linkedAt.begin(), linkedAt.begin() + (n - k)), linked) << what;
+      EXPECT_EQ(got, increasing) << what;
+      EXPECT_EQ(isolatedAt.back(), -7) << what;
+      EXPECT_EQ(linkedAt.back(), -7) << what;
+    };
+    check("n " + std::to_string(n) + " in order");
+    // One address out of order at each position (equal to the one before, then below it).
+    for (int at = 2; at <= n; ++at) {
+      const std::uint32_t kept = words[at];
+      for (std::uint32_t moved : {words[at - 1] & 0x7FFF00u, (words[at - 1] & 0x7FFF00u) - 0x100u}) {
+        words[at] = (kept & ~0x7FFF00u) | moved;
+        check("n " + std::to_string(n) + " disordered at " + std::to_string(at));
+      }
+      words[at] = kept;
+    }
+  }
+}
+
 TEST_P(EveryBackend, SharedHitPairSearchesKeepTheHitsTheirCutsPass) {
   // Free hits spread over a plane at z = 50 mm (b) or 75 mm (a), c at the origin's side of them
   // (z = 25 mm); the plain loops below are the cuts as reco/SharedHitSeeding.h states them. Sizes

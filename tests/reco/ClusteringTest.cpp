@@ -12,6 +12,7 @@
 #include "events/SuperPixel.h"
 #include "events/SuperPixelMasks.h"
 #include "reco/Clustering.h"
+#include "tests/EveryBackend.h"
 #include "tests/TestData.h"
 
 using namespace velobench;
@@ -20,9 +21,9 @@ using namespace velobench::test;
 namespace {
 // The same clusters as the reference pixel clustering: the same channel ids, and the same
 // positions for each.
-void expectSameClustersAsReference(const RawBanks& banks, const VeloGeometry& g, ClusteringWorkspace& ws, const char* what) {
+void expectSameClustersAsReference(const KernelSet& kernels, const RawBanks& banks, const VeloGeometry& g, ClusteringWorkspace& ws, const char* what) {
   EventHits hits;
-  const auto summary = clusterEvent(banks, g, ws, hits);
+  const auto summary = clusterEvent(kernels, banks, g, ws, hits);
   EXPECT_EQ(summary.errors.total(), 0u) << what;
   auto ref = referenceClusters(banks, g);
   ASSERT_EQ(hits.size(), ref.size()) << what;
@@ -58,14 +59,14 @@ RawBanks sensorZeroBanks(std::vector<std::uint32_t> words) {
 }
 }  // namespace
 
-TEST(Clustering, MatchesReferenceOnEverySensorOfTheRealMdfEvents) {
+TEST_P(EveryBackend, ClusteringMatchesReferenceOnEverySensorOfTheRealMdfEvents) {
   ClusteringWorkspace ws;
   forEachMdfEvent([&](std::size_t e, const Event& ev, const VeloGeometry& g) {
-    expectSameClustersAsReference(ev.banks, g, ws, ("event " + std::to_string(e)).c_str());
+    expectSameClustersAsReference(kernels(), ev.banks, g, ws, ("event " + std::to_string(e)).c_str());
   });
 }
 
-TEST(Clustering, MatchesReferenceWhateverTheOrderOfTheWords) {
+TEST_P(EveryBackend, ClusteringMatchesReferenceWhateverTheOrderOfTheWords) {
   // The union-find takes a cluster's first sub-SP as its root and resolves the roots in one pass
   // in bank order; that must hold in any order of the words, not only the front end's.
   const VeloGeometry g = VeloGeometry::load(dataPath("velo_geometry.bin"));
@@ -79,7 +80,7 @@ TEST(Clustering, MatchesReferenceWhateverTheOrderOfTheWords) {
       auto* end = ev.banks.words.data() + ev.banks.offset[sensor + 1];
       if (end - first > 2) std::shuffle(first + 1, end, rng);  // word 0 is the count
     }
-    expectSameClustersAsReference(ev.banks, g, ws, ("shuffled event " + std::to_string(e)).c_str());
+    expectSameClustersAsReference(kernels(), ev.banks, g, ws, ("shuffled event " + std::to_string(e)).c_str());
   }
   // One cluster through 120 SPs (a staircase of pixels over columns 0 to 239 of the first chip),
   // its words last to first: every union joins a new SP to the tree grown so far from the far end.
@@ -88,29 +89,63 @@ TEST(Clustering, MatchesReferenceWhateverTheOrderOfTheWords) {
   RawBanks banks = stair.toBanks();
   auto* first = banks.words.data() + banks.offset[5];
   std::reverse(first + 1, banks.words.data() + banks.offset[6]);
-  expectSameClustersAsReference(banks, g, ws, "reversed staircase");
+  expectSameClustersAsReference(kernels(), banks, g, ws, "reversed staircase");
   EventHits hits;
-  EXPECT_EQ(clusterEvent(banks, g, ws, hits).clusters, 1u);
+  EXPECT_EQ(clusterEvent(kernels(), banks, g, ws, hits).clusters, 1u);
 }
 
-TEST(Clustering, CountsBadBanksInsteadOfCrashing) {
+TEST_P(EveryBackend, ClusteringGivesTheScalarBackendsHitsBitForBit) {
+  // The backend's kernel only parts a bank's words by their isolated flag; the clusters, their
+  // order and every bit of their positions must be the scalar backend's, for the front end's
+  // order and for shuffled banks (the duplicate-checked pass).
+  const VeloGeometry g = VeloGeometry::load(dataPath("velo_geometry.bin"));
+  MdfReader mdf(dataPath("minbias_2018_10events.mdf"));
+  ClusteringWorkspace ws, scalarWs;
+  std::mt19937 rng(11);
+  for (std::size_t e = 0; e < mdf.eventCount(); ++e) {
+    Event ev = mdf.vpEvent(e);
+    for (bool shuffled : {false, true}) {
+      if (shuffled)
+        for (int sensor = 0; sensor < kNumSensors; ++sensor) {
+          auto* first = ev.banks.words.data() + ev.banks.offset[sensor];
+          auto* end = ev.banks.words.data() + ev.banks.offset[sensor + 1];
+          if (end - first > 2) std::shuffle(first + 1, end, rng);
+        }
+      EventHits hits, expected;
+      clusterEvent(kernels(), ev.banks, g, ws, hits);
+      clusterEvent(kernelSet(Backend::Scalar), ev.banks, g, scalarWs, expected);
+      const std::string what = "event " + std::to_string(e) + (shuffled ? " shuffled" : "");
+      ASSERT_GT(expected.size(), 500u) << what;  // a real event, not an empty decoding
+      ASSERT_EQ(hits.size(), expected.size()) << what;
+      for (std::size_t i = 0; i < hits.size(); ++i) {
+        ASSERT_EQ(hits.id[i], expected.id[i]) << what << " hit " << i;
+        ASSERT_EQ(hits.x[i], expected.x[i]) << what << " hit " << i;
+        ASSERT_EQ(hits.y[i], expected.y[i]) << what << " hit " << i;
+        ASSERT_EQ(hits.z[i], expected.z[i]) << what << " hit " << i;
+      }
+      EXPECT_EQ(hits.planePrefix, expected.planePrefix) << what;
+    }
+  }
+}
+
+TEST_P(EveryBackend, ClusteringCountsBadBanksInsteadOfCrashing) {
   const VeloGeometry g = VeloGeometry::load(dataPath("velo_geometry.bin"));
   // Sensor 0: count past the end, an empty SP word, a reserved bit, a column past 383, a duplicate.
   RawBanks banks = sensorZeroBanks({10, encodeSuperPixel({0x01, 1, 1, true}), 0u | (2u << 8), (1u << 25) | 1u,
                                     encodeSuperPixel({1, 0, 0, false}) | (400u << 14), encodeSuperPixel({0x01, 1, 1, true})});
   ClusteringWorkspace ws;
   EventHits hits;
-  const auto r = clusterEvent(banks, g, ws, hits);
+  const auto r = clusterEvent(kernels(), banks, g, ws, hits);
   EXPECT_EQ(r.clusters, 1u);
   EXPECT_EQ(r.errors.countPastEnd, 1u);
   EXPECT_EQ(r.errors.emptySpWords, 1u);
   EXPECT_EQ(r.errors.outOfRange, 2u);
   EXPECT_EQ(r.errors.duplicatedSps, 1u);
   banks.version[0] = 3;
-  EXPECT_EQ(clusterEvent(banks, g, ws, hits).errors.unknownVersion, 1u);
+  EXPECT_EQ(clusterEvent(kernels(), banks, g, ws, hits).errors.unknownVersion, 1u);
 }
 
-TEST(Clustering, BanksInAddressOrderGiveTheHitsOfTheDuplicateCheckedPass) {
+TEST_P(EveryBackend, ClusteringBanksInAddressOrderGiveTheHitsOfTheDuplicateCheckedPass) {
   // A bank whose addresses strictly increase (the front end's order) skips the duplicate check
   // and resolves its isolated SPs in a loop of their own; a bank that does not is resolved in one
   // pass in bank order. Each real bank, once with a copy of its first word appended (a duplicate:
@@ -137,8 +172,8 @@ TEST(Clustering, BanksInAddressOrderGiveTheHitsOfTheDuplicateCheckedPass) {
     duplicated.offset[kNumSensors] = static_cast<std::uint32_t>(duplicated.words.size());
     ASSERT_GT(banksWithWords, 100u);
     EventHits ordered, checked;
-    clusterEvent(ev.banks, g, ws, ordered);
-    EXPECT_EQ(clusterEvent(duplicated, g, ws, checked).errors.duplicatedSps, banksWithWords);
+    clusterEvent(kernels(), ev.banks, g, ws, ordered);
+    EXPECT_EQ(clusterEvent(kernels(), duplicated, g, ws, checked).errors.duplicatedSps, banksWithWords);
     ASSERT_EQ(ordered.size(), checked.size()) << "event " << e;
     for (std::size_t i = 0; i < ordered.size(); ++i) {
       ASSERT_EQ(ordered.id[i], checked.id[i]) << "event " << e << " hit " << i;
@@ -151,13 +186,13 @@ TEST(Clustering, BanksInAddressOrderGiveTheHitsOfTheDuplicateCheckedPass) {
   });
 }
 
-TEST(Clustering, CountsBadWordsOfABankInAddressOrder) {
+TEST_P(EveryBackend, ClusteringCountsBadWordsOfABankInAddressOrder) {
   // The same checks as above in the path for banks whose addresses increase: an empty SP word, a
   // reserved bit, a column past 383, in that order of address around one good isolated SP.
   const VeloGeometry g = VeloGeometry::load(dataPath("velo_geometry.bin"));
   ClusteringWorkspace ws;
   EventHits hits;
-  const auto r = clusterEvent(sensorZeroBanks({4, 0u | (2u << 8), encodeSuperPixel({0x01, 1, 1, true}),
+  const auto r = clusterEvent(kernels(), sensorZeroBanks({4, 0u | (2u << 8), encodeSuperPixel({0x01, 1, 1, true}),
                                                encodeSuperPixel({0x01, 2, 1, true}) | (1u << 25), encodeSuperPixel({1, 0, 0, false}) | (400u << 14)}),
                               g, ws, hits);
   EXPECT_EQ(r.clusters, 1u);
@@ -167,7 +202,7 @@ TEST(Clustering, CountsBadWordsOfABankInAddressOrder) {
   EXPECT_EQ(r.errors.total(), 3u);
 }
 
-TEST(Clustering, ClusterTimeIsItsEarliestSuperPixels) {
+TEST_P(EveryBackend, ClusteringTimeIsTheEarliestSuperPixels) {
   // A cluster spanning two neighbouring SPs takes the earlier SP time (a front end time-stamps
   // the first hit); an isolated SP keeps its own; banks without times give hits without times.
   const VeloGeometry g = VeloGeometry::load(dataPath("velo_geometry.bin"));
@@ -180,7 +215,7 @@ TEST(Clustering, ClusterTimeIsItsEarliestSuperPixels) {
   ASSERT_TRUE(banks.hasTimes());
   ClusteringWorkspace ws;
   EventHits hits;
-  clusterEvent(banks, g, ws, hits);
+  clusterEvent(kernels(), banks, g, ws, hits);
   ASSERT_EQ(hits.size(), 2u);
   ASSERT_EQ(hits.t.size(), 2u);
   std::vector<float> times(hits.t.begin(), hits.t.end());
@@ -191,7 +226,7 @@ TEST(Clustering, ClusterTimeIsItsEarliestSuperPixels) {
   untimed.addPixel(3, 10, 7);
   untimed.addPixel(3, 10, 8, 0.5f);  // one pixel without a time: the banks carry none
   EXPECT_FALSE(untimed.hasTimes());
-  clusterEvent(untimed.toBanks(), g, ws, hits);
+  clusterEvent(kernels(), untimed.toBanks(), g, ws, hits);
   EXPECT_EQ(hits.size(), 1u);
   EXPECT_TRUE(hits.t.empty());
 }
