@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <utility>
 #include <vector>
 
 #include "events/EventFile.h"
@@ -144,4 +146,15 @@ TEST(SelectedHits, InXOrderEachPlaneHoldsTheSameHitsAndAnXRangeEveryHitInIt) {
   }
   EXPECT_GT(windows, 500u);
   EXPECT_GT(inWindows, 5 * windows);
+}
+
+TEST(SelectedHits, AnXBinIsTheFloorOfTheMillimetreFromItsFirstEdgeClampedToTheBins) {
+  // Bins of 1 mm from x = -64 mm: bin k holds [-64 + k, -63 + k); the first and last also hold
+  // everything below and above, and a NaN (a line with no x) falls in the first, never outside.
+  constexpr float inf = std::numeric_limits<float>::infinity();
+  const std::pair<float, int> cases[] = {{-64.f, 0},  {-63.5f, 0}, {-63.f, 1},  {-0.25f, 63}, {0.f, 64},     {0.75f, 64},
+                                         {62.9f, 126}, {63.f, 127}, {70.f, 127}, {-70.f, 0},   {-inf, 0},     {inf, 127},
+                                         {std::numeric_limits<float>::quiet_NaN(), 0}, {1e30f, 127}, {-1e30f, 0}};
+  for (const auto& [x, bin] : cases) EXPECT_EQ(SelectedHits::xBinOf(x), bin) << "x " << x;
+  static_assert(SelectedHits::kXBins == 128 && SelectedHits::kXMin == -64.f && SelectedHits::kXBinWidth == 1.f, "the cases above");
 }
