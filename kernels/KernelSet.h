@@ -84,7 +84,7 @@ struct KernelSet {
   // indices of the flagged ones to isolatedAt, of the others to linkedAt, each in order; returns
   // how many are flagged. *increasing: whether the words' addresses strictly increase. The
   // clustering's first pass over a bank (reco/Clustering.cpp, kernels/IsolatedSpWords-inl.h).
-  // Both outputs need end - begin + kSlack; words[begin - 1] is read where begin > 0.
+  // Both outputs need end - begin + kSlack.
   int (*partIsolatedSpWords)(const std::uint32_t* words, int begin, int end, std::int32_t* isolatedAt, std::int32_t* linkedAt,
                              bool* increasing);
 };
