@@ -33,7 +33,8 @@ constexpr SuperPixel decodeSuperPixel(std::uint32_t w) {
 }
 // The SP's address, column above row (bits 8-22): ordered as the front end writes a bank, column by
 // column and row by row within one.
-constexpr std::uint32_t spAddress(std::uint32_t w) { return w & 0x7FFF00u; }
+inline constexpr std::uint32_t kSpAddressMask = 0x7FFF00u;
+constexpr std::uint32_t spAddress(std::uint32_t w) { return w & kSpAddressMask; }
 // Bits 23-30 must be zero in a well-formed word.
 constexpr bool spReservedBitsClear(std::uint32_t w) { return (w & 0x7F800000u) == 0; }
 

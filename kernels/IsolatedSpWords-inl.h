@@ -5,6 +5,7 @@
 // words, each part compress-stored whole vector by whole vector.
 #include <cstdint>
 
+#include "events/SuperPixel.h"
 #include "kernels/KernelSet.h"
 
 #include "kernels/simd/TargetRegion.h"
@@ -25,9 +26,8 @@ VELOBENCH_BEGIN_TARGET(VELOBENCH_TARGET)
 namespace velobench::VELOBENCH_TARGET_NS {
 namespace s = ::velobench::simd::VELOBENCH_TARGET;
 
-// The layout of events/SuperPixel.h: bit 31 the isolated flag, bits 8-22 the address. The
-// addresses are under 2^23, so a signed compare orders them; the flag is the sign bit.
-inline constexpr std::int32_t kSpAddressBits = 0x7FFF00;
+// The addresses are under 2^31, so a signed compare orders them; the flag is the sign bit.
+static_assert(kSpIsolatedBit == 0x80000000u && kSpAddressMask < kSpIsolatedBit, "the isolated flag is the sign bit, the address below it");
 
 inline int partIsolatedSpWords(const std::uint32_t* words, int begin, int end, std::int32_t* isolatedAt, std::int32_t* linkedAt,
                                bool* increasing) {
@@ -40,15 +40,15 @@ inline int partIsolatedSpWords(const std::uint32_t* words, int begin, int end, s
       const std::uint32_t w = words[k];
       isolatedAt[nIsolated] = k;
       linkedAt[k - begin - nIsolated] = k;
-      nIsolated += int(w >> 31);
-      ordered &= (w & std::uint32_t(kSpAddressBits)) + 1 > previousAddress;
-      previousAddress = (w & std::uint32_t(kSpAddressBits)) + 1;
+      nIsolated += int(spIsolated(w));
+      ordered &= spAddress(w) + 1 > previousAddress;
+      previousAddress = spAddress(w) + 1;
     }
     *increasing = ordered;
     return nIsolated;
   }
   const auto* signedWords = reinterpret_cast<const std::int32_t*>(words);
-  const s::Vi address = s::setI(kSpAddressBits), zero = s::setI(0);
+  const s::Vi address = s::setI(std::int32_t(kSpAddressMask)), zero = s::setI(0);
   int nLinked = 0;
   std::uint32_t disordered = 0;
   for (int k = begin; k < end; k += s::kLanes) {

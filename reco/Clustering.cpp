@@ -150,11 +150,10 @@ void clusterSensorOnto(const KernelSet& kernels, const SpTables& t, int sensor, 
   // The words parted by the front end's isolated flag without a branch, each list in bank order,
   // and whether the addresses strictly increase, as the front end writes them (every bank of the
   // MDF events).
-  const std::int32_t* const isolatedAt = ws.isolatedAt.data();
-  const std::int32_t* const linkedAt = ws.linkedAt.data();
+  std::int32_t* const isolatedAt = ws.isolatedAt.data();
+  std::int32_t* const linkedAt = ws.linkedAt.data();
   bool increasing = true;
-  const std::size_t nIsolated =
-      std::size_t(kernels.partIsolatedSpWords(bank.data(), 1, int(count) + 1, ws.isolatedAt.data(), ws.linkedAt.data(), &increasing));
+  const std::size_t nIsolated = std::size_t(kernels.partIsolatedSpWords(bank.data(), 1, int(count) + 1, isolatedAt, linkedAt, &increasing));
   const std::size_t nLinked = count - nIsolated;
   if (increasing) {
     // No SP can be a duplicate. Each list in a loop of its own: the isolated SPs' clusters come
