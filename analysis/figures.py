@@ -253,7 +253,9 @@ def physics_vs_n(data):
     ns = sorted(per_n)
     fig, ax = plt.subplots(figsize=(7, 4))
     for cat in ("velo", "long", "from_b", "from_d", "strange"):
-        ax.plot(ns, [100 * per_n[n]["categories"][cat]["efficiency"] for n in ns], marker="o", label=cat)
+        eff = [results.category_percent(per_n[n], cat) for n in ns]
+        if any(e is not None for e in eff):
+            ax.plot(ns, [np.nan if e is None else e for e in eff], marker="o", label=cat)
     ax2 = ax.twinx()
     ax2.plot(ns, [100 * per_n[n]["fake_rate"] for n in ns], marker="x", color="k", ls="--", label="fakes")
     ax.set_xlabel("N")

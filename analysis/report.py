@@ -223,9 +223,10 @@ def section_physics(page, data):
     cats = ("velo", "long", "from_b", "from_d", "strange")
     page.p(f"{pick['id']}: {ph.get('tracks')} tracks, fake rate {100 * ph.get('fake_rate', 0):.2f}% (2 < eta < 5, not electrons).")
     page.raw(table(("category", "reconstructible", "efficiency %", "clone rate %", "hit efficiency %", "first 3 hits %", "last hit %"),
-                   [(c, ph["categories"][c]["reconstructible"], fmt(100 * ph["categories"][c]["efficiency"]), fmt(100 * ph["categories"][c]["clone_rate"]),
-                     fmt(100 * ph["categories"][c]["hit_efficiency"]), fmt(100 * ph["categories"][c]["first3_hit_efficiency"]),
-                     fmt(100 * ph["categories"][c]["last_hit_efficiency"])) for c in cats if c in ph["categories"]]))
+                   [(c, ph["categories"][c]["reconstructible"]) +
+                    tuple(fmt(results.category_percent(ph, c, key))
+                          for key in ("efficiency", "clone_rate", "hit_efficiency", "first3_hit_efficiency", "last_hit_efficiency"))
+                    for c in cats if c in ph["categories"]]))
     if not page.figure("efficiency_vs_n", figures.physics_vs_n(data), "Efficiency and fake rate against N (the paper's figure 16)."):
         page.missing("Efficiency against N needs cells at several N (--candidates 1,3,6).")
     page.figure("efficiency_vs_eta_docaz", figures.physics_vs_eta_docaz(ph), "Velo efficiency against eta and docaz (the paper's figure 15).")
@@ -293,11 +294,11 @@ def section_trackers(page, data):
     label = lambda t: t if t != "simd" else f"SIMD ({phys[t]['config']['backend']}, N = 3)"
     page.p("The paper's tables 2 (efficiency, fakes), 3 (clones) and 4 (hit efficiencies), 2 < eta < 5, not electrons, in %:")
     page.raw(table(("tracker", "fakes") + cats, [(label(t), fmt(100 * phys[t]["physics"]["fake_rate"])) +
-                                                  tuple(fmt(100 * phys[t]["physics"]["categories"][k]["efficiency"]) for k in cats) for t in order]))
-    page.raw(table(("tracker",) + tuple(f"{k} clones" for k in cats), [(label(t),) + tuple(fmt(100 * phys[t]["physics"]["categories"][k]["clone_rate"]) for k in cats)
+                                                  tuple(fmt(results.category_percent(phys[t]["physics"], k)) for k in cats) for t in order]))
+    page.raw(table(("tracker",) + tuple(f"{k} clones" for k in cats), [(label(t),) + tuple(fmt(results.category_percent(phys[t]["physics"], k, "clone_rate")) for k in cats)
                                                                        for t in order]))
     for key, name in (("hit_efficiency", "all hits"), ("first3_hit_efficiency", "first 3 hits"), ("last_hit_efficiency", "last hit")):
-        page.raw(table((f"hit efficiency, {name}",) + cats, [(label(t),) + tuple(fmt(100 * phys[t]["physics"]["categories"][k][key]) for k in cats) for t in order]))
+        page.raw(table((f"hit efficiency, {name}",) + cats, [(label(t),) + tuple(fmt(results.category_percent(phys[t]["physics"], k, key)) for k in cats) for t in order]))
 
 
 def section_variants(page, data):
@@ -354,8 +355,7 @@ def section_variants(page, data):
         ph = phys[v]["physics"]
         listed = ph.get("fake_rate_listed")
         prow.append((results.variant_label(v), ph.get("tracks"), fmt(100 * ph["fake_rate"]), fmt(None if listed is None else 100 * listed)) +
-                    tuple(fmt(100 * ph["categories"][k]["efficiency"]) if k in ph["categories"] else "-" for k in cats) +
-                    (fmt(100 * ph["categories"]["velo"]["clone_rate"]),))
+                    tuple(fmt(results.category_percent(ph, k)) for k in cats) + (fmt(results.category_percent(ph, "velo", "clone_rate")),))
     page.p("Physics of each variant (its fastest cell at N = 3), in %; the listed fake rate leaves out the fakes made only of clusters of "
            "no listed particle (the Upgrade 2 sample lists only particles of 4 hits or more).")
     page.raw(table(("variant", "tracks", "fakes", "fakes, listed") + tuple(f"{k} eff." for k in cats) + ("velo clones",), prow))

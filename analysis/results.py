@@ -76,3 +76,13 @@ def simd_cells(data, every_variant=False):
         return cells
     main = main_variant(data)
     return [c for c in cells if variant_of(c) == main]
+
+
+def category_percent(physics, category, key="efficiency"):
+    """A truth category's rate in % (efficiency, clone_rate, hit_efficiency, ...), or None where the
+    input has no reconstructible particle of that category (the Upgrade 2 sample lists no B or D
+    decays): a 0 there would read as a measured 0%."""
+    c = physics.get("categories", {}).get(category)
+    if not c or not c.get("reconstructible"):
+        return None
+    return 100 * c[key]

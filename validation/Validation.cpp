@@ -189,13 +189,20 @@ nlohmann::json toJson(const ValidationResult& r) {
   return j;
 }
 
+std::string percentCell(const CategoryTally& t, double rate, int width) {
+  char cell[64];
+  if (t.reconstructible == 0) std::snprintf(cell, sizeof cell, "%*s", width, "-");
+  else std::snprintf(cell, sizeof cell, "%*.2f", width, 100.0 * rate);
+  return cell;
+}
+
 std::string toText(const ValidationResult& r) {
   std::string out;
   char line[256];
   auto table = [&](const char* title, const std::array<CategoryTally, kNumCategories>& t) {
     std::snprintf(line, sizeof line, "%s\n", title);
     out += line;
-    std::snprintf(line, sizeof line, "  %-26s", "");
+    std::snprintf(line, sizeof line, "  %-27s", "");
     out += line;
     for (int c = 0; c < kNumCategories; ++c) {
       std::snprintf(line, sizeof line, "%10s", kCategoryTitles[c]);
@@ -203,15 +210,12 @@ std::string toText(const ValidationResult& r) {
     }
     out += "\n";
     auto row = [&](const char* name, auto value) {
-      std::snprintf(line, sizeof line, "  %-26s", name);
+      std::snprintf(line, sizeof line, "  %-27s", name);
       out += line;
-      for (int c = 0; c < kNumCategories; ++c) {
-        std::snprintf(line, sizeof line, "%10.2f", 100.0 * value(t[c]));
-        out += line;
-      }
+      for (int c = 0; c < kNumCategories; ++c) out += percentCell(t[c], value(t[c]), 10);
       out += "\n";
     };
-    std::snprintf(line, sizeof line, "  %-26s", "reconstructible");
+    std::snprintf(line, sizeof line, "  %-27s", "reconstructible");
     out += line;
     for (int c = 0; c < kNumCategories; ++c) {
       std::snprintf(line, sizeof line, "%10llu", (unsigned long long)t[c].reconstructible);

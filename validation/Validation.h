@@ -92,5 +92,9 @@ private:
 nlohmann::json toJson(const ValidationResult& r);
 // Laid out like the paper's tables 2 (efficiency, fakes), 3 (clones) and 4 (hit efficiencies).
 std::string toText(const ValidationResult& r);
+// A rate of category `t` in %, right-aligned in `width` characters, or a dash where the category
+// has no reconstructible particle (the Upgrade 2 sample lists no B or D decays): its 0.00 would
+// read as measured.
+std::string percentCell(const CategoryTally& t, double rate, int width);
 
 }  // namespace velobench

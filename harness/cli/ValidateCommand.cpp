@@ -136,7 +136,7 @@ void addValidateCommand(CLI::App& app, Common& common) {
       for (float w : windows) {
         const auto [r, errs] = validateWith(opt->pipeline.candidates, nullptr, w);
         std::printf("%8.3f", w);
-        for (int c = 0; c < kNumCategories; ++c) std::printf(" %8.2f", 100.0 * r.cut[c].efficiency());
+        for (int c = 0; c < kNumCategories; ++c) std::printf(" %s", percentCell(r.cut[c], r.cut[c].efficiency(), 8).c_str());
         std::printf(" %8.2f %8.2f\n", 100.0 * r.fakeRate(), 100.0 * r.listedFakeRate());
       }
       std::printf("(window in ns; efficiencies 2 < eta < 5, not electrons; fakes: all tracks; listed: without the fakes made only of "
@@ -148,7 +148,7 @@ void addValidateCommand(CLI::App& app, Common& common) {
       for (int n : scanNs) {
         const auto [r, errs] = validateWith(n, nullptr);
         std::printf("%4d", n);
-        for (int c = 0; c < kNumCategories; ++c) std::printf(" %8.2f", 100.0 * r.cut[c].efficiency());
+        for (int c = 0; c < kNumCategories; ++c) std::printf(" %s", percentCell(r.cut[c], r.cut[c].efficiency(), 8).c_str());
         std::printf(" %8.2f\n", 100.0 * r.fakeRate());
       }
       return;

@@ -70,6 +70,8 @@ with tempfile.TemporaryDirectory() as d:
         w["config"]["search"] = "window"
         for rep in w.get("repetitions", []):
             rep["events_per_s"] *= 1.2
+        if "physics" in w:  # as on the Upgrade 2 sample: no B decays listed
+            w["physics"]["categories"]["from_b"] = dict.fromkeys(w["physics"]["categories"]["from_b"], 0)
         if "summary" in w:
             for k in ("median", "min", "max", "mean"):
                 w["summary"][k] *= 1.2
@@ -84,6 +86,11 @@ with tempfile.TemporaryDirectory() as d:
     golden_data = json.load(open(golden))
     check("two variants: the section with the ratio per cell", r.returncode == 0 and "search window" in section and
           section.count("<td>1.20</td>") == len(results_module.simd_cells(golden_data)))
+    rows = {re.sub("<[^>]+>", "", row.split("</td>")[0]): re.findall("<td>([^<]*)</td>", row) for row in section.split("<tr>")[1:]}
+    head = re.findall("<th>([^<]*)</th>", section[section.find("Physics of each variant"):])
+    at = head.index("from_b eff.") if "from_b eff." in head else None
+    check("a category with nothing reconstructible: '-', not a measured 0.00",
+          at is not None and rows.get("search window", [""] * 9)[at] == "-" and re.fullmatch(r"\d+\.\d\d", rows.get("search all", [""] * 9)[at]) is not None)
     check("the backend figures and the model hold the main variant (the paper's search)",
           results_module.main_variant(both) == ("all", None) and len(results_module.simd_cells(both)) == len(results_module.simd_cells(golden_data))
           and len(results_module.simd_cells(both, every_variant=True)) == 2 * len(results_module.simd_cells(golden_data)))

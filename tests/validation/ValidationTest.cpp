@@ -74,6 +74,33 @@ TEST(Validation, DefinitionsOnAHandMadeEvent) {
   EXPECT_EQ(all.reconstructed, 4u);
 }
 
+// The text table: a category with reconstructible particles gets its rate in %, one without
+// (From B on this event: its particles are not long) a dash, not a 0.00 that reads as measured;
+// every column of a row starts where its title does.
+TEST(Validation, TextTableDashesACategoryWithNothingReconstructible) {
+  const Truth t = handMadeTruth();
+  const std::vector<std::vector<std::int32_t>> tracks = {{0, 1, 2, 3, 4, 5, 6, 7, 8, 9}, {30, 31, 32, 33, 34, 35, 36, 37}};
+  Validator v;
+  v.addEvent(t, tracks);
+  const std::string text = toText(v.result());
+  auto lineOf = [&](const std::string& start) {
+    const std::size_t at = text.find("\n  " + start);
+    if (at == std::string::npos) return std::string();
+    return text.substr(at + 1, text.find('\n', at + 1) - at - 1);
+  };
+  const std::string titles = lineOf("  "), efficiency = lineOf("efficiency (%)"), first3 = lineOf("hit efficiency, first 3 (%)");
+  ASSERT_FALSE(efficiency.empty()) << text;
+  ASSERT_FALSE(first3.empty()) << text;
+  // Velo: 2 of the 3 reconstructible particles (0 and 5) found.
+  const std::size_t veloEnd = titles.find("Velo") + 4, fromBEnd = titles.find("From B") + 6;
+  ASSERT_NE(titles.find("From B"), std::string::npos) << text;
+  EXPECT_EQ(efficiency.substr(veloEnd - 5, 5), "66.67") << text;
+  EXPECT_EQ(efficiency.substr(fromBEnd - 1, 1), "-") << text;
+  EXPECT_EQ(efficiency.find(" 0.00"), std::string::npos) << text;
+  EXPECT_EQ(first3.substr(veloEnd - 6, 6), "100.00") << text;
+  EXPECT_EQ(first3.size(), efficiency.size()) << text;
+}
+
 TEST(Validation, DocazOfAStraightLine) {
   Truth t;
   for (int i = 0; i < 5; ++i) {
