@@ -4,6 +4,8 @@
 #include <bit>
 #include <cmath>
 
+#include "reco/TrackTime.h"
+
 namespace velobench {
 
 namespace {
@@ -61,7 +63,6 @@ int mergeSplitTracks(const EventHits& hits, const TrackingParameters& params, Me
   };
   ws.bucketStart.assign(kNumPlanes * slopeBins + 1, 0);
   const bool timed = usesTimes(hits, params);
-  ws.times.resize(timed ? nTracks : 0);
   for (int t = 0; t < nTracks; ++t) {
     const std::int32_t* h = tracks.hits.data() + tracks.offset[t];
     const int n = static_cast<int>(tracks.offset[t + 1] - tracks.offset[t]);
@@ -70,7 +71,6 @@ int mergeSplitTracks(const EventHits& hits, const TrackingParameters& params, Me
     ws.tail[t] = n > k ? fitEnd(hits, h + n - k, k) : ws.head[t];  // a track of kEndHits or fewer is its own two ends
     ws.firstPlane[t] = planeOfModule(hits.module[h[0]]);
     ws.lastPlane[t] = planeOfModule(hits.module[h[n - 1]]);
-    if (timed) ws.times[t] = trackTimeOf(hits, h, n);
     ws.bucket[t] = ws.firstPlane[t] * slopeBins + slopeBin(ws.head[t].tx);
     ++ws.bucketStart[ws.bucket[t] + 1];
   }
@@ -79,6 +79,9 @@ int mergeSplitTracks(const EventHits& hits, const TrackingParameters& params, Me
   ws.fill.assign(ws.bucketStart.begin(), ws.bucketStart.end() - 1);
   for (int t = 0; t < nTracks; ++t) ws.byBucket[ws.fill[ws.bucket[t]]++] = t;
   ws.pairs.clear();
+  auto timeOf = [&](int t) {
+    return trackTimeOf(hits, tracks.hits.data() + tracks.offset[t], static_cast<int>(tracks.offset[t + 1] - tracks.offset[t])).t;
+  };
   const float maxSlope2 = params.mergeMaxSlopeDifference * params.mergeMaxSlopeDifference;
   const float maxDist2 = params.mergeMaxDistance * params.mergeMaxDistance;
   for (int a = 0; a < nTracks; ++a) {
@@ -96,8 +99,11 @@ int mergeSplitTracks(const EventHits& hits, const TrackingParameters& params, Me
         const float dx = (ea.x + ea.tx * (zm - ea.z)) - (eb.x + eb.tx * (zm - eb.z));
         const float dy = (ea.y + ea.ty * (zm - ea.z)) - (eb.y + eb.ty * (zm - eb.z));
         const float d2 = dx * dx + dy * dy;
-        if (timed && !(std::abs(ws.times[a].t - ws.times[b].t) < params.timeWindow)) continue;
-        if (d2 < maxDist2) ws.pairs.push_back({d2, a, b});
+        if (!(d2 < maxDist2)) continue;
+        // The times only of the pairs within both cuts (about 1 in 1,000 tracks at Upgrade 2
+        // occupancy): for every track they had been a tenth of the stage there.
+        if (timed && !(std::abs(timeOf(a) - timeOf(b)) < params.timeWindow)) continue;
+        ws.pairs.push_back({d2, a, b});
       }
     }
   }

@@ -17,7 +17,6 @@
 #include "reco/EventHits.h"
 #include "reco/SelectedHits.h"
 #include "reco/Tracking.h"
-#include "reco/TrackTime.h"
 
 namespace velobench {
 
@@ -30,7 +29,6 @@ struct MergeWorkspace {
     std::int32_t upstream, downstream;  // traversal order: `upstream` ends where `downstream` starts
   };
   std::vector<End> head, tail;  // head: the first hits in traversal order (largest z), tail: the last
-  std::vector<TrackTime> times;  // with hit times (reco/TrackTime.h)
   std::vector<std::int32_t> firstPlane, lastPlane, next, prev;
   // The joining's candidates: tracks by (first plane, slope bin of the head), a counting sort.
   static constexpr int kMaxSlopeBins = 64;

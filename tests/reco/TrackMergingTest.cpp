@@ -3,6 +3,7 @@
 
 #include "reco/Pipeline.h"
 #include "reco/TrackMerging.h"
+#include "reco/TrackTime.h"
 #include "tests/BundledSample.h"
 #include "tests/EveryBackend.h"
 #include "tests/reco/TrackingFixtures.h"
@@ -118,6 +119,41 @@ TEST(TrackMerging, KeepsTheOrderOfTheTracksAndAJoinedTrackSumsTheScatters) {
   for (std::size_t t = 0; t < expected.size(); ++t)
     EXPECT_EQ(std::vector<std::int32_t>(tracks.hits.begin() + tracks.offset[t], tracks.hits.begin() + tracks.offset[t + 1]), expected[t]) << t;
   EXPECT_EQ(tracks.scatter, (std::vector<float>{1.f, 6.f, 3.f, 5.f}));
+}
+
+TEST(TrackMerging, WithHitTimesSegmentsJoinOnlyWithinTheTimeWindow) {
+  // Lines 0 and 1 each split at plane 18/17, every hit at the beam time of its particle plus its
+  // flight (reco/TrackTime.h); line 1's downstream segment 0.5 ns late: with the 0.1 ns window
+  // line 0 is joined and line 1 is not; with the window 0 (no times) both are.
+  const LineEvent ev({{{1.f, 0.05f, 0.f, 0.02f}}, {{-3.f, -0.04f, 2.f, 0.01f}}});
+  EventHits hits = ev.hits;
+  hits.t.resize(hits.size());
+  for (int line = 0; line < 2; ++line)
+    for (int p = 0; p < kNumPlanes; ++p) {
+      const std::int32_t h = ev.at.at({line, p});
+      const float tx = line ? -0.04f : 0.05f, ty = line ? 0.01f : 0.02f;
+      const TrackTime frame{beamZ(hits.x[h], hits.y[h], hits.z[h], tx, ty), flightPerZ(tx, ty), 0.f};
+      hits.t[h] = 1.f + std::abs(hits.z[h] - frame.zBeam) * frame.flightPerZ + (line == 1 && p <= 17 ? 0.5f : 0.f);
+    }
+  auto segments = [&] {
+    TrackList tracks;
+    for (int line = 0; line < 2; ++line) {
+      addTrack(tracks, ev.segment(line, 25, 18));
+      addTrack(tracks, ev.segment(line, 17, 10));
+    }
+    return tracks;
+  };
+  TrackingParameters params;
+  params.timeWindow = 0.1f;
+  MergeWorkspace ws;
+  TrackList timed = segments();
+  EXPECT_EQ(mergeSplitTracks(hits, params, ws, timed), 1);
+  auto expected = std::vector<std::vector<std::int32_t>>{ev.segment(0, 25, 10), ev.segment(1, 25, 18), ev.segment(1, 17, 10)};
+  std::sort(expected.begin(), expected.end());
+  EXPECT_EQ(tracksOf(timed), expected);
+  params.timeWindow = 0.f;
+  TrackList untimed = segments();
+  EXPECT_EQ(mergeSplitTracks(hits, params, ws, untimed), 2);
 }
 
 TEST(TrackMerging, SegmentsWhoseSlopesFallInNeighbouringBinsAreJoined) {
