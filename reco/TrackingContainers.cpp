@@ -112,10 +112,24 @@ void sortByPhi(const float* phi, std::int32_t firstHit, std::size_t n, PhiKey* o
     if (n == 1) out[0] = {phi[0], firstHit};
     return;
   }
-  float keyMin = 1e30f, keyMax = -1e30f;  // of the keys that are numbers
-  for (std::size_t i = 0; i < n; ++i) {
-    keyMin = phi[i] < keyMin ? phi[i] : keyMin;
-    keyMax = phi[i] > keyMax ? phi[i] : keyMax;
+  // The range of the keys that are numbers, in eight running minima and maxima: one waits on the
+  // compare's latency at every key.
+  float lo[8], hi[8];
+  for (int l = 0; l < 8; ++l) lo[l] = 1e30f, hi[l] = -1e30f;
+  std::size_t i8 = 0;
+  for (; i8 + 8 <= n; i8 += 8)
+    for (int l = 0; l < 8; ++l) {
+      lo[l] = phi[i8 + l] < lo[l] ? phi[i8 + l] : lo[l];
+      hi[l] = phi[i8 + l] > hi[l] ? phi[i8 + l] : hi[l];
+    }
+  for (; i8 < n; ++i8) {
+    lo[0] = phi[i8] < lo[0] ? phi[i8] : lo[0];
+    hi[0] = phi[i8] > hi[0] ? phi[i8] : hi[0];
+  }
+  float keyMin = lo[0], keyMax = hi[0];
+  for (int l = 1; l < 8; ++l) {
+    keyMin = lo[l] < keyMin ? lo[l] : keyMin;
+    keyMax = hi[l] > keyMax ? hi[l] : keyMax;
   }
   const std::int32_t buckets = keyMax > keyMin ? static_cast<std::int32_t>(4 * n) : 1;
   const float scale = buckets > 1 ? static_cast<float>(buckets) / (keyMax - keyMin) : 0.f;
@@ -133,9 +147,16 @@ void sortByPhi(const float* phi, std::int32_t firstHit, std::size_t n, PhiKey* o
   for (std::int32_t k = 0; k < buckets; ++k) start[k + 1] += start[k];
   for (std::size_t i = 0; i < n; ++i) out[start[bucket[i]]++] = {phi[i], firstHit + static_cast<std::int32_t>(i)};
   // The buckets keep the input order (stable), and so does the insertion sort that finishes each
-  // by phi: equal phis stay in the input's order, which is the hits' (loadPlaneByPhi).
+  // by phi: equal phis stay in the input's order, which is the hits' (loadPlaneByPhi). The last
+  // key of the sorted part is kept in a register: read back from the store just made, it put the
+  // store's forwarding latency on every key, and 91% of the keys (Upgrade 2 events) stay put.
+  float last = out[0].phi;
   for (std::size_t i = 1; i < n; ++i) {
     const PhiKey v = out[i];
+    if (!(v.phi < last)) {
+      last = v.phi;
+      continue;
+    }
     std::size_t j = i;
     for (; j > 0 && v.phi < out[j - 1].phi; --j) out[j] = out[j - 1];
     out[j] = v;
