@@ -101,7 +101,7 @@ int mergeSplitTracks(const EventHits& hits, const TrackingParameters& params, Me
         const float d2 = dx * dx + dy * dy;
         if (!(d2 < maxDist2)) continue;
         // The times only of the pairs within both cuts (about 1 in 1,000 tracks at Upgrade 2
-        // occupancy): for every track they had been a tenth of the stage there.
+        // occupancy): for every track they had been 7% of the stage there (363.6 against 338.3 us).
         if (timed && !(std::abs(timeOf(a) - timeOf(b)) < params.timeWindow)) continue;
         ws.pairs.push_back({d2, a, b});
       }
