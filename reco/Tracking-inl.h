@@ -107,18 +107,29 @@ inline LaneTimeFrame laneTimeFrame(s::Vf x, s::Vf y, s::Vf z, s::Vf tx, s::Vf ty
 // sorted (docs/tuning.md). A sorted plane is searched with windows while it holds the threshold
 // (the planes shrink as their hits are taken).
 inline int windowThreshold(int minHitsFor16Lanes) { return minHitsFor16Lanes * std::max(s::kLanes, 8) / 16; }
+// The seeding's threshold for 16 lanes: with hit times, where windowMinHitsTimed is lower (a
+// timed compare costs about twice an untimed one, so the windows pay from fewer hits).
+template <bool Timed>
+inline int seedingWindowMinHits(const TrackingParameters& params) {
+  return Timed ? std::min(params.windowMinHits, params.windowMinHitsTimed) : params.windowMinHits;
+}
+template <bool Timed>
 inline bool loadedByPhi(const EventHits& hits, int plane, const TrackingParameters& params) {
   auto size = [&](int q) { return q < 0 || q >= kNumPlanes ? 0 : int(hits.planePrefix[q + 1] - hits.planePrefix[q]); };
-  const int least = std::min(params.windowMinHits, params.extensionWindowMinHits);
+  const int least = std::min(seedingWindowMinHits<Timed>(params), params.extensionWindowMinHits);
   return size(plane) >= windowThreshold(least) && std::max({size(plane - 1), size(plane), size(plane + 1)}) >= least * std::min(s::kLanes, 8) / 8;
 }
-inline bool searchedByWindows(const PlaneHits& p, const TrackingParameters& params) { return p.byPhi && p.n >= windowThreshold(params.windowMinHits); }
+template <bool Timed>
+inline bool searchedByWindows(const PlaneHits& p, const TrackingParameters& params) {
+  return p.byPhi && p.n >= windowThreshold(seedingWindowMinHits<Timed>(params));
+}
 inline bool extendedByWindows(const PlaneHits& p, const TrackingParameters& params) {
   return p.byPhi && p.n >= windowThreshold(params.extensionWindowMinHits);
 }
 // Whether the plane, once loaded, will be extended into with windows.
+template <bool Timed>
 inline bool extendedByWindows(const EventHits& hits, int plane, const TrackingParameters& params) {
-  return loadedByPhi(hits, plane, params) && int(hits.planePrefix[plane + 1] - hits.planePrefix[plane]) >= windowThreshold(params.extensionWindowMinHits);
+  return loadedByPhi<Timed>(hits, plane, params) && int(hits.planePrefix[plane + 1] - hits.planePrefix[plane]) >= windowThreshold(params.extensionWindowMinHits);
 }
 
 // The union over a vector's lanes of the phis a hit may have: lo > hi while no lane is in.
@@ -291,12 +302,12 @@ void bestTriplets(const PlaneHits& p0, const PlaneHits& p1, const PlaneHits& p2,
   const s::Vf maxScatter = s::setF(params.maxScatterSeeding);
   const s::Vf window = s::setF(params.timeWindow);
   // P2 searched by windows: the pairs near their P1 phis here, the others staged (searchSortedPairs).
-  const bool pairsSorted = Windowed && searchedByWindows(p2, params);
+  const bool pairsSorted = Windowed && searchedByWindows<Timed>(p2, params);
   if (pairsSorted) {
     sc.pairs.reserve(std::size_t(N) * std::size_t(p1.n));
     sc.pairs.n = 0;
   }
-  const bool p0ByWindows = Windowed && searchedByWindows(p0, params);
+  const bool p0ByWindows = Windowed && searchedByWindows<Timed>(p0, params);
   const int split0 = p0ByWindows ? firstOfSecondModule(p0) : 0, split2 = pairsSorted ? firstOfSecondModule(p2) : 0;
   for (int i = 0; i < p1.n; i += s::kLanes) {
     const s::Mask tail = s::firstN(p1.n - i);
@@ -766,7 +777,7 @@ void findTracksWith(const EventHits& hits, const TrackingParameters& params, Tra
   ws.planesLoadedByPhi = 0;
   auto load = [&](int plane, PlaneHits& p) {
     // A plane not worth the sort is loaded as it is: every windowed path asks for p.byPhi.
-    if (Windowed && loadedByPhi(hits, plane, params)) {
+    if (Windowed && loadedByPhi<Timed>(hits, plane, params)) {
       loadPlaneByPhi(hits, plane, p, ws.planeOrder, ws.phiSort);
       ++ws.planesLoadedByPhi;
     } else {
@@ -790,7 +801,7 @@ void findTracksWith(const EventHits& hits, const TrackingParameters& params, Tra
     seedTriplets<N, Timed, Windowed>(*p0, *p1, *p2, params, ws, *cur);
     ws.seedingTicks += __rdtsc() - t1;
     // The next plane extended with windows: the candidates in phi order for narrow ones.
-    if (Windowed && plane > 0 && cur->n > 4 * s::kLanes && extendedByWindows(hits, plane - 1, params)) {
+    if (Windowed && plane > 0 && cur->n > 4 * s::kLanes && extendedByWindows<Timed>(hits, plane - 1, params)) {
       sortCandidatesByPhi<Timed>(*cur, hits.z[hits.planePrefix[plane - 1]], *nxt, ws);
       std::swap(cur, nxt);
     }

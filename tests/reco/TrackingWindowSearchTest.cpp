@@ -182,3 +182,28 @@ TEST_P(EveryBackend, APlaneIsSortedByPhiWhereItOrANeighbourHoldsTheThreshold) {
   sizes[10] = 200;
   EXPECT_EQ(sortedPlanes(sizes), 1);  // neighbours under half the threshold are searched whole
 }
+
+// With hit times a seeding compare takes a time test too and costs about twice an untimed one,
+// so the timed seeding's windows start from --window-min-hits-timed (96 for 16 lanes, half the
+// untimed 192; docs/tuning.md): planes of 150 hits, none sorted without times on 8 or 16 lanes,
+// are all sorted with them, and none again when the timed threshold is the untimed one.
+TEST_P(EveryBackend, WithHitTimesTheSeedingsWindowsStartFromHalfTheHits) {
+  TrackingParameters params;
+  ASSERT_EQ(params.windowMinHitsTimed, params.windowMinHits / 2);
+  ASSERT_GT(params.timeWindow, 0.f);
+  const int lanes = backendInfo(GetParam()).lanes;
+  std::array<int, kNumPlanes> sizes;
+  sizes.fill(150);
+  auto sortedPlanes = [&](bool timed) {
+    EventHits h = planesOfSizes(sizes, tracker());
+    if (timed) h.t.assign(h.size(), 0.f);
+    TrackingWorkspace ws;
+    TrackList out;
+    tracker().findTracks(3, h, params, ws, out);
+    return ws.planesLoadedByPhi;
+  };
+  EXPECT_EQ(sortedPlanes(false), lanes < 8 ? kNumPlanes : 0);
+  EXPECT_EQ(sortedPlanes(true), kNumPlanes);
+  params.windowMinHitsTimed = params.windowMinHits;
+  EXPECT_EQ(sortedPlanes(true), lanes < 8 ? kNumPlanes : 0);
+}
