@@ -57,6 +57,12 @@ struct KernelSet {
   // gate (nullptr for none) only the hits it lets through count.
   int (*closestHit)(const float* x, const float* y, const float* z, const std::int32_t* available, int n, float fromX,
                     float fromY, float fromZ, float tx, float ty, float maxScatter, const TimeGate* gate);
+  // For each of nLines straight lines through (fromX, fromY, fromZ)[i] with slopes (tx, ty)[i]:
+  // near[i] = 1 where one of the nHits hits lies under maxScatter of it (closestHit's squared
+  // distance, every hit counted), 0 otherwise. The end extension's test of which tracks' heads may
+  // grow (reco/TrackMerging.cpp); lanes are lines, kernels/HitsNearLines-inl.h.
+  void (*hitsNearLines)(const float* x, const float* y, const float* z, int nHits, const float* fromX, const float* fromY,
+                        const float* fromZ, const float* tx, const float* ty, int nLines, float maxScatter, std::int32_t* near);
   // The overlap seeds' pair search (reco/OverlapSeeding.cpp, kernels/HitsInBox-inl.h): the
   // indices j in [0, n), in order, of the hits with |x[j] - cx| and |y[j] - cy| at most half;
   // returns how many. out needs n + kSlack.

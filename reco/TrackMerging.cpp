@@ -143,6 +143,64 @@ int mergeSplitTracks(const EventHits& hits, const TrackingParameters& params, Me
 }
 
 namespace {
+// Marks in ws.mayGrow the tracks whose head may gain a hit: those with a takeable hit within
+// reach of their head's line in one of the planes growEnd searches before it gives up (the
+// maxSkippedPlanes + 1 planes above the head), by the backend's test of a plane's lines together
+// (KernelSet::hitsNearLines). Exact: hits are only taken after this, so a track without such a
+// hit finds none in growEnd; the cut's relative slack of 1e-3 covers any difference in rounding.
+// On the MDF events 10 of 260 tracks an event pass, and the search per track, a plane at a time
+// with its branches and calls, had cost 30 ns a track (TSC in a throwaway build). Every takeable
+// hit of a plane is tested, binned by x or not: at K = 8 overlays and on Upgrade 2 too this is
+// faster than the windowed search of every head.
+void markTracksThatMayGrow(const KernelSet& kernels, const EventHits& hits, const TrackingParameters& params, const TrackList& tracks,
+                           MergeWorkspace& ws) {
+  const int nTracks = static_cast<int>(tracks.size());
+  const int reachPlanes = params.maxSkippedPlanes + 1;
+  ws.mayGrow.assign(nTracks, 0);
+  ws.headPlane.resize(nTracks);
+  ws.headSecond.resize(nTracks);
+  auto& start = ws.probeStart;
+  start.fill(0);
+  // Each track's head and the hit that gives its line (as growEnd finds them), counted by plane.
+  for (int t = 0; t < nTracks; ++t) {
+    const std::int32_t* h = tracks.hits.data() + tracks.offset[t];
+    std::int32_t b = -1;
+    for (int k = 1; k < ws.length[t] && b < 0; ++k)
+      if (std::abs(hits.z[h[k]] - hits.z[h[0]]) > 1.f) b = h[k];
+    ws.headSecond[t] = b;
+    // A track of one z, or of 3 hits, does not grow.
+    ws.headPlane[t] = b < 0 || ws.length[t] < 4 ? kNumPlanes : planeOfModule(hits.module[h[0]]) + 1;
+    for (int p = ws.headPlane[t]; p < std::min(ws.headPlane[t] + reachPlanes, kNumPlanes); ++p) ++start[p + 1];
+  }
+  for (int p = 0; p < kNumPlanes; ++p) start[p + 1] += start[p];
+  const std::size_t nProbes = static_cast<std::size_t>(start[kNumPlanes]);
+  for (auto* v : {&ws.probeX, &ws.probeY, &ws.probeZ, &ws.probeTx, &ws.probeTy}) v->resize(nProbes);
+  ws.probeTrack.resize(nProbes);
+  ws.probeNear.resize(nProbes);
+  auto fill = start;
+  for (int t = 0; t < nTracks; ++t) {
+    if (ws.headPlane[t] >= kNumPlanes) continue;
+    const std::int32_t a = tracks.hits[tracks.offset[t]], b = ws.headSecond[t];
+    const float tx = (hits.x[a] - hits.x[b]) / (hits.z[a] - hits.z[b]), ty = (hits.y[a] - hits.y[b]) / (hits.z[a] - hits.z[b]);
+    for (int p = ws.headPlane[t]; p < std::min(ws.headPlane[t] + reachPlanes, kNumPlanes); ++p) {
+      const std::int32_t i = fill[p]++;
+      ws.probeX[i] = hits.x[a], ws.probeY[i] = hits.y[a], ws.probeZ[i] = hits.z[a];
+      ws.probeTx[i] = tx, ws.probeTy[i] = ty;
+      ws.probeTrack[i] = t;
+    }
+  }
+  const SelectedHits& c = ws.takeable;
+  const float cut = params.maxScatterExtending * 1.001f;
+  for (int p = 0; p < kNumPlanes; ++p) {
+    const std::int32_t first = start[p], n = start[p + 1] - first, h0 = c.planeStart[p];
+    if (n == 0) continue;
+    kernels.hitsNearLines(c.x.data() + h0, c.y.data() + h0, c.z.data() + h0, c.planeStart[p + 1] - h0, ws.probeX.data() + first,
+                          ws.probeY.data() + first, ws.probeZ.data() + first, ws.probeTx.data() + first, ws.probeTy.data() + first, n, cut,
+                          ws.probeNear.data() + first);
+    for (std::int32_t i = first; i < first + n; ++i) ws.mayGrow[ws.probeTrack[i]] |= std::uint8_t(ws.probeNear[i]);
+  }
+}
+
 // Grows one end of track t plane by plane (step +1: the head, towards larger z; -1: the tail)
 // along the line through its two outermost hits of distinct z. Returns the hits added, which
 // are appended to `added` as (track, hit) pairs in the order found.
@@ -253,9 +311,10 @@ int extendTrackEnds(const KernelSet& kernels, const EventHits& hits, const Track
   ws.addedHead.clear();
   ws.addedTail.clear();
   int added = 0;
+  markTracksThatMayGrow(kernels, hits, params, tracks, ws);
   for (int t : ws.order) {
     if (ws.dropped[t] || ws.length[t] < 4) continue;  // 3-hit tracks lend hits, they do not grow
-    added += growEnd(kernels, hits, params, tracks, ws, t, +1, ws.addedHead);
+    if (ws.mayGrow[t]) added += growEnd(kernels, hits, params, tracks, ws, t, +1, ws.addedHead);
     if (params.extendLowZEnds) added += growEnd(kernels, hits, params, tracks, ws, t, -1, ws.addedTail);
   }
   if (added == 0) return 0;

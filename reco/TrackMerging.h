@@ -10,6 +10,7 @@
 // than maxSlopeDifference. Pairs are taken best first, each track joined at most once at each
 // end; chains of three or more segments form as well. With hit times, two segments join only
 // when their times agree within the time window.
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -42,6 +43,12 @@ struct MergeWorkspace {
   SelectedHits takeable;  // the hits an end may take: free, or on a 3-hit track
   std::vector<std::uint8_t> dropped;
   std::vector<std::int32_t> mayTake;  // per hit: 1 where it may be taken (SelectedHits::select's flags)
+  // The test of which heads may grow (markTracksThatMayGrow): per track the first plane above its
+  // head and the flag; per probe (a track's line and one plane it reaches), sorted by plane.
+  std::vector<std::int32_t> headPlane, headSecond, probeTrack, probeNear;
+  std::vector<std::uint8_t> mayGrow;
+  std::vector<float> probeX, probeY, probeZ, probeTx, probeTy;
+  std::array<std::int32_t, kNumPlanes + 1> probeStart{};
 };
 
 // Joins split tracks of `tracks` in place. Returns the number of joins made.

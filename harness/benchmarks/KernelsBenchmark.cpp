@@ -364,6 +364,27 @@ void closestHitBench(benchmark::State& state, Backend b) {
   perItem(state, std::int64_t(fromEnd - fromBegin) * n);
 }
 
+// The same lines and hits tested together, lanes as lines (the end extension's test of which
+// heads may grow): against closest_hit, a search per line against one call for all.
+void hitsNearLinesBench(benchmark::State& state, Backend b) {
+  auto& in = inputs();
+  const auto& h = in.hits;
+  const int begin = int(h.planePrefix[in.plane]), n = int(h.planePrefix[in.plane + 1]) - begin;
+  const int fromBegin = int(h.planePrefix[in.plane + 1]), fromEnd = int(h.planePrefix[in.plane + 2]);
+  const int lines = fromEnd - fromBegin;
+  std::vector<float> tx(static_cast<std::size_t>(lines)), ty(static_cast<std::size_t>(lines));
+  for (int f = fromBegin; f < fromEnd; ++f) tx[f - fromBegin] = h.x[f] / h.z[f], ty[f - fromBegin] = h.y[f] / h.z[f];
+  std::vector<std::int32_t> near(static_cast<std::size_t>(lines));
+  const auto& kernels = kernelSet(b);
+  for (auto _ : state) {
+    kernels.hitsNearLines(h.x.data() + begin, h.y.data() + begin, h.z.data() + begin, n, h.x.data() + fromBegin, h.y.data() + fromBegin,
+                          h.z.data() + fromBegin, tx.data(), ty.data(), lines, 0.08f, near.data());
+    benchmark::DoNotOptimize(near.data());
+    benchmark::ClobberMemory();
+  }
+  perItem(state, std::int64_t(lines) * n);
+}
+
 // --- flagged indices ------------------------------------------------------------------------
 // The selection of the free hits of the busy event (those no track took), plane by plane as
 // SelectedHits::select calls it; items are the hits tested.
@@ -628,6 +649,7 @@ int main(int argc, char** argv) {
       benchmark::RegisterBenchmark(("seeding/" + name + "/N:" + std::to_string(n)).c_str(), seedBench, b, n);
     benchmark::RegisterBenchmark(("extending/" + name).c_str(), extendBench, b);
     benchmark::RegisterBenchmark(("closest_hit/" + name).c_str(), closestHitBench, b);
+    benchmark::RegisterBenchmark(("hits_near_lines/" + name).c_str(), hitsNearLinesBench, b);
     benchmark::RegisterBenchmark(("sorted_bounds/" + name).c_str(), sortedBoundsBench, b);
     benchmark::RegisterBenchmark(("flagged_indices/" + name).c_str(), flaggedIndicesBench, b);
     benchmark::RegisterBenchmark(("sp_words_parted/" + name).c_str(), spWordsPartedBench, b);

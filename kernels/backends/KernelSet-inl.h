@@ -6,6 +6,7 @@
 #include "kernels/FastAtan2-inl.h"
 #include "kernels/FlaggedIndices-inl.h"
 #include "kernels/HitsInBox-inl.h"
+#include "kernels/HitsNearLines-inl.h"
 #include "kernels/IsolatedSpWords-inl.h"
 #include "kernels/KernelSet.h"
 #include "kernels/NearestPhi-inl.h"
@@ -26,6 +27,7 @@ const KernelSet VELOBENCH_CAT(kKernels_, VELOBENCH_TARGET) = {
     &VELOBENCH_TARGET_NS::blockedBoundOf,
     &VELOBENCH_TARGET_NS::atan2Array,
     &VELOBENCH_TARGET_NS::closestHit,
+    &VELOBENCH_TARGET_NS::hitsNearLines,
     &VELOBENCH_TARGET_NS::hitsInBox,
     &VELOBENCH_TARGET_NS::hitsInCone,
     &VELOBENCH_TARGET_NS::linesPassingNearEach,

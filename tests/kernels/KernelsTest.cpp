@@ -200,6 +200,45 @@ TEST_P(EveryBackend, ClosestHitIsTheBruteForceClosestAvailableWithTiesToTheLowes
   }
 }
 
+TEST_P(EveryBackend, HitsNearLinesAgreesWithTheClosestHitOfEachLine) {
+  // Lines from points near (1, 2, 10) with slopes of up to 0.3 and hits at z = 40 to 52 mm
+  // scattered around where the lines cross, so that some lines have a hit within the cut and some
+  // none; each line's flag must be whether closestHit, with every hit available, finds one. Line
+  // and hit counts around every backend's lane count, and no hits at all.
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> unit(-1.f, 1.f);
+  for (int nLines : {1, 7, 16, 17, 33}) {
+    for (int nHits : {0, 1, 5, 40}) {
+      std::vector<float> lx(nLines), ly(nLines), lz(nLines), tx(nLines), ty(nLines), x(nHits), y(nHits), z(nHits);
+      for (int i = 0; i < nLines; ++i) lx[i] = 1.f + unit(rng), ly[i] = 2.f + unit(rng), lz[i] = 10.f, tx[i] = 0.3f * unit(rng), ty[i] = 0.3f * unit(rng);
+      for (int j = 0; j < nHits; ++j) {
+        const int i = j % nLines;
+        z[j] = 40.f + 12.f * (unit(rng) + 1.f) / 2.f;
+        x[j] = lx[i] + tx[i] * (z[j] - lz[i]) + 0.6f * unit(rng);
+        y[j] = ly[i] + ty[i] * (z[j] - lz[i]) + 0.6f * unit(rng);
+      }
+      const std::vector<std::int32_t> available(nHits, 1);
+      const float maxScatter = 0.08f;
+      std::vector<std::int32_t> near(nLines, -1);
+      kernels().hitsNearLines(x.data(), y.data(), z.data(), nHits, lx.data(), ly.data(), lz.data(), tx.data(), ty.data(), nLines, maxScatter,
+                              near.data());
+      int withHit = 0;
+      for (int i = 0; i < nLines; ++i) {
+        const bool expected = kernels().closestHit(x.data(), y.data(), z.data(), available.data(), nHits, lx[i], ly[i], lz[i], tx[i], ty[i],
+                                                   maxScatter, nullptr) >= 0;
+        EXPECT_EQ(near[i], expected ? 1 : 0) << "lines " << nLines << " hits " << nHits << " line " << i;
+        withHit += expected;
+      }
+      if (nHits >= 40) {  // the test meets both outcomes
+        EXPECT_GT(withHit, 0) << "lines " << nLines;
+        if (nLines >= 16) {
+          EXPECT_LT(withHit, nLines) << "lines " << nLines;
+        }
+      }
+    }
+  }
+}
+
 TEST_P(EveryBackend, BoxSearchKeepsTheHitsWithinTheWindowInBothXAndY) {
   // Hits on a 0.25 mm grid around the centre, so that some lie exactly on the window's edges
   // (kept: the overlap pairs' cut is |dx| <= window); sizes around every backend's lane count.
