@@ -168,8 +168,7 @@ void markTracksThatMayGrow(const KernelSet& kernels, const EventHits& hits, cons
     for (int k = 1; k < ws.length[t] && b < 0; ++k)
       if (std::abs(hits.z[h[k]] - hits.z[h[0]]) > 1.f) b = h[k];
     ws.headSecond[t] = b;
-    // A track of one z, or of 3 hits, does not grow.
-    ws.headPlane[t] = b < 0 || ws.length[t] < 4 ? kNumPlanes : planeOfModule(hits.module[h[0]]) + 1;
+    ws.headPlane[t] = b < 0 ? kNumPlanes : planeOfModule(hits.module[h[0]]) + 1;  // a track of one z does not grow
     for (int p = ws.headPlane[t]; p < std::min(ws.headPlane[t] + reachPlanes, kNumPlanes); ++p) ++start[p + 1];
   }
   for (int p = 0; p < kNumPlanes; ++p) start[p + 1] += start[p];
@@ -301,7 +300,7 @@ int extendTrackEnds(const KernelSet& kernels, const EventHits& hits, const Track
   // Free hits, and those of 3-hit tracks, may be taken.
   ws.takeable.select(kernels, hits, ws.mayTake.data(), params.search == Search::Window);
   // Longest first, ties in track order: a counting sort on the length (capped; order among
-  // the longest does not matter), which allocates nothing once warm.
+  // the longest does not matter), which allocates nothing once warm; the 3-hit tracks then sorted.
   constexpr int kLengthBuckets = 64;
   ws.fill.assign(kLengthBuckets + 1, 0);
   auto bucket = [&](int t) { return kLengthBuckets - 1 - std::min(ws.length[t], kLengthBuckets - 1); };
@@ -310,12 +309,29 @@ int extendTrackEnds(const KernelSet& kernels, const EventHits& hits, const Track
   for (int t = 0; t < nTracks; ++t) ws.order[ws.fill[bucket(t)]++] = t;
   ws.addedHead.clear();
   ws.addedTail.clear();
-  int added = 0;
   markTracksThatMayGrow(kernels, hits, params, tracks, ws);
-  for (int t : ws.order) {
-    if (ws.dropped[t] || ws.length[t] < 4) continue;  // 3-hit tracks lend hits, they do not grow
+  // The 3-hit tracks come last: they grow after the longer ones have taken what they reach. Of
+  // them only those that may grow are visited, by their hits rather than in track order (the
+  // backends and the two searches list the same tracks in different orders): their heads then
+  // come in plane order, hits being listed by plane, and they grow only upwards, so none reaches
+  // the hits of one before it, and none dissolves a 3-hit track that grew.
+  constexpr int kBucket3 = kLengthBuckets - 1 - 3;  // each bucket's end is in fill once placed
+  const auto first3 = ws.order.begin() + ws.fill[kBucket3 - 1];
+  const auto last3 = std::remove_if(first3, ws.order.begin() + ws.fill[kBucket3], [&](int t) { return !ws.mayGrow[t]; });
+  {
+    const std::int32_t* trackHits = tracks.hits.data();
+    const std::uint32_t* offset = tracks.offset.data();
+    std::sort(first3, last3, [&](int l, int r) {
+      return std::lexicographical_compare(trackHits + offset[l], trackHits + offset[l] + 3, trackHits + offset[r], trackHits + offset[r] + 3);
+    });
+  }
+  int added = 0;
+  for (auto it = ws.order.begin(); it != last3; ++it) {
+    const int t = *it;
+    if (ws.dropped[t]) continue;
     if (ws.mayGrow[t]) added += growEnd(kernels, hits, params, tracks, ws, t, +1, ws.addedHead);
-    if (params.extendLowZEnds) added += growEnd(kernels, hits, params, tracks, ws, t, -1, ws.addedTail);
+    // A 3-hit track's low-z end is where the tracking's own extension gave up.
+    if (params.extendLowZEnds && ws.length[t] > 3) added += growEnd(kernels, hits, params, tracks, ws, t, -1, ws.addedTail);
   }
   if (added == 0) return 0;
   // Rebuild in traversal order: new head hits (largest z first), the old hits, new tail hits.

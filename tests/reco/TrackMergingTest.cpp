@@ -235,3 +235,19 @@ TEST_P(EveryBackend, TrackEndsGrowBothWaysAndDissolveTheThreeHitTrackTheyTakeFro
   EXPECT_EQ(extendTrackEnds(kernels(), ev.hits, params, ws, tracks), 15);
   EXPECT_EQ(tracksOf(tracks), (std::vector<std::vector<std::int32_t>>{ev.segment(0, 25, 0)}));
 }
+
+TEST_P(EveryBackend, ThreeHitTracksGrowAfterTheLongerOnesAndDissolveTheThreeHitTrackTheyTakeFrom) {
+  // Line 0's 3-hit track (planes 20 to 18) grows to the last plane over free hits. Line 1's
+  // (planes 20 to 18) takes its plane-21 hit from a 3-hit fake that holds it with two hits of
+  // line 0's low planes, and the fake is dissolved; both then reach plane 25. Before 3-hit
+  // tracks grew, nothing was added here.
+  const LineEvent ev({{{1.f, 0.05f, 0.f, 0.02f}}, {{-8.f, -0.03f, 6.f, 0.01f}}});
+  TrackList tracks;
+  addTrack(tracks, ev.segment(1, 20, 18));
+  addTrack(tracks, {ev.at.at({1, 21}), ev.at.at({0, 5}), ev.at.at({0, 4})});
+  addTrack(tracks, ev.segment(0, 20, 18));
+  TrackingParameters params;
+  MergeWorkspace ws;
+  EXPECT_EQ(extendTrackEnds(kernels(), ev.hits, params, ws, tracks), 10);
+  EXPECT_EQ(tracksOf(tracks), (std::vector<std::vector<std::int32_t>>{ev.segment(0, 25, 18), ev.segment(1, 25, 18)}));  // sorted
+}
