@@ -55,8 +55,13 @@ struct SelectedHits {
   // The same for the x a line through (x, y, z) with slope tx has over the plane's z range,
   // within `reach` (mm; 1 um of slack for rounding): every hit within reach of the line.
   std::pair<std::int32_t, std::int32_t> xRangeOfLine(int plane, float x, float z, float tx, float reach) const {
+    const auto [lo, hi] = xWindowOfLine(plane, x, z, tx, reach);
+    return xRange(plane, lo, hi);
+  }
+  // That x window itself, [lo, hi] (mm).
+  std::pair<float, float> xWindowOfLine(int plane, float x, float z, float tx, float reach) const {
     const float x0 = x + tx * (zMin[plane] - z), x1 = x + tx * (zMax[plane] - z), r = reach + 1e-3f;
-    return xRange(plane, std::min(x0, x1) - r, std::max(x0, x1) + r);
+    return {std::min(x0, x1) - r, std::max(x0, x1) + r};
   }
 
   // Whether a hit of the plane can lie within `reach` (mm) of the straight line through

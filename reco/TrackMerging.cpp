@@ -173,9 +173,9 @@ void markTracksThatMayGrow(const KernelSet& kernels, const EventHits& hits, cons
   }
   for (int p = 0; p < kNumPlanes; ++p) start[p + 1] += start[p];
   const std::size_t nProbes = static_cast<std::size_t>(start[kNumPlanes]);
-  for (auto* v : {&ws.probeX, &ws.probeY, &ws.probeZ, &ws.probeTx, &ws.probeTy}) v->resize(nProbes);
-  ws.probeTrack.resize(nProbes);
-  ws.probeNear.resize(nProbes);
+  for (auto* v : {&ws.probeX, &ws.probeY, &ws.probeZ, &ws.probeTx, &ws.probeTy, &ws.sortedX, &ws.sortedY, &ws.sortedZ, &ws.sortedTx, &ws.sortedTy})
+    v->resize(nProbes);
+  for (auto* v : {&ws.probeTrack, &ws.probeNear, &ws.probeBinLo, &ws.probeBinHi, &ws.sortedTrack, &ws.sortedBinLo, &ws.sortedBinHi}) v->resize(nProbes);
   auto fill = start;
   for (int t = 0; t < nTracks; ++t) {
     if (ws.headPlane[t] >= kNumPlanes) continue;
@@ -189,14 +189,48 @@ void markTracksThatMayGrow(const KernelSet& kernels, const EventHits& hits, cons
     }
   }
   const SelectedHits& c = ws.takeable;
-  const float cut = params.maxScatterExtending * 1.001f;
+  const float cut = params.maxScatterExtending * 1.001f, reach = std::sqrt(cut);
+  auto test = [&](std::int32_t hitsBegin, std::int32_t hitsEnd, std::int32_t first, int n, const float* x, const float* y, const float* z,
+                  const float* tx, const float* ty, const std::int32_t* track) {
+    kernels.hitsNearLines(c.x.data() + hitsBegin, c.y.data() + hitsBegin, c.z.data() + hitsBegin, hitsEnd - hitsBegin, x + first, y + first,
+                          z + first, tx + first, ty + first, n, cut, ws.probeNear.data() + first);
+    for (std::int32_t i = first; i < first + n; ++i) ws.mayGrow[track[i]] |= std::uint8_t(ws.probeNear[i]);
+  };
   for (int p = 0; p < kNumPlanes; ++p) {
-    const std::int32_t first = start[p], n = start[p + 1] - first, h0 = c.planeStart[p];
+    const std::int32_t first = start[p], n = start[p + 1] - first;
     if (n == 0) continue;
-    kernels.hitsNearLines(c.x.data() + h0, c.y.data() + h0, c.z.data() + h0, c.planeStart[p + 1] - h0, ws.probeX.data() + first,
-                          ws.probeY.data() + first, ws.probeZ.data() + first, ws.probeTx.data() + first, ws.probeTy.data() + first, n, cut,
-                          ws.probeNear.data() + first);
-    for (std::int32_t i = first; i < first + n; ++i) ws.mayGrow[ws.probeTrack[i]] |= std::uint8_t(ws.probeNear[i]);
+    if (!c.byX) {  // every line against every hit
+      test(c.planeStart[p], c.planeStart[p + 1], first, n, ws.probeX.data(), ws.probeY.data(), ws.probeZ.data(), ws.probeTx.data(),
+           ws.probeTy.data(), ws.probeTrack.data());
+      continue;
+    }
+    // With the x bins (many takeable hits a plane), the lines in the order of the first bin each
+    // reaches (a counting sort), a vector of them against the hits of the bins any of them
+    // reaches: their own windows and some beside, where all against all grew with the square of
+    // the occupancy (the scalar backend's Upgrade 2 merging stage 1.5 ms slower).
+    auto& count = ws.probeBinStart;
+    count.fill(0);
+    for (std::int32_t i = first; i < first + n; ++i) {
+      const auto [lo, hi] = c.xWindowOfLine(p, ws.probeX[i], ws.probeZ[i], ws.probeTx[i], reach);
+      ws.probeBinLo[i] = SelectedHits::xBinOf(lo);
+      ws.probeBinHi[i] = SelectedHits::xBinOf(hi);
+      ++count[ws.probeBinLo[i] + 1];
+    }
+    for (int b = 0; b < SelectedHits::kXBins; ++b) count[b + 1] += count[b];
+    for (std::int32_t i = first; i < first + n; ++i) {
+      const std::int32_t k = first + count[ws.probeBinLo[i]]++;
+      ws.sortedX[k] = ws.probeX[i], ws.sortedY[k] = ws.probeY[i], ws.sortedZ[k] = ws.probeZ[i];
+      ws.sortedTx[k] = ws.probeTx[i], ws.sortedTy[k] = ws.probeTy[i];
+      ws.sortedTrack[k] = ws.probeTrack[i], ws.sortedBinLo[k] = ws.probeBinLo[i], ws.sortedBinHi[k] = ws.probeBinHi[i];
+    }
+    const auto& binStart = c.binStart[p];
+    for (std::int32_t k = first; k < first + n; k += kernels.lanes) {
+      const int m = std::min<std::int32_t>(kernels.lanes, first + n - k);
+      int hiBin = ws.sortedBinHi[k];
+      for (int l = 1; l < m; ++l) hiBin = std::max(hiBin, ws.sortedBinHi[k + l]);
+      test(c.planeStart[p] + binStart[ws.sortedBinLo[k]], c.planeStart[p] + binStart[hiBin + 1], k, m, ws.sortedX.data(), ws.sortedY.data(),
+           ws.sortedZ.data(), ws.sortedTx.data(), ws.sortedTy.data(), ws.sortedTrack.data());
+    }
   }
 }
 
