@@ -274,8 +274,19 @@ int growEnd(const KernelSet& kernels, const EventHits& hits, const TrackingParam
       ++skipped;
       continue;
     }
-    c.available[begin + j] = 0;
     const std::int32_t taken = c.hit[begin + j];
+    // A 3-hit track takes another's hit only where the hit fits its line better than that track's
+    // third hit fits its pair's (their scatters, both squared distances): a real particle's
+    // well-fitted 3-hit track keeps its hit (a From B particle's on the shared Bs->phi phi events).
+    if (n == 3 && ws.owner[taken] >= 0) {
+      const float dz = hits.z[taken] - hits.z[a];
+      const float dx = hits.x[a] + tx * dz - hits.x[taken], dy = hits.y[a] + ty * dz - hits.y[taken];
+      if (tracks.scatter[ws.owner[taken]] < dx * dx + dy * dy) {
+        ++skipped;
+        continue;
+      }
+    }
+    c.available[begin + j] = 0;
     if (const std::int32_t o = ws.owner[taken]; o >= 0) {  // dissolve the 3-hit track that held it
       ws.dropped[o] = 1;
       for (auto k = tracks.offset[o]; k < tracks.offset[o + 1]; ++k) ws.owner[tracks.hits[k]] = -1;

@@ -236,18 +236,36 @@ TEST_P(EveryBackend, TrackEndsGrowBothWaysAndDissolveTheThreeHitTrackTheyTakeFro
   EXPECT_EQ(tracksOf(tracks), (std::vector<std::vector<std::int32_t>>{ev.segment(0, 25, 0)}));
 }
 
-TEST_P(EveryBackend, ThreeHitTracksGrowAfterTheLongerOnesAndDissolveTheThreeHitTrackTheyTakeFrom) {
+TEST_P(EveryBackend, ThreeHitTracksGrowAfterTheLongerOnesAndDissolveAWorseThreeHitTrackTheyTakeFrom) {
   // Line 0's 3-hit track (planes 20 to 18) grows to the last plane over free hits. Line 1's
-  // (planes 20 to 18) takes its plane-21 hit from a 3-hit fake that holds it with two hits of
-  // line 0's low planes, and the fake is dissolved; both then reach plane 25. Before 3-hit
-  // tracks grew, nothing was added here.
+  // (planes 20 to 18) meets its plane-21 hit, moved 0.05 mm off the line (a squared distance of
+  // 0.0025 mm^2), held by a 3-hit fake with two hits of line 0's low planes: a fake whose triplet
+  // fits worse (scatter 0.05 mm^2) is dissolved and line 1 reaches plane 25 through its hit; one
+  // that fits better (1e-4 mm^2) keeps it, and line 1 grows past that plane. Before 3-hit tracks
+  // grew, nothing was added here.
   const LineEvent ev({{{1.f, 0.05f, 0.f, 0.02f}}, {{-8.f, -0.03f, 6.f, 0.01f}}});
-  TrackList tracks;
-  addTrack(tracks, ev.segment(1, 20, 18));
-  addTrack(tracks, {ev.at.at({1, 21}), ev.at.at({0, 5}), ev.at.at({0, 4})});
-  addTrack(tracks, ev.segment(0, 20, 18));
-  TrackingParameters params;
-  MergeWorkspace ws;
-  EXPECT_EQ(extendTrackEnds(kernels(), ev.hits, params, ws, tracks), 10);
-  EXPECT_EQ(tracksOf(tracks), (std::vector<std::vector<std::int32_t>>{ev.segment(0, 25, 18), ev.segment(1, 25, 18)}));  // sorted
+  EventHits hits = ev.hits;
+  hits.x[ev.at.at({1, 21})] += 0.05f;
+  for (float fakeScatter : {0.05f, 1e-4f}) {
+    TrackList tracks;
+    addTrack(tracks, ev.segment(1, 20, 18));
+    addTrack(tracks, {ev.at.at({1, 21}), ev.at.at({0, 5}), ev.at.at({0, 4})});
+    addTrack(tracks, ev.segment(0, 20, 18));
+    tracks.scatter[1] = fakeScatter;
+    TrackingParameters params;
+    MergeWorkspace ws;
+    const bool dissolved = fakeScatter > 0.01f;
+    EXPECT_EQ(extendTrackEnds(kernels(), hits, params, ws, tracks), dissolved ? 10 : 9) << fakeScatter;
+    std::vector<std::vector<std::int32_t>> expected{ev.segment(0, 25, 18)};
+    if (dissolved) {
+      expected.push_back(ev.segment(1, 25, 18));
+    } else {
+      auto line1 = ev.segment(1, 25, 22);
+      for (std::int32_t h : ev.segment(1, 20, 18)) line1.push_back(h);
+      expected.push_back(line1);
+      expected.push_back({ev.at.at({1, 21}), ev.at.at({0, 5}), ev.at.at({0, 4})});
+    }
+    std::sort(expected.begin(), expected.end());
+    EXPECT_EQ(tracksOf(tracks), expected) << fakeScatter;
+  }
 }
