@@ -149,9 +149,8 @@ namespace {
 // (KernelSet::hitsNearLines). Exact: hits are only taken after this, so a track without such a
 // hit finds none in growEnd; the cut's relative slack of 1e-3 covers any difference in rounding.
 // On the MDF events 10 of 260 tracks an event pass, and the search per track, a plane at a time
-// with its branches and calls, had cost 30 ns a track (TSC in a throwaway build). Every takeable
-// hit of a plane is tested, binned by x or not: at K = 8 overlays and on Upgrade 2 too this is
-// faster than the windowed search of every head.
+// with its branches and calls, had cost 30 ns a track (TSC in a throwaway build). At K = 8
+// overlays and on Upgrade 2 too this is faster than the windowed search of every head.
 void markTracksThatMayGrow(const KernelSet& kernels, const EventHits& hits, const TrackingParameters& params, const TrackList& tracks,
                            MergeWorkspace& ws) {
   const int nTracks = static_cast<int>(tracks.size());

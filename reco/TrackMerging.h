@@ -71,10 +71,11 @@ int mergeSplitTracks(const EventHits& hits, const TrackingParameters& params, Me
 // times, one within the time window of the track's time. The 3-hit tracks grow too, after the
 // longer ones: a fake made of leftover hits often holds the hit a real particle's 3-hit track
 // lacks, and the track that takes it dissolves the fake (on the 500 shared Bs->phi phi events the
-// fake rate 0.98 -> 0.81% at the same Velo efficiency; README). They grow in the order of their
-// hits and only at their high-z ends. The heads that may grow are found first
-// (markTracksThatMayGrow, the backend's hitsNearLines); the closest-hit search runs on the
-// backend. Returns the number of hits added.
+// fake rate 0.98 -> 0.85% at the same efficiencies; README). They grow in the order of their
+// hits and only at their high-z ends, and take another 3-hit track's hit only where it fits
+// their line better than that track's third hit fits its pair's. The heads that may grow are
+// found first (markTracksThatMayGrow, the backend's hitsNearLines); the closest-hit search runs
+// on the backend. Returns the number of hits added.
 int extendTrackEnds(const KernelSet& kernels, const EventHits& hits, const TrackingParameters& params, MergeWorkspace& ws, TrackList& tracks);
 
 }  // namespace velobench
