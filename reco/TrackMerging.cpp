@@ -158,34 +158,42 @@ void markTracksThatMayGrow(const KernelSet& kernels, const EventHits& hits, cons
   ws.mayGrow.assign(nTracks, 0);
   ws.headPlane.resize(nTracks);
   ws.headSecond.resize(nTracks);
+  // Each track's head and the hit that gives its line (as growEnd finds them), counted by the
+  // first plane above the head (kNumPlanes: a track of one z, which does not grow).
   auto& start = ws.probeStart;
   start.fill(0);
-  // Each track's head and the hit that gives its line (as growEnd finds them), counted by plane.
   for (int t = 0; t < nTracks; ++t) {
     const std::int32_t* h = tracks.hits.data() + tracks.offset[t];
+    const float z0 = hits.z[h[0]];
+    const int length = ws.length[t];
     std::int32_t b = -1;
-    for (int k = 1; k < ws.length[t] && b < 0; ++k)
-      if (std::abs(hits.z[h[k]] - hits.z[h[0]]) > 1.f) b = h[k];
+    for (int k = 1; k < length; ++k)
+      if (std::abs(hits.z[h[k]] - z0) > 1.f) {
+        b = h[k];
+        break;
+      }
+    const int plane = b < 0 ? kNumPlanes : planeOfModule(hits.module[h[0]]) + 1;
     ws.headSecond[t] = b;
-    ws.headPlane[t] = b < 0 ? kNumPlanes : planeOfModule(hits.module[h[0]]) + 1;  // a track of one z does not grow
-    for (int p = ws.headPlane[t]; p < std::min(ws.headPlane[t] + reachPlanes, kNumPlanes); ++p) ++start[p + 1];
+    ws.headPlane[t] = plane;
+    ++start[plane + 1];
   }
-  for (int p = 0; p < kNumPlanes; ++p) start[p + 1] += start[p];
-  const std::size_t nProbes = static_cast<std::size_t>(start[kNumPlanes]);
+  for (int p = 0; p <= kNumPlanes; ++p) start[p + 1] += start[p];
+  // The lines in the order of those planes: the lines that reach plane p are then those of the
+  // reachPlanes planes up to p, one range, each line stored once.
+  const std::size_t nLines = static_cast<std::size_t>(start[kNumPlanes]);
   for (auto* v : {&ws.probeX, &ws.probeY, &ws.probeZ, &ws.probeTx, &ws.probeTy, &ws.sortedX, &ws.sortedY, &ws.sortedZ, &ws.sortedTx, &ws.sortedTy})
-    v->resize(nProbes);
-  for (auto* v : {&ws.probeTrack, &ws.probeNear, &ws.probeBinLo, &ws.probeBinHi, &ws.sortedTrack, &ws.sortedBinLo, &ws.sortedBinHi}) v->resize(nProbes);
+    v->resize(nLines);
+  for (auto* v : {&ws.probeTrack, &ws.probeNear, &ws.probeBinLo, &ws.probeBinHi, &ws.sortedTrack, &ws.sortedBinLo, &ws.sortedBinHi}) v->resize(nLines);
   auto fill = start;
   for (int t = 0; t < nTracks; ++t) {
-    if (ws.headPlane[t] >= kNumPlanes) continue;
+    const int plane = ws.headPlane[t];
+    if (plane >= kNumPlanes) continue;
     const std::int32_t a = tracks.hits[tracks.offset[t]], b = ws.headSecond[t];
-    const float tx = (hits.x[a] - hits.x[b]) / (hits.z[a] - hits.z[b]), ty = (hits.y[a] - hits.y[b]) / (hits.z[a] - hits.z[b]);
-    for (int p = ws.headPlane[t]; p < std::min(ws.headPlane[t] + reachPlanes, kNumPlanes); ++p) {
-      const std::int32_t i = fill[p]++;
-      ws.probeX[i] = hits.x[a], ws.probeY[i] = hits.y[a], ws.probeZ[i] = hits.z[a];
-      ws.probeTx[i] = tx, ws.probeTy[i] = ty;
-      ws.probeTrack[i] = t;
-    }
+    const float dz = hits.z[a] - hits.z[b];
+    const std::int32_t i = fill[plane]++;
+    ws.probeX[i] = hits.x[a], ws.probeY[i] = hits.y[a], ws.probeZ[i] = hits.z[a];
+    ws.probeTx[i] = (hits.x[a] - hits.x[b]) / dz, ws.probeTy[i] = (hits.y[a] - hits.y[b]) / dz;
+    ws.probeTrack[i] = t;
   }
   const SelectedHits& c = ws.takeable;
   const float cut = params.maxScatterExtending * 1.001f, reach = std::sqrt(cut);
@@ -196,7 +204,7 @@ void markTracksThatMayGrow(const KernelSet& kernels, const EventHits& hits, cons
     for (std::int32_t i = first; i < first + n; ++i) ws.mayGrow[track[i]] |= std::uint8_t(ws.probeNear[i]);
   };
   for (int p = 0; p < kNumPlanes; ++p) {
-    const std::int32_t first = start[p], n = start[p + 1] - first;
+    const std::int32_t first = start[std::max(0, p - reachPlanes + 1)], n = start[p + 1] - first;
     if (n == 0) continue;
     if (!c.byX) {  // every line against every hit
       test(c.planeStart[p], c.planeStart[p + 1], first, n, ws.probeX.data(), ws.probeY.data(), ws.probeZ.data(), ws.probeTx.data(),

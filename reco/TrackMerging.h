@@ -44,12 +44,13 @@ struct MergeWorkspace {
   std::vector<std::uint8_t> dropped;
   std::vector<std::int32_t> mayTake;  // per hit: 1 where it may be taken (SelectedHits::select's flags)
   // The test of which heads may grow (markTracksThatMayGrow): per track the first plane above its
-  // head, the hit that gives its line and the flag; per probe (a track's line and one plane it
-  // reaches), sorted by plane, then, with the x bins, by the first bin the line reaches.
+  // head, the hit that gives its line and the flag; per line (a track's head), sorted by that
+  // plane (probeStart: where each plane's lines begin; kNumPlanes holds the tracks that do not
+  // grow), then, with the x bins, a plane's lines by the first bin each reaches.
   std::vector<std::int32_t> headPlane, headSecond, probeTrack, probeNear, probeBinLo, probeBinHi, sortedTrack, sortedBinLo, sortedBinHi;
   std::vector<std::uint8_t> mayGrow;
   std::vector<float> probeX, probeY, probeZ, probeTx, probeTy, sortedX, sortedY, sortedZ, sortedTx, sortedTy;
-  std::array<std::int32_t, kNumPlanes + 1> probeStart{};
+  std::array<std::int32_t, kNumPlanes + 2> probeStart{};
   std::array<std::int32_t, SelectedHits::kXBins + 1> probeBinStart{};
 };
 
