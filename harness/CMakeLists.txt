@@ -23,6 +23,7 @@ add_library(velobench_harness
   ResultsFile.cpp
   RunContext.cpp
   Statistics.cpp
+  TemporaryFolder.cpp
   ThroughputRun.cpp
 )
 add_library(velobench::harness ALIAS velobench_harness)

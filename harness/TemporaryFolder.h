@@ -2,29 +2,29 @@
 // A private folder under the system's temporary directory ($TMPDIR, else /tmp) for the files a
 // command's children write (a matrix's runs, a process group's results, the kernel benchmarks'
 // JSON); removed with everything in it when it goes out of scope, exceptions included.
-#include <cstdlib>
+//
+// A process killed by SIGKILL (the OOM killer, a batch system's limit) cannot remove its folder,
+// so each folder records its owner (the file `owner`: process id and host name), and a new folder
+// of the same prefix first removes those of this user whose owner is gone on this host: what
+// such a kill left, never a live process's (one of another host sharing the directory, or a
+// folder without the record, is left alone).
 #include <filesystem>
-#include <stdexcept>
 #include <string>
-#include <system_error>
 
 namespace velobench {
 
 class TemporaryFolder {
 public:
-  explicit TemporaryFolder(const std::string& prefix) {
-    std::string pattern = (std::filesystem::temp_directory_path() / (prefix + "-XXXXXX")).string();
-    if (!mkdtemp(pattern.data())) throw std::runtime_error("cannot create a temporary folder " + pattern);
-    m_path = pattern;
-  }
-  ~TemporaryFolder() {
-    std::error_code ec;
-    std::filesystem::remove_all(m_path, ec);
-  }
+  explicit TemporaryFolder(const std::string& prefix);
+  ~TemporaryFolder();
   TemporaryFolder(const TemporaryFolder&) = delete;
   TemporaryFolder& operator=(const TemporaryFolder&) = delete;
   const std::filesystem::path& path() const { return m_path; }
   std::string file(const std::string& name) const { return (m_path / name).string(); }
+
+  // The folders named prefix-* under `parent` left by processes that are gone (as above); returns
+  // how many were removed.
+  static int removeAbandoned(const std::filesystem::path& parent, const std::string& prefix);
 
 private:
   std::filesystem::path m_path;

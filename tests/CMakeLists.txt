@@ -17,6 +17,7 @@ add_executable(velobench_tests
   harness/GbenchJsonTest.cpp
   harness/ResultsFileTest.cpp
   harness/StatisticsTest.cpp
+  harness/TemporaryFolderTest.cpp
   harness/ThroughputRunTest.cpp
   kernels/DispatchTest.cpp
   kernels/KernelsTest.cpp

@@ -2,7 +2,7 @@
 # The harness from the command line, on this machine and the bundled events: topology and plans
 # (this machine, its hwloc XML, the paper's machines as synthetic topologies), probe, a pinned
 # run of one and two processes, a matrix killed with SIGKILL mid-way and resumed to the same
-# cells, every results file checked against the JSON Schema, the Google Benchmark JSON, and the
+# cells (its temporary folder removed by the next matrix), every results file checked against the JSON Schema, the Google Benchmark JSON, and the
 # refusals (a plan the machine cannot hold, a resume with other options, another schema version);
 # the faults: SIGINT and SIGTERM at several moments of a matrix, a worker that throws, a process of
 # a group killed, each with its exit status, the finished repetitions kept and nothing left over.
@@ -12,6 +12,10 @@ src=$2
 source "$(dirname "$0")/check.sh"
 valid() { "$src/scripts/validate-results" "$@" >/dev/null; }
 ncpu=$(nproc)
+# Every command's temporary folders go to one place, which must end up empty: nothing of this
+# test is left in the machine's /tmp.
+export TMPDIR="$tmp/tmpdir"
+mkdir -p "$TMPDIR"
 
 # Topology and plans.
 "$vb" topology --json --plan --bind core -t 1 >"$tmp/topo.json"
@@ -83,9 +87,14 @@ done
 kill -9 $pid
 wait $pid 2>/dev/null
 check "killed matrix: file valid, some repetitions kept" "valid $m && $py -c 'import json; j=json.load(open(\"$m\")); n=sum(len(c[\"repetitions\"]) for c in j[\"cells\"]); assert 3<=n<24, n'"
+# SIGKILL leaves the matrix no chance to remove its folder; the folder names its owner, and the
+# next matrix removes it.
+killed=$(ls -d "$TMPDIR"/velobench-matrix-* 2>/dev/null)
+check "killed matrix: its temporary folder is left, naming the killed process" "[ \$(echo \"$killed\" | wc -w) -eq 1 ] && [ \"\$(cut -d' ' -f1 $killed/owner)\" = $pid ]"
 "$vb" "${args[@]}" --resume --threads 1 2>"$tmp/err" >/dev/null
 check "resume with other options refused, naming them" "[ $? -eq 2 ] && grep -q -- '--threads' $tmp/err"
 "$vb" "${args[@]}" --resume >"$tmp/summary.txt" 2>/dev/null
+check "the resumed matrix removed the killed one's folder" "[ ! -e \"$killed\" ]"
 # A backend this CPU lacks (AVX-512 on a Zen 3, say) is a skipped cell naming what is missing.
 check "resumed matrix: every cell has both rounds once, or is skipped for what the CPU lacks" "valid $m && $py -c 'import json; j=json.load(open(\"$m\")); c=j[\"cells\"]; s=j[\"machine\"][\"backends_supported\"]; assert len(c)==12 and s[\"scalar\"] and all(x[\"status\"]==\"ok\" and sorted(r[\"round\"] for r in x[\"repetitions\"])==[0,1] if s[x[\"config\"][\"backend\"]] else x[\"status\"]==\"skipped\" and not x[\"repetitions\"] and x[\"reason\"].startswith(\"this CPU lacks \") for x in c)'"
 check "matrix: ratios to scalar within each round" "$py -c 'import json; c=[x for x in json.load(open(\"$m\"))[\"cells\"] if x[\"config\"][\"backend\"]==\"avx2\"][0]; s=c[\"summary\"][\"speedup_vs_scalar\"]; assert len(s[\"per_round\"])==2 and s[\"median\"]>1'"
@@ -130,10 +139,6 @@ wait $pid
 rc=$?
 check "SIGTERM: exit 143, resume message, file valid" "[ $rc -eq 143 ] && grep -q -- '--resume' $tmp/term.err && valid $t"
 
-# From here on the commands' temporary folders go to one place, which must end up empty.
-export TMPDIR="$tmp/tmpdir"
-mkdir -p "$TMPDIR"
-
 # SIGINT at three moments: before the first repetition is written, during the second, and after
 # the last started. Each time: exit 128 + 2, every repetition in the file whole (none half-kept),
 # and a resume completes the matrix with each round once.
@@ -169,8 +174,6 @@ wait $pid
 rc=$?
 check "a process of the group killed: exit 4, which and by what, no file" "[ $rc -eq 4 ] && grep -q 'process 1 of 2 was killed by signal 9' $tmp/err && [ ! -e $tmp/procs.json ]"
 
-check "signals, failed cells and a killed process leave no temporary folder" "[ -z \"\$(ls -A $TMPDIR)\" ]"
-unset TMPDIR
 
 # The kernels under the harness, into a results file.
 if [ -x "$(dirname "$vb")/velobench-kernels" ]; then
@@ -186,4 +189,5 @@ if [ -x "$(dirname "$vb")/velobench-kernels" ]; then
   done
 fi
 
+check "signals, failed cells, killed processes and the kernels leave no temporary folder" "[ -z \"\$(ls -A $TMPDIR)\" ]"
 finish harness
