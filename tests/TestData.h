@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "events/Error.h"
+#include "harness/TemporaryFolder.h"
 
 namespace velobench::test {
 
@@ -16,8 +17,11 @@ inline std::string dataPath(const std::string& file) { return std::string(VELOBE
 inline std::string testFilePath(const std::string& file) { return std::string(VELOBENCH_SOURCE_DIR) + "/tests/events/data/" + file; }
 inline std::string sharedPath(const std::string& file) { return std::string(VELOBENCH_SOURCE_DIR) + "/../shared/data/" + file; }
 inline bool haveShared(const std::string& file) { return std::filesystem::exists(sharedPath(file)); }
+// A file of this test process's own folder, removed at exit: two test runs at once (two clones'
+// CI on one machine) never write the same file, and nothing is left in /tmp.
 inline std::string tempPath(const std::string& name) {
-  return (std::filesystem::temp_directory_path() / ("velobench-test-" + name)).string();
+  static const TemporaryFolder folder("velobench-test");
+  return folder.file(name);
 }
 
 inline void writeBytes(const std::string& path, const std::vector<std::uint8_t>& b) {
