@@ -18,7 +18,7 @@ namespace velobench {
 
 // The x order pays from this many selected hits per plane on average: below, its counting sort
 // costs more than the scans it shortens (measured on the shared-hit seeds, then with a full sort by
-// x: K = 2 overlays, about 40 free hits per plane, 22% slower with it; README).
+// x: K = 2 overlays, about 40 free hits per plane, 22% slower with it; docs/occupancy.md).
 inline constexpr int kXOrderMinHitsPerPlane = 64;
 
 struct SelectedHits {
