@@ -7,6 +7,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter  # noqa: E402
 
 import model  # noqa: E402
 import occupancy as occ  # noqa: E402
@@ -307,6 +308,11 @@ def occupancy(datas):
             if slope is None:
                 continue
             ax.loglog(xs, ys, "o-", color=colour, lw=2 if s == "total" else 1, label=f"{s} ({slope:.2f})")
+        # The curves span about one decade of hits: labelled ticks at 1, 2 and 5 of each decade,
+        # in plain numbers, not matplotlib's minor labels, which run into each other there.
+        ax.xaxis.set_major_locator(LogLocator(base=10, subs=(1.0, 2.0, 5.0)))
+        ax.xaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:,.0f}"))
+        ax.xaxis.set_minor_formatter(NullFormatter())
         ax.set_xlabel("reconstructed hits per event")
         ax.set_ylabel("us per event (worker time)")
         ax.set_title(occ.label(key), fontsize=9)
