@@ -3,12 +3,14 @@
 #include <cerrno>
 #include <csignal>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
-#include <stdexcept>
 #include <system_error>
 
 #include <sys/stat.h>
 #include <unistd.h>
+
+#include "events/Error.h"
 
 namespace velobench {
 
@@ -47,10 +49,13 @@ int TemporaryFolder::removeAbandoned(const std::filesystem::path& parent, const 
 }
 
 TemporaryFolder::TemporaryFolder(const std::string& prefix) {
-  const std::filesystem::path parent = std::filesystem::temp_directory_path();
+  // $TMPDIR naming no folder is the user's setting, not a fault of ours: said as bad input.
+  std::error_code ec;
+  const std::filesystem::path parent = std::filesystem::temp_directory_path(ec);
+  if (ec) throwInputError(std::string("$TMPDIR ") + (std::getenv("TMPDIR") ? std::getenv("TMPDIR") : ""), "not a folder to write temporary files in (" + ec.message() + ")");
   removeAbandoned(parent, prefix);
   std::string pattern = (parent / (prefix + "-XXXXXX")).string();
-  if (!mkdtemp(pattern.data())) throw std::runtime_error("cannot create a temporary folder " + pattern);
+  if (!mkdtemp(pattern.data())) throwInputError(pattern, std::string("cannot create this temporary folder (") + std::strerror(errno) + ")");
   m_path = pattern;
   std::ofstream(m_path / kOwnerFile) << getpid() << ' ' << hostName() << '\n';
 }

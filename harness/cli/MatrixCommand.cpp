@@ -332,6 +332,9 @@ void addMatrixCommand(CLI::App& app, Common& common) {
       return;
     }
 
+    // The runs' folder before the results file: a $TMPDIR that cannot hold it leaves no file.
+    const TemporaryFolder runFolder("velobench-matrix");
+    const std::filesystem::path& tmp = runFolder.path();
     results["cells"] = cells;
     writeJsonFile(o.out, results);
     struct sigaction sa {};
@@ -340,8 +343,6 @@ void addMatrixCommand(CLI::App& app, Common& common) {
     sigaction(SIGTERM, &sa, nullptr);
 
     const std::string exe = selfExecutable();
-    const TemporaryFolder runFolder("velobench-matrix");
-    const std::filesystem::path& tmp = runFolder.path();
     const bool tty = isatty(2);
     const auto t0 = std::chrono::steady_clock::now();
     double left = estimated;

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "events/Error.h"
+
 #include <cstdlib>
 #include <fstream>
 #include <string>
@@ -83,4 +85,21 @@ TEST(TemporaryFolder, ANewOneRemovesOnlyWhatProcessesThatAreGoneLeft) {
   else unsetenv("TMPDIR");
   EXPECT_TRUE(fs::exists(live));
   fs::remove_all(parent);
+}
+
+TEST(TemporaryFolder, ATmpdirThatIsNoFolderIsTheUsersInputError) {
+  const char* before = std::getenv("TMPDIR");
+  const std::string saved = before ? before : "";
+  const fs::path missing = fs::temp_directory_path() / ("velobench-no-such-folder-" + std::to_string(getpid()));
+  setenv("TMPDIR", missing.c_str(), 1);
+  std::string message;
+  try {
+    const TemporaryFolder folder("velobench-test");
+  } catch (const InputError& e) {
+    message = e.what();
+  }
+  if (before) setenv("TMPDIR", saved.c_str(), 1);
+  else unsetenv("TMPDIR");
+  EXPECT_NE(message.find("$TMPDIR " + missing.string() + ": not a folder"), std::string::npos) << message;
+  EXPECT_FALSE(fs::exists(missing));
 }

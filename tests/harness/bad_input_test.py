@@ -221,6 +221,9 @@ def run(vb, src, tmp):
     c.case("one file for --json and --gbench-json", run_ + ["--events", "10", "--json", str(c.out / "r.json"), "--gbench-json",
                                                           str(c.out / "." / "r.json")], 2, "--gbench-json names the file --json writes", "r.json")
     c.case("matrix --out -", ["matrix", "--out", "-", "--backends", "scalar"], 2, "give a file, not -", "--out")
+    c.case("$TMPDIR not a folder (the matrix's runs write there)", ["matrix", "--backends", "scalar", "--threads", "1", "-r", "1", "--events", "10",
+                                                                  "--out", str(c.out / "m.json")], 2,
+           "not a folder to write temporary files in", "no-such-folder", env={"TMPDIR": str(c.tmp / "no-such-folder")})
     c.case("matrix --searches not a search", ["matrix", "--dry-run", "--searches", "all,nearest"], 2, "'nearest' is not all or window", "--searches")
     c.case("matrix --time-windows negative", ["matrix", "--dry-run", "--time-windows", "0,-0.1"], 2, "'-0.1' ns is not a window", "--time-windows")
 
