@@ -56,6 +56,8 @@ def fmt(x, spec=".2f"):
 class Page:
     def __init__(self, out_dir):
         self.out = pathlib.Path(out_dir)
+        if self.out.exists() and not self.out.is_dir():
+            raise results.ResultsError(f"{out_dir}: is a file, not a folder for the report")
         self.out.mkdir(parents=True, exist_ok=True)
         self.parts = []
         self.prefix = ""  # per results file, so that their figures do not overwrite each other
@@ -503,6 +505,9 @@ def main(argv):
         return 0
     except results.ResultsError as e:
         print(f"velobench: {e}", file=sys.stderr)
+        return 2
+    except OSError as e:  # the report's folder or a file in it cannot be written
+        print(f"velobench: {e.filename or a.out}: {e.strerror or e}", file=sys.stderr)
         return 2
 
 

@@ -239,6 +239,9 @@ def run(vb, src, tmp):
     c.case("matrix --resume from a damaged file", ["matrix", "--backends", "scalar", "--threads", "1", "--resume", "--out",
                                                     c.file("damaged.json", json.dumps(matrix_file).encode())], 2,
            "cells[0].repetitions[0].round", "damaged.json")
+    empty_run = c.file("empty-run.json", json.dumps(run_file).encode())
+    c.case("report --out naming a file", ["report", empty_run, "--out", c.file("a-file", b"x")], 2, "is a file, not a folder", "a-file")
+    c.case("report --out under a file", ["report", empty_run, "--out", str(c.tmp / "a-file" / "report")], 2, "Not a directory", "a-file/report")
     newer_results = dict(run_file, schema_version=2)
     c.case("results of a newer schema", ["matrix", "--backends", "scalar", "--resume", "--out", c.file("v2.json", json.dumps(newer_results).encode())],
            2, "results schema version 2", "v2.json")
