@@ -52,7 +52,10 @@ TemporaryFolder::TemporaryFolder(const std::string& prefix) {
   // $TMPDIR naming no folder is the user's setting, not a fault of ours: said as bad input.
   std::error_code ec;
   const std::filesystem::path parent = std::filesystem::temp_directory_path(ec);
-  if (ec) throwInputError(std::string("$TMPDIR ") + (std::getenv("TMPDIR") ? std::getenv("TMPDIR") : ""), "not a folder to write temporary files in (" + ec.message() + ")");
+  if (ec) {
+    const char* tmpdir = std::getenv("TMPDIR");
+    throwInputError(std::string("$TMPDIR ") + (tmpdir ? tmpdir : ""), "not a folder to write temporary files in (" + ec.message() + ")");
+  }
   removeAbandoned(parent, prefix);
   std::string pattern = (parent / (prefix + "-XXXXXX")).string();
   if (!mkdtemp(pattern.data())) throwInputError(pattern, std::string("cannot create this temporary folder (") + std::strerror(errno) + ")");

@@ -30,6 +30,22 @@ pid_t pidOfAFinishedChild() {
   return pid;
 }
 
+// $TMPDIR set for one scope, restored (or unset again) at its end.
+class ScopedTmpdir {
+public:
+  explicit ScopedTmpdir(const fs::path& dir) : m_had(std::getenv("TMPDIR") != nullptr), m_saved(m_had ? std::getenv("TMPDIR") : "") {
+    setenv("TMPDIR", dir.c_str(), 1);
+  }
+  ~ScopedTmpdir() {
+    if (m_had) setenv("TMPDIR", m_saved.c_str(), 1);
+    else unsetenv("TMPDIR");
+  }
+
+private:
+  bool m_had;
+  std::string m_saved;
+};
+
 fs::path folderWithOwner(const fs::path& parent, const std::string& name, const std::string& owner) {
   const fs::path p = parent / name;
   fs::create_directories(p);
@@ -73,33 +89,25 @@ TEST(TemporaryFolder, ANewOneRemovesOnlyWhatProcessesThatAreGoneLeft) {
   for (const auto& p : {live, otherHost, noRecord, otherPrefix, garbled}) EXPECT_TRUE(fs::exists(p / "cell.json")) << p;
 
   // And through the constructor, under $TMPDIR: the other prefix's abandoned folder goes too.
-  const char* before = std::getenv("TMPDIR");
-  const std::string saved = before ? before : "";
-  setenv("TMPDIR", parent.c_str(), 1);
   {
+    const ScopedTmpdir tmpdir(parent);
     const TemporaryFolder folder("velobench-kernels");
     EXPECT_FALSE(fs::exists(otherPrefix));
     EXPECT_EQ(folder.path().parent_path(), parent);
   }
-  if (before) setenv("TMPDIR", saved.c_str(), 1);
-  else unsetenv("TMPDIR");
   EXPECT_TRUE(fs::exists(live));
   fs::remove_all(parent);
 }
 
 TEST(TemporaryFolder, ATmpdirThatIsNoFolderIsTheUsersInputError) {
-  const char* before = std::getenv("TMPDIR");
-  const std::string saved = before ? before : "";
   const fs::path missing = fs::temp_directory_path() / ("velobench-no-such-folder-" + std::to_string(getpid()));
-  setenv("TMPDIR", missing.c_str(), 1);
   std::string message;
   try {
+    const ScopedTmpdir tmpdir(missing);
     const TemporaryFolder folder("velobench-test");
   } catch (const InputError& e) {
     message = e.what();
   }
-  if (before) setenv("TMPDIR", saved.c_str(), 1);
-  else unsetenv("TMPDIR");
   EXPECT_NE(message.find("$TMPDIR " + missing.string() + ": not a folder"), std::string::npos) << message;
   EXPECT_FALSE(fs::exists(missing));
 }
