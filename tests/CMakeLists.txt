@@ -43,6 +43,7 @@ add_executable(velobench_tests
   topology/PlacementTest.cpp
   validation/DigitisationCheckTest.cpp
   validation/LossBreakdownTest.cpp
+  validation/TruthSelectionTest.cpp
   validation/ValidationTest.cpp
 )
 target_compile_definitions(velobench_tests PRIVATE VELOBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -3,6 +3,7 @@ add_library(velobench_validation
   DigitisationCheck.cpp
   LossBreakdown.cpp
   TruthMatching.cpp
+  TruthSelection.cpp
   Validation.cpp
 )
 add_library(velobench::validation ALIAS velobench_validation)

@@ -3,6 +3,7 @@
 #include "validation/TruthMatching.h"
 
 #include <algorithm>
+#include <optional>
 #include <vector>
 
 #include "events/FlightTime.h"
@@ -84,9 +85,15 @@ bool inCategory(const McParticle& p, Category c, bool withCuts) {
   return false;
 }
 
-void Validator::addEvent(const Truth& truth, std::span<const std::vector<std::int32_t>> tracks) {
+void Validator::addEvent(const Truth& truth, std::span<const std::vector<std::int32_t>> tracks, const Truth* wholeTruth) {
   ++m_result.events;
   const ClusterToParticles links(truth);
+  std::optional<ClusterToParticles> wholeLinks;
+  if (wholeTruth) {
+    wholeLinks.emplace(*wholeTruth);
+    m_result.wholeTruthCompared = true;
+    m_result.particlesLeftOut += wholeTruth->particles.size() - std::min(wholeTruth->particles.size(), truth.particles.size());
+  }
   const std::size_t nParticles = truth.particles.size();
   std::vector<std::uint32_t> matchedTracks(nParticles, 0);
   std::vector<std::int32_t> bestTrack(nParticles, -1);
@@ -96,7 +103,13 @@ void Validator::addEvent(const Truth& truth, std::span<const std::vector<std::in
     matchTrack(tracks[t], links, m_scratch, m_matches);
     if (m_matches.empty()) {
       ++m_result.fakes;
-      m_result.unlistedFakes += std::all_of(tracks[t].begin(), tracks[t].end(), [&](std::int32_t cl) { return links.of(cl).empty(); });
+      const bool unlisted = std::all_of(tracks[t].begin(), tracks[t].end(), [&](std::int32_t cl) { return links.of(cl).empty(); });
+      m_result.unlistedFakes += unlisted;
+      if (wholeTruth) {
+        matchTrack(tracks[t], *wholeLinks, m_scratch, m_wholeMatches);
+        m_result.wholeTruthFakes += m_wholeMatches.empty();
+        m_result.unlistedFakesReal += unlisted && !m_wholeMatches.empty();
+      }
     }
     for (const auto& m : m_matches) {
       ++matchedTracks[m.particle];
@@ -179,6 +192,12 @@ nlohmann::json toJson(const ValidationResult& r) {
   j["fake_rate"] = r.fakeRate();
   j["fakes_of_unlisted_clusters"] = r.unlistedFakes;
   j["fake_rate_listed"] = r.listedFakeRate();
+  if (r.wholeTruthCompared) {
+    j["particles_left_out"] = r.particlesLeftOut;
+    j["fakes_of_unlisted_clusters_matching_a_particle"] = r.unlistedFakesReal;
+    j["fakes_whole_truth"] = r.wholeTruthFakes;
+    j["fake_rate_whole_truth"] = r.wholeTruthFakeRate();
+  }
   for (int c = 0; c < kNumCategories; ++c) {
     j["categories"][kCategoryKeys[c]] = tallyJson(r.cut[c]);
     j["categories_all"][kCategoryKeys[c]] = tallyJson(r.all[c]);
@@ -234,6 +253,15 @@ std::string toText(const ValidationResult& r) {
   if (r.unlistedFakes > 0) {
     std::snprintf(line, sizeof line, "  of them %llu made only of clusters of no listed particle; without those, fake rate %.2f%%\n",
                   (unsigned long long)r.unlistedFakes, 100.0 * r.listedFakeRate());
+    out += line;
+  }
+  if (r.wholeTruthCompared) {
+    std::snprintf(line, sizeof line,
+                  "  against every particle of the sample, %llu more than listed: %llu of the %llu fakes of unlisted clusters match one, %llu "
+                  "none; fakes %llu, fake rate %.2f%%\n",
+                  (unsigned long long)r.particlesLeftOut, (unsigned long long)r.unlistedFakesReal, (unsigned long long)r.unlistedFakes,
+                  (unsigned long long)(r.unlistedFakes - r.unlistedFakesReal), (unsigned long long)r.wholeTruthFakes,
+                  100.0 * r.wholeTruthFakeRate());
     out += line;
   }
   out += "\n";

@@ -13,7 +13,10 @@
 //    times, of the particle's time (particleTime);
 //  - fakes made only of clusters of no listed particle are counted apart: a sample may list only
 //    particles of several hits (the Upgrade 2 one lists those of at least 4 hits and modules), so
-//    that the 3-hit track of a real particle it leaves out is a fake against its truth.
+//    that the 3-hit track of a real particle it leaves out is a fake against its truth; given
+//    the whole truth as well (a sample that lists every particle, restricted by
+//    particlesOfAtLeast to look like it), those fakes are matched against it too, which tells the
+//    real particles among them from random combinations.
 #include <array>
 #include <cstdint>
 #include <span>
@@ -53,6 +56,10 @@ struct BinnedEfficiency {
 struct ValidationResult {
   std::uint64_t events = 0, tracks = 0, fakes = 0;
   std::uint64_t unlistedFakes = 0;  // fakes all of whose clusters belong to no listed particle
+  // With the whole truth given (Validator::addEvent): the particles it has that the validated
+  // truth leaves out, the fakes against it and the unlisted fakes that match one of its particles.
+  bool wholeTruthCompared = false;
+  std::uint64_t particlesLeftOut = 0, wholeTruthFakes = 0, unlistedFakesReal = 0;
   bool hasTimes = false;            // the events' clusters have times (timeBins is filled)
   std::array<CategoryTally, kNumCategories> cut{}, all{};
   BinnedEfficiency etaBins{{-5.0, -4.0, -3.0, -2.5, -2.0, -1.5, -1.0, 0.0, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 4.5, 5.0, 6.0, 7.0}};
@@ -64,6 +71,7 @@ struct ValidationResult {
   double listedFakeRate() const {
     return tracks > unlistedFakes ? double(fakes - unlistedFakes) / double(tracks - unlistedFakes) : 0.0;
   }
+  double wholeTruthFakeRate() const { return tracks ? double(wholeTruthFakes) / double(tracks) : 0.0; }
 };
 
 // Straight-line fit to the particle's clusters: distance of closest approach to the z axis, mm.
@@ -80,13 +88,15 @@ bool inCategory(const McParticle& p, Category c, bool withCuts);
 class Validator {
 public:
   // Tracks of one event, each as the MC cluster index of every hit (kNoMcCluster for none).
-  void addEvent(const Truth& truth, std::span<const std::vector<std::int32_t>> tracks);
+  // `wholeTruth`, where `truth` lists only some of its particles (particlesOfAtLeast), is the
+  // list they were taken from: its clusters are `truth`'s.
+  void addEvent(const Truth& truth, std::span<const std::vector<std::int32_t>> tracks, const Truth* wholeTruth = nullptr);
   const ValidationResult& result() const { return m_result; }
 
 private:
   ValidationResult m_result;
   std::vector<std::uint32_t> m_scratch;
-  std::vector<ParticleMatch> m_matches;
+  std::vector<ParticleMatch> m_matches, m_wholeMatches;
 };
 
 nlohmann::json toJson(const ValidationResult& r);

@@ -7,6 +7,7 @@
 #include "events/EventFile.h"
 #include "events/PileupMix.h"
 #include "validation/LossBreakdown.h"
+#include "validation/TruthSelection.h"
 #include "validation/Validation.h"
 #include "harness/cli/Commands.h"
 #include "harness/cli/ListOption.h"
@@ -58,6 +59,7 @@ void addValidateCommand(CLI::App& app, Common& common) {
   struct Options {
     std::string input, json, dump, scan, scanTime;
     std::size_t maxEvents = 0;
+    int truthMinHits = 0;
     bool explain = false;
     PipelineOptions pipeline;
   };
@@ -71,6 +73,11 @@ void addValidateCommand(CLI::App& app, Common& common) {
                   "Comma-separated time windows (ns, 0: none): efficiencies and fake rates against the window (events with hit times)");
   cmd->add_flag("--explain", opt->explain, "Also sort the clones, missed particles, lost last hits and fakes by cause");
   cmd->add_option("--max-events", opt->maxEvents, "Validate at most this many events (0: all)")->check(CLI::Range(0.0, 1e9));
+  cmd->add_option("--truth-min-hits", opt->truthMinHits,
+                  "Validate against only the particles of at least this many clusters on as many modules, as the Upgrade 2 sample "
+                  "lists them (4), and match the fakes of the other particles' clusters against every particle too: real particles "
+                  "or random combinations (0: every particle)")
+      ->check(CLI::Range(0, kNumModules));
   opt->pipeline.add(cmd, "", true);
   cmd->callback([opt, &common] {
     for (const auto& [name, value] : {std::pair<const char*, const std::string*>{"--scan-candidates", &opt->scan}, {"--scan-time-window", &opt->scanTime}})
@@ -105,6 +112,14 @@ void addValidateCommand(CLI::App& app, Common& common) {
     const auto geometry = VeloGeometry::load(common.geometryPath).withSensorOffsets(offsets);
     const BackendChoice choice = opt->pipeline.chooseBackend();
 
+    // The truth validated against; with --truth-min-hits each event's is its particlesOfAtLeast
+    // and its own the whole list the fakes are matched against too.
+    std::vector<Truth> listed;
+    if (opt->truthMinHits > 0)
+      for (const auto& ev : events) listed.push_back(particlesOfAtLeast(ev.truth, opt->truthMinHits));
+    auto listedTruth = [&](std::size_t i) -> const Truth& { return listed.empty() ? events[i].truth : listed[i]; };
+    auto wholeTruth = [&](std::size_t i) { return listed.empty() ? nullptr : &events[i].truth; };
+
     LossAnalyser losses;
     auto validateWith = [&](int n, nlohmann::json* dump, float timeWindow = -1.f) {
       Validator validator;
@@ -114,14 +129,14 @@ void addValidateCommand(CLI::App& app, Common& common) {
       for (auto i : kept.kept) {
         const Event& ev = events[i];
         if (opt->pipeline.tracker == "truth") {
-          const auto tracks = truthTracks(ev.truth);
-          validator.addEvent(ev.truth, tracks);
+          const auto tracks = truthTracks(ev.truth);  // every particle's: a real particle the list leaves out is found too
+          validator.addEvent(listedTruth(i), tracks, wholeTruth(i));
           if (dump) (*dump)["events"].push_back({{"event", ev.number}, {"tracks", tracks}});
         } else {
           reco.run(ev);
           const auto tracks = reco.trackMcClusters(ev.truth);
-          validator.addEvent(ev.truth, tracks);
-          if (opt->explain) losses.addEvent(ev.truth, tracks);
+          validator.addEvent(listedTruth(i), tracks, wholeTruth(i));
+          if (opt->explain) losses.addEvent(listedTruth(i), tracks);
           if (dump) (*dump)["events"].push_back({{"event", ev.number}, {"tracks", tracks}});
         }
       }
@@ -174,6 +189,7 @@ void addValidateCommand(CLI::App& app, Common& common) {
       j["gec"] = gec.describe();
       j["events_input"] = events.size();
       j["pileup_mix"] = opt->pipeline.pileupMix;
+      j["truth_min_hits"] = opt->truthMinHits;
       if (opt->pipeline.tracker != "truth") {
         j["backend"] = backendName(choice.selected);
         j["backend_requested"] = backendName(choice.requested);

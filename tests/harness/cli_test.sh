@@ -69,6 +69,14 @@ check "validate --tracker sbp-best with an option over it" "$py -c 'import json;
 "$vb" validate --input "$src/data/bsphiphi.vpev" --max-events 10 --gec off --tracker truth --json "$tmp/mix1.json" >/dev/null
 "$vb" validate --input "$src/data/bsphiphi.vpev" --max-events 10 --gec off --tracker truth --pileup-mix 2 --json "$tmp/mix2.json" >/dev/null
 check "validate --pileup-mix 2: twice the reconstructible particles, all found by the truth tracker" "$py -c 'import json; a=json.load(open(\"$tmp/mix1.json\")); b=json.load(open(\"$tmp/mix2.json\")); assert b[\"pileup_mix\"]==2; assert b[\"categories\"][\"velo\"][\"reconstructible\"]==2*a[\"categories\"][\"velo\"][\"reconstructible\"]; assert b[\"categories\"][\"velo\"][\"efficiency\"]==1.0 and b[\"fakes\"]==0'"
+# --truth-min-hits 4 lists only the particles of 4 hits on 4 modules, as the Upgrade 2 sample does:
+# the truth tracker's tracks of the others are fakes against that list and every one of them a
+# real particle against the whole; the SIMD tracks against the whole list are the plain run's.
+"$vb" validate --input "$src/data/bsphiphi.vpev" --max-events 10 --gec off --tracker truth --truth-min-hits 4 --json "$tmp/listed-truth.json" >/dev/null
+check "validate --truth-min-hits 4, truth tracker: fewer particles listed, every fake of theirs real" "$py -c 'import json; a=json.load(open(\"$tmp/mix1.json\")); b=json.load(open(\"$tmp/listed-truth.json\")); assert b[\"truth_min_hits\"]==4 and b[\"particles_left_out\"]>0; assert b[\"categories_all\"][\"velo\"][\"reconstructible\"]<a[\"categories_all\"][\"velo\"][\"reconstructible\"]; assert b[\"fakes_of_unlisted_clusters\"]>0 and b[\"fakes_of_unlisted_clusters_matching_a_particle\"]==b[\"fakes_of_unlisted_clusters\"]; assert b[\"fakes_whole_truth\"]==0 and b[\"tracks\"]==a[\"tracks\"]'"
+"$vb" validate --input "$src/data/bsphiphi.vpev" --max-events 10 --gec off --json "$tmp/whole.json" >/dev/null
+"$vb" validate --input "$src/data/bsphiphi.vpev" --max-events 10 --gec off --truth-min-hits 4 --json "$tmp/listed.json" >/dev/null
+check "validate --truth-min-hits 4: the fakes against the whole truth are the plain run's" "$py -c 'import json; a=json.load(open(\"$tmp/whole.json\")); b=json.load(open(\"$tmp/listed.json\")); assert \"fakes_whole_truth\" not in a and a[\"truth_min_hits\"]==0; assert b[\"tracks\"]==a[\"tracks\"] and b[\"fakes_whole_truth\"]==a[\"fakes\"] and b[\"fakes\"]>a[\"fakes\"]'"
 
 "$vb" import --format mdf -o "$tmp/mdf.vpev" "$src/data/minbias_2018_10events.mdf" >/dev/null
 check "import mdf" "[ $? -eq 0 ] && [ -s $tmp/mdf.vpev ]"
@@ -152,7 +160,7 @@ done
 for bad in "run --events -1" "run --events 1e12" "validate --input $src/data/bsphiphi.vpev --max-events -1" "run --gec-max-sps -5" \
            "validate --input $src/data/bsphiphi.vpev --max-scatter-seeding -0.1" "validate --input $src/data/bsphiphi.vpev --max-scatter-seeding nan" \
            "validate --input $src/data/bsphiphi.vpev --seeding-rounds 0" "validate --input $src/data/bsphiphi.vpev --scan-candidates 1,3 --json $tmp/x.json" \
-           "validate --input $src/data/bsphiphi.vpev --tracker truth --explain" \
+           "validate --input $src/data/bsphiphi.vpev --tracker truth --explain" "validate --input $src/data/bsphiphi.vpev --truth-min-hits 53" \
            "run --min-time nan" "run --cv-threshold -1" "run --frequency-threshold nan" "matrix --min-time inf --dry-run -o $tmp/m.json" \
            "matrix --cv-threshold nan --dry-run -o $tmp/m.json" "kernels --min-time 0 -o $tmp/k.json" "probe --seconds nan" \
            "matrix --threads 1,0 --dry-run -o $tmp/m.json" "matrix --processes 0 --dry-run -o $tmp/m.json"; do
