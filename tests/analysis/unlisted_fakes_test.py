@@ -1,0 +1,102 @@
+#!/usr/bin/python3
+"""analysis/unlisted_fakes.py on hand-made validate JSONs: the fractions a calibration gives, the
+estimate worked out by hand at a calibration point and between two, a calibration file as its own
+target (the estimate is then its measured whole-truth fake rate, by construction), a target
+outside the calibration flagged, and bad input refused with one line and exit 2."""
+import json
+import math
+import os
+import pathlib
+import subprocess
+import sys
+import tempfile
+
+src = sys.argv[1]
+tool = os.path.join(src, "analysis", "unlisted_fakes.py")
+sys.path.insert(0, os.path.join(src, "analysis"))
+import unlisted_fakes  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from checks import check, finish  # noqa: E402
+
+tmp = pathlib.Path(tempfile.mkdtemp(prefix="unlisted-fakes-test-"))
+
+
+def validate_json(tracks, fakes, unlisted, reconstructible=1000, efficiency=0.96, matching=None, whole=None, k=1, name="sample.vpev"):
+    j = {"tracks": tracks, "fakes": fakes, "fakes_of_unlisted_clusters": unlisted,
+         "fake_rate_listed": (fakes - unlisted) / (tracks - unlisted), "input": name, "pileup_mix": k,
+         "categories": {"velo": {"reconstructible": reconstructible, "efficiency": efficiency}}}
+    if whole is not None:
+        j.update({"fakes_of_unlisted_clusters_matching_a_particle": matching, "fakes_whole_truth": whole,
+                  "fake_rate_whole_truth": whole / tracks})
+    return j
+
+
+def write(name, data):
+    p = tmp / name
+    p.write_text(data if isinstance(data, str) else json.dumps(data))
+    return str(p)
+
+
+def run(*args):
+    return subprocess.run([sys.executable, tool, *args], capture_output=True, text=True)
+
+
+# Calibration A (K = 1): 100 fakes of unlisted clusters, 96 real: fraction 4%; 20 other fakes,
+# 18 of them fakes against the whole truth too: 90%. Listed fake rate 20 / 900.
+# Calibration B (K = 2): 200 of unlisted clusters, 184 real: 8%; 100 others, 90 fakes: 90%; 100 / 1800.
+cal_a = validate_json(1000, 120, 100, matching=96, whole=4 + 18)
+cal_b = validate_json(2000, 300, 200, matching=184, whole=16 + 90, k=2)
+paths = [write("a.json", cal_a), write("b.json", cal_b)]
+curves = unlisted_fakes.calibration_curves([unlisted_fakes.load(p, True) for p in paths])
+points = curves["sample.vpev"]
+check("one curve per sample, sorted by the listed fake rate", list(curves) == ["sample.vpev"] and [p[3] for p in points] == [1, 2])
+check("the fractions: random among the unlisted clusters' fakes, whole-truth fakes among the others",
+      all(math.isclose(a, b) for a, b in zip(points[0][1] + points[1][1], (0.04, 0.9, 0.08, 0.9))))
+check("a K = 2 point's variance is twice the binomial one", math.isclose(points[1][2][0], 2 * 0.08 * 0.92 / 200))
+
+# A target at A's listed fake rate (40 / 1800): (0.9 x 40 + 0.04 x 200) / 2000 = 2.2%.
+target = validate_json(2000, 240, 200)
+e = unlisted_fakes.estimate(target, points)
+check("the estimate at a calibration point", math.isclose(e["rate"], 0.022) and e["within"])
+# Half-way between A's and B's listed fake rates the unlisted fraction is 6%: (0.9 x 30 + 0.06 x 300) / 3000.
+mid = (cal_a["fake_rate_listed"] + cal_b["fake_rate_listed"]) / 2
+listed = round(mid * 2700)
+halfway = dict(validate_json(3000, 300 + listed, 300), fake_rate_listed=mid)
+e = unlisted_fakes.estimate(halfway, points)
+check("the estimate half-way: fractions interpolated linearly", math.isclose(e["fraction_unlisted"], 0.06) and math.isclose(e["rate"], (0.9 * listed + 0.06 * 300) / 3000))
+check("a statistical error, smaller than the estimate", 0 < e["error"] < e["rate"])
+above = validate_json(1000, 200, 100)  # listed fake rate 100 / 900, above B's
+e = unlisted_fakes.estimate(above, points)
+check("outside the calibration: the nearest point's fractions, flagged", not e["within"] and math.isclose(e["fraction_unlisted"], 0.08))
+
+# Closure: a calibration file as the target gives its own measured whole-truth fake rate.
+r = run("--calibration", *paths, "--target", paths[1], "--json", str(tmp / "out.json"))
+out = json.loads((tmp / "out.json").read_text()) if (tmp / "out.json").exists() else []
+check("the command runs and writes its JSON", r.returncode == 0 and len(out) == 1)
+check("closure: a calibration point as the target gives its measured fake rate",
+      bool(out) and math.isclose(out[0]["estimates"]["sample.vpev"]["rate"], cal_b["fake_rate_whole_truth"]) and math.isclose(out[0]["measured"], 0.053))
+check("its text names the measured figure beside the estimate", "(measured 5.30%)" in r.stdout and "fake rate against every particle 5.30" in r.stdout)
+r = run("--calibration", *paths, "--target", write("t.json", target), "--json", "-")
+check("--json - writes the JSON alone to standard output, the text to standard error", r.returncode == 0 and json.loads(r.stdout)[0]["target"].endswith("t.json") and "fake rate against every particle" in r.stderr)
+
+# Bad input: one line naming the file, exit 2, nothing written.
+for label, calibration, target_path in (
+        ("a calibration without the whole truth", [write("plain.json", target)], paths[0]),
+        ("not JSON", [write("bad.json", "{not json")], paths[0]),
+        ("not validate's JSON", [write("other.json", {"schema": "velobench-results"})], paths[0]),
+        ("a missing file", [str(tmp / "missing.json")], paths[0]),
+        ("counts that are not counts", [write("neg.json", dict(cal_a, fakes=-1))], paths[0]),
+        ("whole-truth fakes that are not among its fakes", [write("over.json", dict(cal_a, fakes_whole_truth=500))], paths[0]),
+        ("the same calibration twice", [paths[0], paths[0]], paths[1]),
+        ("a target that is not JSON", paths, str(tmp / "bad.json"))):
+    r = run("--calibration", *calibration, "--target", target_path, "--json", str(tmp / "refused.json"))
+    check(f"refused with one line and exit 2: {label}",
+          r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1 and r.stderr.startswith("velobench: ") and not (tmp / "refused.json").exists())
+r = run("--calibration", *paths, "--target", paths[0], "--json", str(tmp / "no" / "such" / "out.json"))
+check("--json into a missing folder: one line, exit 2", r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1 and "--json" in r.stderr)
+
+for p in sorted(tmp.rglob("*"), reverse=True):
+    p.unlink() if p.is_file() else p.rmdir()
+tmp.rmdir()
+finish()
