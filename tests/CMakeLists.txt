@@ -74,7 +74,7 @@ add_test(NAME harness COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/harness/harness_t
 # The model on synthetic results with a known tau; the report on a committed results file; the
 # report rendered by headless Chromium (skipped, exit 77, where chromium is missing).
 add_test(NAME model COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/analysis/model_test.py ${PROJECT_SOURCE_DIR})
-add_test(NAME unlisted_fakes COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/analysis/unlisted_fakes_test.py ${PROJECT_SOURCE_DIR})
+add_test(NAME unlisted_fakes COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/analysis/unlisted_fakes_test.py ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 add_test(NAME report COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/analysis/report_test.py ${PROJECT_SOURCE_DIR})
 add_test(NAME browser COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/analysis/browser_test.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(browser PROPERTIES SKIP_RETURN_CODE 77)

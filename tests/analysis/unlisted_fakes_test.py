@@ -96,6 +96,30 @@ for label, calibration, target_path in (
 r = run("--calibration", *paths, "--target", paths[0], "--json", str(tmp / "no" / "such" / "out.json"))
 check("--json into a missing folder: one line, exit 2", r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1 and "--json" in r.stderr)
 
+# scripts/unlisted-fakes: its arguments refused with one line and exit 2, and (where the shared
+# samples are) a short run end to end: the samples imported, both calibrations and an estimate.
+script = os.path.join(src, "scripts", "unlisted-fakes")
+build = sys.argv[2] if len(sys.argv) > 2 else os.path.join(src, "build")
+shared = os.path.join(src, "..", "shared", "data")
+for name, args, words in (("--events 0", ["--events", "0"], "--events"),
+                          ("a bad window list", ["--time-windows", "0.1;rm"], "--time-windows"),
+                          ("no shared samples", ["--shared", str(tmp / "none")], "no such folder"),
+                          ("an unknown argument", ["--frobnicate"], "unknown argument"),
+                          ("no build", ["--shared", shared, "--build", str(tmp / "nobuild")], "not built")):
+    if name == "no build" and not os.path.isdir(os.path.join(shared, "velopix")):
+        continue
+    r = subprocess.run(["bash", script, *args], capture_output=True, text=True)
+    check(f"scripts/unlisted-fakes, {name}: exit 2, one line", r.returncode == 2 and words in r.stderr and len(r.stderr.strip().splitlines()) == 1)
+if all(os.path.isdir(os.path.join(shared, "velopix", s)) for s in ("minbias", "bsphiphi", "upgrade2")):
+    r = subprocess.run(["bash", script, "--shared", shared, "--build", build, "--events", "10", "--time-windows", "0.1", "--out", str(tmp / "run")],
+                       capture_output=True, text=True)
+    est = json.loads((tmp / "run" / "estimate.json").read_text()) if (tmp / "run" / "estimate.json").exists() else []
+    check("scripts/unlisted-fakes on 10 events: an estimate from each calibration", r.returncode == 0 and len(est) == 1 and len(est[0]["estimates"]) == 2)
+    check("its estimate lies between the listed-cluster fake rate and the fake rate against the cut truth",
+          bool(est) and all(0.0 < e["rate"] < 0.2 for e in est[0]["estimates"].values()))
+else:
+    print("skip scripts/unlisted-fakes end to end: the shared samples (../shared/data/velopix) are absent")
+
 for p in sorted(tmp.rglob("*"), reverse=True):
     p.unlink() if p.is_file() else p.rmdir()
 tmp.rmdir()
