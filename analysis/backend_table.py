@@ -10,14 +10,14 @@ Usage: analysis/backend_table.py RESULTS.json [--csv OUT]
 """
 import argparse
 import csv
-import os
+import io
 import pathlib
 import statistics
 import sys
-import tempfile
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 import results  # noqa: E402
+from atomic_file import write_atomically  # noqa: E402
 from model import group_key  # noqa: E402 (cells that differ only in the backend)
 
 STAGES = ("preparation", "seeding", "extending", "merging", "fit")
@@ -94,13 +94,15 @@ def main(argv):
         print(f"  {r['backend']:8s} {r['events_per_s']:10.1f} {100 * r['cv']:5.1f}% {fmt(r['ratio'], '.2f'):>9s} {fmt(r['tracking_ratio'], '.2f'):>10s} "
               + " ".join(f"{fmt(r['stage_us'][s], '8.1f'):>8s}" for s in STAGES) + flags)
     if a.csv:
-        fd, tmp = tempfile.mkstemp(dir=os.path.dirname(os.path.abspath(a.csv)) or ".", suffix=".tmp")
-        with os.fdopen(fd, "w", newline="") as f:
-            w = csv.writer(f)
-            w.writerow(["cell", "backend", "events_per_s", "cv", "ratio_to_scalar", "tracking_ratio_to_scalar"] + [f"{s}_us_per_event" for s in STAGES])
-            for r in rows:
-                w.writerow([r["id"], r["backend"], r["events_per_s"], r["cv"], r["ratio"], r["tracking_ratio"]] + [r["stage_us"][s] for s in STAGES])
-        os.replace(tmp, a.csv)
+        text = io.StringIO(newline="")
+        w = csv.writer(text)
+        w.writerow(["cell", "backend", "events_per_s", "cv", "ratio_to_scalar", "tracking_ratio_to_scalar"] + [f"{s}_us_per_event" for s in STAGES])
+        for r in rows:
+            w.writerow([r["id"], r["backend"], r["events_per_s"], r["cv"], r["ratio"], r["tracking_ratio"]] + [r["stage_us"][s] for s in STAGES])
+        try:
+            write_atomically(a.csv, text.getvalue(), newline="")
+        except OSError as e:
+            return refuse(f"--csv {a.csv}: cannot be written ({e.strerror or e.__class__.__name__})")
     return 0
 
 

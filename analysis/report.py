@@ -12,13 +12,12 @@ import argparse
 import base64
 import html
 import io
-import os
 import pathlib
 import statistics
 import sys
-import tempfile
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+from atomic_file import write_atomically  # noqa: E402
 import figures  # noqa: E402
 import model  # noqa: E402
 import occupancy  # noqa: E402
@@ -90,10 +89,7 @@ class Page:
     def write(self, title):
         text = (f"<!DOCTYPE html><html><head><meta charset='utf-8'><title>{esc(title)}</title><style>{CSS}</style>"
                 f"<script>{SCRIPT}</script></head><body><h1>{esc(title)}</h1>" + "\n".join(self.parts) + "</body></html>\n")
-        fd, tmp = tempfile.mkstemp(dir=self.out, suffix=".tmp")
-        with os.fdopen(fd, "w") as f:
-            f.write(text)
-        os.replace(tmp, self.out / "index.html")
+        write_atomically(self.out / "index.html", text)
         return self.out / "index.html"
 
 

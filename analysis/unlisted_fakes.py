@@ -26,10 +26,10 @@ applied to a target whose whole truth is known (its measured figure is printed b
 import argparse
 import json
 import math
-import os
 import pathlib
 import sys
-import tempfile
+
+from atomic_file import write_atomically
 
 
 class InputError(Exception):
@@ -169,10 +169,7 @@ def main(argv):
             sys.stdout.write(text)
             return 0
         try:
-            fd, tmp = tempfile.mkstemp(dir=os.path.dirname(os.path.abspath(a.json)), prefix=".unlisted-fakes-", suffix=".tmp")
-            with os.fdopen(fd, "w") as f:
-                f.write(text)
-            os.replace(tmp, a.json)
+            write_atomically(a.json, text)
         except OSError as e:
             print(f"velobench: --json {a.json}: cannot be written ({e.strerror or e.__class__.__name__})", file=sys.stderr)
             return 2

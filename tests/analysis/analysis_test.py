@@ -43,6 +43,12 @@ with tempfile.TemporaryDirectory() as d:
     check("tracking ratio ((4 + 2) / (0.5 + 0.25))", rows.get("avx2", [None] * 5)[4] == "8.00")
     lines = open(os.path.join(d, "table.csv")).read().splitlines()
     check("CSV has a header and three rows", len(lines) == 4 and lines[0].startswith("cell,"))
+    os.mkdir(os.path.join(d, "folder.csv"))
+    before = sorted(os.listdir(d))
+    for where, target in (("onto a folder", os.path.join(d, "folder.csv")), ("into a missing folder", os.path.join(d, "no", "such", "t.csv"))):
+        r = run(p, "--csv", target)
+        check(f"--csv {where}: exit 2, one line naming it, no temporary file left",
+              r.returncode == 2 and "--csv" in r.stderr and len(r.stderr.strip().splitlines()) == 1 and sorted(os.listdir(d)) == before)
     json.dump(results_file([], version=2), open(p, "w"))
     r = run(p)
     check("another schema version: one line naming the file and the versions", r.returncode != 0 and "m.json" in r.stderr and "version 2" in r.stderr and len(r.stderr.strip().splitlines()) == 1)

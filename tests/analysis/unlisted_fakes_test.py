@@ -95,6 +95,11 @@ for label, calibration, target_path in (
           r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1 and r.stderr.startswith("velobench: ") and not (tmp / "refused.json").exists())
 r = run("--calibration", *paths, "--target", paths[0], "--json", str(tmp / "no" / "such" / "out.json"))
 check("--json into a missing folder: one line, exit 2", r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1 and "--json" in r.stderr)
+(tmp / "folder.json").mkdir()
+before = sorted(p.name for p in tmp.iterdir())
+r = run("--calibration", *paths, "--target", paths[0], "--json", str(tmp / "folder.json"))
+check("--json onto a folder: one line, exit 2, no temporary file left",
+      r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1 and sorted(p.name for p in tmp.iterdir()) == before)
 
 # scripts/unlisted-fakes: its arguments refused with one line and exit 2, and (where the shared
 # samples are) a short run end to end: the samples imported, both calibrations and an estimate.
