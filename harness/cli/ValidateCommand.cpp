@@ -120,6 +120,13 @@ void addValidateCommand(CLI::App& app, Common& common) {
     auto listedTruth = [&](std::size_t i) -> const Truth& { return listed.empty() ? events[i].truth : listed[i]; };
     auto wholeTruth = [&](std::size_t i) { return listed.empty() ? nullptr : &events[i].truth; };
 
+    // A scan's column of the fake rate against the whole truth, where --truth-min-hits cut it.
+    auto wholeTruthCell = [&](const ValidationResult& r) {
+      char cell[16] = "";
+      if (!listed.empty()) std::snprintf(cell, sizeof cell, " %8.2f", 100.0 * r.wholeTruthFakeRate());
+      return std::string(cell);
+    };
+
     LossAnalyser losses;
     auto validateWith = [&](int n, nlohmann::json* dump, float timeWindow = -1.f) {
       Validator validator;
@@ -147,25 +154,27 @@ void addValidateCommand(CLI::App& app, Common& common) {
       bool timed = false;
       for (const auto& ev : events) timed = timed || !ev.truth.clusters.t.empty();
       if (!timed) throwInputError(opt->input, "--scan-time-window: its events have no hit times (the Upgrade 2 sample has them)");
-      std::printf("%8s %8s %8s %8s %8s %8s %8s %8s\n", "window", "Velo", "Long", "From B", "From D", "Strange", "fakes", "listed");
+      std::printf("%8s %8s %8s %8s %8s %8s %8s %8s%s\n", "window", "Velo", "Long", "From B", "From D", "Strange", "fakes", "listed",
+                  listed.empty() ? "" : "    whole");
       for (float w : windows) {
         const auto [r, errs] = validateWith(opt->pipeline.candidates, nullptr, w);
         std::printf("%8.3f", w);
         for (int c = 0; c < kNumCategories; ++c) std::printf(" %s", percentCell(r.cut[c], r.cut[c].efficiency(), 8).c_str());
-        std::printf(" %8.2f %8.2f\n", 100.0 * r.fakeRate(), 100.0 * r.listedFakeRate());
+        std::printf(" %8.2f %8.2f%s\n", 100.0 * r.fakeRate(), 100.0 * r.listedFakeRate(), wholeTruthCell(r).c_str());
       }
       std::printf("(window in ns; efficiencies 2 < eta < 5, not electrons; fakes: all tracks; listed: without the fakes made only of "
-                  "clusters of no listed particle)\n");
+                  "clusters of no listed particle%s)\n", listed.empty() ? "" : "; whole: against every particle of the sample");
       return;
     }
     if (!scanNs.empty()) {
-      std::printf("%4s %8s %8s %8s %8s %8s %8s\n", "N", "Velo", "Long", "From B", "From D", "Strange", "fakes");
+      std::printf("%4s %8s %8s %8s %8s %8s %8s%s\n", "N", "Velo", "Long", "From B", "From D", "Strange", "fakes", listed.empty() ? "" : "    whole");
       for (int n : scanNs) {
         const auto [r, errs] = validateWith(n, nullptr);
         std::printf("%4d", n);
         for (int c = 0; c < kNumCategories; ++c) std::printf(" %s", percentCell(r.cut[c], r.cut[c].efficiency(), 8).c_str());
-        std::printf(" %8.2f\n", 100.0 * r.fakeRate());
+        std::printf(" %8.2f%s\n", 100.0 * r.fakeRate(), wholeTruthCell(r).c_str());
       }
+      if (!listed.empty()) std::printf("(whole: the fake rate against every particle of the sample)\n");
       return;
     }
     nlohmann::json dump;

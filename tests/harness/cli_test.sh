@@ -77,6 +77,9 @@ check "validate --truth-min-hits 4, truth tracker: fewer particles listed, every
 "$vb" validate --input "$src/data/bsphiphi.vpev" --max-events 10 --gec off --json "$tmp/whole.json" >/dev/null
 "$vb" validate --input "$src/data/bsphiphi.vpev" --max-events 10 --gec off --truth-min-hits 4 --json "$tmp/listed.json" >/dev/null
 check "validate --truth-min-hits 4: the fakes against the whole truth are the plain run's" "$py -c 'import json; a=json.load(open(\"$tmp/whole.json\")); b=json.load(open(\"$tmp/listed.json\")); assert \"fakes_whole_truth\" not in a and a[\"truth_min_hits\"]==0; assert b[\"tracks\"]==a[\"tracks\"] and b[\"fakes_whole_truth\"]==a[\"fakes\"] and b[\"fakes\"]>a[\"fakes\"]'"
+"$vb" validate --input "$src/data/bsphiphi.vpev" --max-events 10 --gec off --scan-candidates 1,3 >"$tmp/scan-whole.txt"
+"$vb" validate --input "$src/data/bsphiphi.vpev" --max-events 10 --gec off --scan-candidates 1,3 --truth-min-hits 4 >"$tmp/scan-listed.txt"
+check "validate --scan-candidates --truth-min-hits 4: its whole-truth column is the plain scan's fakes" "[ \"\$(awk '\$1 ~ /^[13]\$/ {print \$1, \$7}' $tmp/scan-whole.txt)\" = \"\$(awk '\$1 ~ /^[13]\$/ {print \$1, \$8}' $tmp/scan-listed.txt)\" ] && [ \$(grep -c '^ *[13] ' $tmp/scan-listed.txt) -eq 2 ]"
 
 "$vb" import --format mdf -o "$tmp/mdf.vpev" "$src/data/minbias_2018_10events.mdf" >/dev/null
 check "import mdf" "[ $? -eq 0 ] && [ -s $tmp/mdf.vpev ]"
