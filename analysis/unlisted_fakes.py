@@ -154,14 +154,16 @@ def main(argv):
         say(f"  Velo efficiency {100 * eff:.2f} +- {100 * eff_err:.2f}%, fake rate {100 * t['fakes'] / max(t['tracks'], 1):.2f}%, "
               f"listed {100 * t['fake_rate_listed']:.2f}%, {t['fakes_of_unlisted_clusters']} fakes of unlisted clusters in {t['tracks']} tracks")
         row = {"target": t["path"], "time_window": window, "efficiency": eff, "efficiency_error": eff_err, "estimates": {}}
-        if "fake_rate_whole_truth" in t:
-            row["measured"] = t["fake_rate_whole_truth"]
+        # A whole truth that lists more particles than the one validated against measures the estimate.
+        measured = t.get("fake_rate_whole_truth") if t.get("particles_left_out", 0) > 0 else None
+        if measured is not None:
+            row["measured"] = measured
         for name, points in curves.items():
             e = estimate(t, points)
             row["estimates"][name] = e
-            measured = f" (measured {100 * t['fake_rate_whole_truth']:.2f}%)" if "fake_rate_whole_truth" in t else ""
+            shown = f" (measured {100 * measured:.2f}%)" if measured is not None else ""
             say(f"  with {name}: fractions {100 * e['fraction_unlisted']:.1f}%, {100 * e['fraction_listed']:.1f}%; fake rate against every particle "
-                  f"{100 * e['rate']:.2f} +- {100 * e['error']:.2f}%{measured}" + ("" if e["within"] else " [outside the calibration]"))
+                  f"{100 * e['rate']:.2f} +- {100 * e['error']:.2f}%{shown}" + ("" if e["within"] else " [outside the calibration]"))
         out.append(row)
     if a.json:
         text = json.dumps(out, indent=1) + "\n"

@@ -257,7 +257,7 @@ std::string toText(const ValidationResult& r) {
   }
   if (r.wholeTruthCompared) {
     std::snprintf(line, sizeof line,
-                  "  against every particle of the sample, %llu more than listed: %llu of the %llu fakes of unlisted clusters match one, %llu "
+                  "  against the whole truth, %llu particles more than listed: %llu of the %llu fakes of unlisted clusters match one, %llu "
                   "none; fakes %llu, fake rate %.2f%%\n",
                   (unsigned long long)r.particlesLeftOut, (unsigned long long)r.unlistedFakesReal, (unsigned long long)r.unlistedFakes,
                   (unsigned long long)(r.unlistedFakes - r.unlistedFakesReal), (unsigned long long)r.wholeTruthFakes,

@@ -59,7 +59,7 @@ void addValidateCommand(CLI::App& app, Common& common) {
   struct Options {
     std::string input, json, dump, scan, scanTime;
     std::size_t maxEvents = 0;
-    int truthMinHits = 0;
+    int truthMinHits = 0, wholeTruthMinHits = 0;
     bool explain = false;
     PipelineOptions pipeline;
   };
@@ -75,8 +75,13 @@ void addValidateCommand(CLI::App& app, Common& common) {
   cmd->add_option("--max-events", opt->maxEvents, "Validate at most this many events (0: all)")->check(CLI::Range(0.0, 1e9));
   cmd->add_option("--truth-min-hits", opt->truthMinHits,
                   "Validate against only the particles of at least this many clusters on as many modules, as the Upgrade 2 sample "
-                  "lists them (4), and match the fakes of the other particles' clusters against every particle too: real particles "
+                  "lists them (4), and match the fakes against the whole truth too (every particle, or --whole-truth-min-hits): real particles "
                   "or random combinations (0: every particle)")
+      ->check(CLI::Range(0, kNumModules));
+  cmd->add_option("--whole-truth-min-hits", opt->wholeTruthMinHits,
+                  "With --truth-min-hits: match the fakes against the particles of at least this many clusters on as many modules "
+                  "instead of every particle (0), so that a sample listing only some can be compared with one listing all in the same "
+                  "terms (Upgrade 2: --truth-min-hits 5 --whole-truth-min-hits 4)")
       ->check(CLI::Range(0, kNumModules));
   opt->pipeline.add(cmd, "", true);
   cmd->callback([opt, &common] {
@@ -88,6 +93,9 @@ void addValidateCommand(CLI::App& app, Common& common) {
     const std::vector<int> scanNs = opt->scan.empty() ? std::vector<int>{} : parseList(opt->scan);
     if (!windows.empty() && opt->pipeline.tracker != "simd") throwInputError("--scan-time-window", "scans the SIMD tracker's time window; --tracker is " + opt->pipeline.tracker);
     if (opt->pipeline.tracker == "truth" && opt->explain) throwInputError("--explain", "explains the losses of a tracker; the truth tracker has none");
+    if (opt->wholeTruthMinHits > 0 && !(opt->truthMinHits > opt->wholeTruthMinHits))
+      throwInputError("--whole-truth-min-hits", "cuts the whole truth the fakes are matched against, and needs a --truth-min-hits above it (" +
+                                                    std::to_string(opt->truthMinHits) + " is not above " + std::to_string(opt->wholeTruthMinHits) + ")");
     checkOutputsWritable({{"--json", opt->json}, {"--dump-tracks", opt->dump}});
     if (opt->json == "-" || opt->dump == "-") reserveStdoutForData();
     SensorOffsetMap offsets;  // the frame the events were made in (EventFile.h)
@@ -114,11 +122,13 @@ void addValidateCommand(CLI::App& app, Common& common) {
 
     // The truth validated against; with --truth-min-hits each event's is its particlesOfAtLeast
     // and its own the whole list the fakes are matched against too.
-    std::vector<Truth> listed;
+    std::vector<Truth> listed, whole;
     if (opt->truthMinHits > 0)
       for (const auto& ev : events) listed.push_back(particlesOfAtLeast(ev.truth, opt->truthMinHits));
+    if (opt->wholeTruthMinHits > 0)
+      for (const auto& ev : events) whole.push_back(particlesOfAtLeast(ev.truth, opt->wholeTruthMinHits));
     auto listedTruth = [&](std::size_t i) -> const Truth& { return listed.empty() ? events[i].truth : listed[i]; };
-    auto wholeTruth = [&](std::size_t i) { return listed.empty() ? nullptr : &events[i].truth; };
+    auto wholeTruth = [&](std::size_t i) { return listed.empty() ? nullptr : whole.empty() ? &events[i].truth : &whole[i]; };
 
     // A scan's column of the fake rate against the whole truth, where --truth-min-hits cut it.
     auto wholeTruthCell = [&](const ValidationResult& r) {
@@ -163,7 +173,7 @@ void addValidateCommand(CLI::App& app, Common& common) {
         std::printf(" %8.2f %8.2f%s\n", 100.0 * r.fakeRate(), 100.0 * r.listedFakeRate(), wholeTruthCell(r).c_str());
       }
       std::printf("(window in ns; efficiencies 2 < eta < 5, not electrons; fakes: all tracks; listed: without the fakes made only of "
-                  "clusters of no listed particle%s)\n", listed.empty() ? "" : "; whole: against every particle of the sample");
+                  "clusters of no listed particle%s)\n", listed.empty() ? "" : "; whole: against the whole truth");
       return;
     }
     if (!scanNs.empty()) {
@@ -174,7 +184,7 @@ void addValidateCommand(CLI::App& app, Common& common) {
         for (int c = 0; c < kNumCategories; ++c) std::printf(" %s", percentCell(r.cut[c], r.cut[c].efficiency(), 8).c_str());
         std::printf(" %8.2f%s\n", 100.0 * r.fakeRate(), wholeTruthCell(r).c_str());
       }
-      if (!listed.empty()) std::printf("(whole: the fake rate against every particle of the sample)\n");
+      if (!listed.empty()) std::printf("(whole: the fake rate against the whole truth)\n");
       return;
     }
     nlohmann::json dump;
@@ -199,6 +209,7 @@ void addValidateCommand(CLI::App& app, Common& common) {
       j["events_input"] = events.size();
       j["pileup_mix"] = opt->pipeline.pileupMix;
       j["truth_min_hits"] = opt->truthMinHits;
+      j["whole_truth_min_hits"] = opt->wholeTruthMinHits;
       if (opt->pipeline.tracker != "truth") {
         j["backend"] = backendName(choice.selected);
         j["backend_requested"] = backendName(choice.requested);

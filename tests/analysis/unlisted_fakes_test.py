@@ -22,13 +22,13 @@ from checks import check, finish  # noqa: E402
 tmp = pathlib.Path(tempfile.mkdtemp(prefix="unlisted-fakes-test-"))
 
 
-def validate_json(tracks, fakes, unlisted, reconstructible=1000, efficiency=0.96, matching=None, whole=None, k=1, name="sample.vpev"):
+def validate_json(tracks, fakes, unlisted, reconstructible=1000, efficiency=0.96, matching=None, whole=None, k=1, name="sample.vpev", left_out=10):
     j = {"tracks": tracks, "fakes": fakes, "fakes_of_unlisted_clusters": unlisted,
          "fake_rate_listed": (fakes - unlisted) / (tracks - unlisted), "input": name, "pileup_mix": k,
          "categories": {"velo": {"reconstructible": reconstructible, "efficiency": efficiency}}}
     if whole is not None:
         j.update({"fakes_of_unlisted_clusters_matching_a_particle": matching, "fakes_whole_truth": whole,
-                  "fake_rate_whole_truth": whole / tracks})
+                  "fake_rate_whole_truth": whole / tracks, "particles_left_out": left_out})
     return j
 
 
@@ -77,6 +77,11 @@ check("the command runs and writes its JSON", r.returncode == 0 and len(out) == 
 check("closure: a calibration point as the target gives its measured fake rate",
       bool(out) and math.isclose(out[0]["estimates"]["sample.vpev"]["rate"], cal_b["fake_rate_whole_truth"]) and math.isclose(out[0]["measured"], 0.053))
 check("its text names the measured figure beside the estimate", "(measured 5.30%)" in r.stdout and "fake rate against every particle 5.30" in r.stdout)
+# A whole truth that lists no more particles than the one validated (the Upgrade 2 sample cut to
+# its own 4 hits) measures nothing: no measured figure beside the estimate.
+same = write("same.json", validate_json(2000, 240, 200, matching=0, whole=240, left_out=0))
+r = run("--calibration", *paths, "--target", same)
+check("a whole truth no longer than the validated one: no measured figure", r.returncode == 0 and "measured" not in r.stdout)
 r = run("--calibration", *paths, "--target", write("t.json", target), "--json", "-")
 check("--json - writes the JSON alone to standard output, the text to standard error", r.returncode == 0 and json.loads(r.stdout)[0]["target"].endswith("t.json") and "fake rate against every particle" in r.stderr)
 
@@ -119,7 +124,10 @@ if all(os.path.isdir(os.path.join(shared, "velopix", s)) for s in ("minbias", "b
     r = subprocess.run(["bash", script, "--shared", shared, "--build", build, "--events", "10", "--time-windows", "0.1", "--out", str(tmp / "run")],
                        capture_output=True, text=True)
     est = json.loads((tmp / "run" / "estimate.json").read_text()) if (tmp / "run" / "estimate.json").exists() else []
+    closure = json.loads((tmp / "run" / "closure.json").read_text()) if (tmp / "run" / "closure.json").exists() else []
     check("scripts/unlisted-fakes on 10 events: an estimate from each calibration", r.returncode == 0 and len(est) == 1 and len(est[0]["estimates"]) == 2)
+    check("the estimate has nothing to be measured against; its closure on Upgrade 2 has",
+          bool(est) and "measured" not in est[0] and len(closure) == 1 and 0 < closure[0].get("measured", 0) < 1)
     check("its estimate lies between the listed-cluster fake rate and the fake rate against the cut truth",
           bool(est) and all(0.0 < e["rate"] < 0.2 for e in est[0]["estimates"].values()))
 else:

@@ -80,6 +80,8 @@ check "validate --truth-min-hits 4: the fakes against the whole truth are the pl
 "$vb" validate --input "$src/data/bsphiphi.vpev" --max-events 10 --gec off --scan-candidates 1,3 >"$tmp/scan-whole.txt"
 "$vb" validate --input "$src/data/bsphiphi.vpev" --max-events 10 --gec off --scan-candidates 1,3 --truth-min-hits 4 >"$tmp/scan-listed.txt"
 check "validate --scan-candidates --truth-min-hits 4: its whole-truth column is the plain scan's fakes" "[ \"\$(awk '\$1 ~ /^[13]\$/ {print \$1, \$7}' $tmp/scan-whole.txt)\" = \"\$(awk '\$1 ~ /^[13]\$/ {print \$1, \$8}' $tmp/scan-listed.txt)\" ] && [ \$(grep -c '^ *[13] ' $tmp/scan-listed.txt) -eq 2 ]"
+"$vb" validate --input "$src/data/bsphiphi.vpev" --max-events 10 --gec off --truth-min-hits 5 --whole-truth-min-hits 4 --json "$tmp/listed54.json" >/dev/null
+check "validate --truth-min-hits 5 --whole-truth-min-hits 4: the fakes against the 4-hit list are a --truth-min-hits 4 run's" "$py -c 'import json; a=json.load(open(\"$tmp/listed.json\")); b=json.load(open(\"$tmp/listed54.json\")); assert b[\"whole_truth_min_hits\"]==4 and b[\"tracks\"]==a[\"tracks\"] and b[\"fakes_whole_truth\"]==a[\"fakes\"] and b[\"fakes\"]>a[\"fakes\"]'"
 
 "$vb" import --format mdf -o "$tmp/mdf.vpev" "$src/data/minbias_2018_10events.mdf" >/dev/null
 check "import mdf" "[ $? -eq 0 ] && [ -s $tmp/mdf.vpev ]"
@@ -163,7 +165,7 @@ done
 for bad in "run --events -1" "run --events 1e12" "validate --input $src/data/bsphiphi.vpev --max-events -1" "run --gec-max-sps -5" \
            "validate --input $src/data/bsphiphi.vpev --max-scatter-seeding -0.1" "validate --input $src/data/bsphiphi.vpev --max-scatter-seeding nan" \
            "validate --input $src/data/bsphiphi.vpev --seeding-rounds 0" "validate --input $src/data/bsphiphi.vpev --scan-candidates 1,3 --json $tmp/x.json" \
-           "validate --input $src/data/bsphiphi.vpev --tracker truth --explain" "validate --input $src/data/bsphiphi.vpev --truth-min-hits 53" \
+           "validate --input $src/data/bsphiphi.vpev --tracker truth --explain" "validate --input $src/data/bsphiphi.vpev --truth-min-hits 53" "validate --input $src/data/bsphiphi.vpev --truth-min-hits 4 --whole-truth-min-hits 4" \
            "run --min-time nan" "run --cv-threshold -1" "run --frequency-threshold nan" "matrix --min-time inf --dry-run -o $tmp/m.json" \
            "matrix --cv-threshold nan --dry-run -o $tmp/m.json" "kernels --min-time 0 -o $tmp/k.json" "probe --seconds nan" \
            "matrix --threads 1,0 --dry-run -o $tmp/m.json" "matrix --processes 0 --dry-run -o $tmp/m.json"; do

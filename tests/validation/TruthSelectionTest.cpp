@@ -93,5 +93,5 @@ TEST(TruthSelection, WithoutTheWholeTruthNothingIsMatchedTwice) {
   EXPECT_EQ(v.result().unlistedFakes, 2u);
   EXPECT_EQ(v.result().unlistedFakesReal, 0u);
   EXPECT_FALSE(toJson(v.result()).contains("fakes_whole_truth"));
-  EXPECT_EQ(toText(v.result()).find("against every particle"), std::string::npos);
+  EXPECT_EQ(toText(v.result()).find("against the whole truth"), std::string::npos);
 }
