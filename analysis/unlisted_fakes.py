@@ -17,9 +17,9 @@ around it, and
     estimated fakes = fraction_listed x other fakes + fraction_unlisted x fakes of unlisted clusters
 
 over its tracks. The statistical error adds the binomial errors of the counts (a calibration's
-K times binomial: each event is in K mixed events); the method's
-own error shows in the spread between calibration samples and in a closure test, a calibration
-applied to a target whose whole truth is known (its measured figure is printed beside).
+K times binomial: each event is in K mixed events); the method's own error shows in the spread
+between calibration samples and in a closure test, a calibration applied to a target whose whole
+truth is known (its measured figure is printed beside).
 
     /usr/bin/python3 analysis/unlisted_fakes.py --calibration CAL.json... --target TARGET.json...
 """
@@ -152,7 +152,7 @@ def main(argv):
         window = t.get("parameters", {}).get("time_window") if "efficiency_vs_time" in t else None  # off without hit times
         say(f"{t['path']}" + (f" (time window {window:g} ns)" if window is not None else ""))
         say(f"  Velo efficiency {100 * eff:.2f} +- {100 * eff_err:.2f}%, fake rate {100 * t['fakes'] / max(t['tracks'], 1):.2f}%, "
-              f"listed {100 * t['fake_rate_listed']:.2f}%, {t['fakes_of_unlisted_clusters']} fakes of unlisted clusters in {t['tracks']} tracks")
+            f"listed {100 * t['fake_rate_listed']:.2f}%, {t['fakes_of_unlisted_clusters']} fakes of unlisted clusters in {t['tracks']} tracks")
         row = {"target": t["path"], "time_window": window, "efficiency": eff, "efficiency_error": eff_err, "estimates": {}}
         # A whole truth that lists more particles than the one validated against measures the estimate.
         measured = t.get("fake_rate_whole_truth") if t.get("particles_left_out", 0) > 0 else None
@@ -163,7 +163,7 @@ def main(argv):
             row["estimates"][name] = e
             shown = f" (measured {100 * measured:.2f}%)" if measured is not None else ""
             say(f"  with {name}: fractions {100 * e['fraction_unlisted']:.1f}%, {100 * e['fraction_listed']:.1f}%; fake rate against every particle "
-                  f"{100 * e['rate']:.2f} +- {100 * e['error']:.2f}%{shown}" + ("" if e["within"] else " [outside the calibration]"))
+                f"{100 * e['rate']:.2f} +- {100 * e['error']:.2f}%{shown}" + ("" if e["within"] else " [outside the calibration]"))
         out.append(row)
     if a.json:
         text = json.dumps(out, indent=1) + "\n"
