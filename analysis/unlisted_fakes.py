@@ -49,10 +49,26 @@ def load(path, calibration):
         raise InputError(f"{path}: not the JSON of velobench validate --json (it needs {', '.join(need)})")
     if calibration and "fakes_whole_truth" not in data:
         raise InputError(f"{path}: a calibration must be validated with --truth-min-hits on a sample that lists every particle")
+    if "fakes_whole_truth" in data and "fakes_of_unlisted_clusters_matching_a_particle" not in data:
+        raise InputError(f"{path}: it has fakes_whole_truth without fakes_of_unlisted_clusters_matching_a_particle")
     counts = [data["tracks"], data["fakes"], data["fakes_of_unlisted_clusters"]] + (
         [data["fakes_of_unlisted_clusters_matching_a_particle"], data["fakes_whole_truth"]] if "fakes_whole_truth" in data else [])
     if not all(isinstance(c, int) and c >= 0 for c in counts) or not data["tracks"] >= data["fakes"] >= data["fakes_of_unlisted_clusters"]:
         raise InputError(f"{path}: its track and fake counts are not counts (tracks >= fakes >= fakes of unlisted clusters >= 0)")
+    rate = data["fake_rate_listed"]
+    if isinstance(rate, bool) or not isinstance(rate, (int, float)) or not 0 <= rate <= 1:
+        raise InputError(f"{path}: its fake_rate_listed is not a fraction between 0 and 1")
+    velo = data["categories"].get("velo") if isinstance(data["categories"], dict) else None
+    if not isinstance(velo, dict) or not isinstance(velo.get("reconstructible"), int) or velo["reconstructible"] < 0 \
+            or isinstance(velo.get("efficiency"), bool) or not isinstance(velo.get("efficiency"), (int, float)) \
+            or not 0 <= velo["efficiency"] <= 1:
+        raise InputError(f"{path}: its categories have no velo category with a reconstructible count and an efficiency between 0 and 1")
+    k = data.get("pileup_mix", 1)
+    if isinstance(k, bool) or not isinstance(k, int) or k < 1:
+        raise InputError(f"{path}: its pileup_mix is not a whole number of at least 1")
+    window = data.get("parameters", {}).get("time_window") if isinstance(data.get("parameters", {}), dict) else "not a dict"
+    if window is not None and (isinstance(window, bool) or not isinstance(window, (int, float))):
+        raise InputError(f"{path}: its parameters have a time_window that is not a number of ns")
     if calibration and data["fakes_of_unlisted_clusters"] == 0:
         raise InputError(f"{path}: no fake of unlisted clusters to calibrate on (was --truth-min-hits 0?)")
     data["path"] = str(path)

@@ -94,6 +94,13 @@ for label, calibration, target_path in (
         ("counts that are not counts", [write("neg.json", dict(cal_a, fakes=-1))], paths[0]),
         ("whole-truth fakes that are not among its fakes", [write("over.json", dict(cal_a, fakes_whole_truth=500))], paths[0]),
         ("the same calibration twice", [paths[0], paths[0]], paths[1]),
+        ("no velo category", [write("novelo.json", dict(cal_a, categories={"long": {}}))], paths[0]),
+        ("an efficiency that is not a fraction", [write("eff.json", dict(cal_a, categories={"velo": {"reconstructible": 10, "efficiency": "96%"}}))], paths[0]),
+        ("a listed fake rate above 1", [write("rate.json", dict(cal_a, fake_rate_listed=1.5))], paths[0]),
+        ("whole-truth fakes without the matched count", [write("nomatch.json", {k: v for k, v in cal_a.items() if k != "fakes_of_unlisted_clusters_matching_a_particle"})], paths[0]),
+        ("a pile-up mix of 0", [write("k0.json", dict(cal_a, pileup_mix=0))], paths[0]),
+        ("a time window that is not a number", paths, write("window.json", dict(target, parameters={"time_window": "0.1"}))),
+        ("parameters that are not an object", paths, write("params.json", dict(target, parameters=[0.1]))),
         ("a target that is not JSON", paths, str(tmp / "bad.json"))):
     r = run("--calibration", *calibration, "--target", target_path, "--json", str(tmp / "refused.json"))
     check(f"refused with one line and exit 2: {label}",
