@@ -38,7 +38,7 @@ inline void closestHitScan(const float* x, const float* y, const float* z, const
     const s::Vf dx = s::fmadd(vtx, dz, ax - hx), dy = s::fmadd(vty, dz, ay - hy);
     const s::Vf scatter = s::fmadd(dx, dx, dy * dy);
     s::Mask better = ok & (scatter < best);
-    if constexpr (Gated) better = better & (s::absF(ht - s::fmadd(s::absF(hz - gZ), gFlight, gTime)) < gWindow);
+    if constexpr (Gated) better = better & (s::absF(ht - s::fmadd(hz - gZ, gFlight, gTime)) < gWindow);
     best = s::select(better, scatter, best);
     bestJ = s::select(better, s::iota() + s::setI(j), bestJ);
   };

@@ -23,8 +23,9 @@ struct ConstHitColumns {
 };
 
 // A time requirement on the closest-hit search (4D tracking, reco/TrackTime.h): hit j qualifies
-// only when |t[j] - (time + |z[j] - zBeam| * flightPerZ)| < window, its time against the one a
-// particle of the line's beam time would have there.
+// only when |t[j] - (time + (z[j] - zBeam) * flightPerZ)| < window, its time against the one a
+// particle of the line's beam time would have there (flightPerZ signed by the direction of
+// flight, events/FlightTime.h).
 struct TimeGate {
   const float* t;  // ns, one per hit
   float time, zBeam, flightPerZ, window;  // ns, mm, ns/mm, ns

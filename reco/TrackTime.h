@@ -16,11 +16,10 @@ namespace velobench {
 inline bool usesTimes(const EventHits& hits, const TrackingParameters& params) { return hits.hasTimes() && params.timeWindow > 0; }
 
 // The frame of the line through the hits a and b (distinct z): where it meets the beam and its
-// flight per mm; its time is not set.
+// flight per mm, flying away from the beam through a; its time is not set.
 inline TrackTime lineFrameOf(const EventHits& e, std::int32_t a, std::int32_t b) {
   const float dz = e.z[b] - e.z[a];
-  const float tx = (e.x[b] - e.x[a]) / dz, ty = (e.y[b] - e.y[a]) / dz;
-  return {beamZ(e.x[a], e.y[a], e.z[a], tx, ty), flightPerZ(tx, ty), 0.f};
+  return lineFrame(e.x[a], e.y[a], e.z[a], (e.x[b] - e.x[a]) / dz, (e.y[b] - e.y[a]) / dz);
 }
 
 // The line through the hits a and b (distinct z), with the mean beam time of `hits`.
@@ -37,7 +36,10 @@ inline TrackTime trackTimeOf(const EventHits& e, std::int32_t a, std::int32_t b,
 inline TrackTime trackTimeOf(const EventHits& e, const std::int32_t* hits, int n) {
   std::int32_t a = hits[0], b = hits[n - 1];
   if (std::abs(e.z[b] - e.z[a]) < 1.f) b = hits[n > 1 ? 1 : 0];
-  if (std::abs(e.z[b] - e.z[a]) < 1.f) return {0.f, 1.f / kSpeedOfLight, e.t[a] - std::abs(e.z[a]) / kSpeedOfLight};
+  if (std::abs(e.z[b] - e.z[a]) < 1.f) {
+    const float away = e.z[a] >= 0.f ? 1.f : -1.f;  // one plane: the flight from the origin
+    return {0.f, away / kSpeedOfLight, e.t[a] - std::abs(e.z[a]) / kSpeedOfLight};
+  }
   return trackTimeOf(e, a, b, hits, n);
 }
 

@@ -79,17 +79,19 @@ inline BlockedModuleBounds blockedModuleBounds(const PlaneHits& p, int module, i
           indexed ? p.blockFrom[module + 1] - p.blockFrom[module] : 0};
 }
 
-// The lanes' line through (x, y, z) with slopes (tx, ty): its beam point and flight time per mm
-// of z, as reco/TrackTime.h computes them.
+// The lanes' line through (x, y, z) with slopes (tx, ty): its beam point and signed flight time
+// per mm of z, its direction judged at z, as events/FlightTime.h's lineFrame.
 struct LaneTimeFrame {
   s::Vf zBeam, flightPerZ;
-  s::Vf beamTime(s::Vf z, s::Vf t) const { return t - s::absF(z - zBeam) * flightPerZ; }
-  s::Vf timeAt(s::Vf z, s::Vf beamT) const { return s::fmadd(s::absF(z - zBeam), flightPerZ, beamT); }
+  s::Vf beamTime(s::Vf z, s::Vf t) const { return t - (z - zBeam) * flightPerZ; }
+  s::Vf timeAt(s::Vf z, s::Vf beamT) const { return s::fmadd(z - zBeam, flightPerZ, beamT); }
 };
 inline LaneTimeFrame laneTimeFrame(s::Vf x, s::Vf y, s::Vf z, s::Vf tx, s::Vf ty) {
   const s::Vf t2 = s::fmadd(tx, tx, ty * ty);
-  const s::Vf zb = z - s::fmadd(x, tx, y * ty) / s::maxF(t2, s::setF(1e-12f));
-  return {s::minF(s::maxF(zb, s::setF(-kMaxBeamZ)), s::setF(kMaxBeamZ)), s::sqrtF(t2 + s::setF(1.f)) * s::setF(1.f / kSpeedOfLight)};
+  const s::Vf zb = s::minF(s::maxF(z - s::fmadd(x, tx, y * ty) / s::maxF(t2, s::setF(1e-12f)), s::setF(-kMaxBeamZ)), s::setF(kMaxBeamZ));
+  const s::Vf flight = s::sqrtF(t2 + s::setF(1.f)) * s::setF(1.f / kSpeedOfLight);
+  const s::Mask backward = s::select(s::absF(zb) > s::setF(kLuminousHalfLength), s::setF(0.f), zb) > z;  // fliesForward
+  return {zb, s::select(backward, s::setF(0.f) - flight, flight)};
 }
 
 // A plane is searched with windows by the seeding when it holds params.windowMinHits hits or

@@ -62,8 +62,13 @@ double docaz(const McParticle& p, const ClusterList& c) {
 double particleTime(const McParticle& p, const ClusterList& c) {
   if (c.t.empty() || p.clusters.empty()) return std::nan("");
   const Line l = fitLine(p, c);
-  TrackTime frame{0.f, 1.f / kSpeedOfLight, 0.f};  // one cluster: the flight from the origin
-  if (l.valid) frame = {beamZ(float(l.x0), float(l.y0), 0.f, float(l.tx), float(l.ty)), flightPerZ(float(l.tx), float(l.ty)), 0.f};
+  double zMean = 0;
+  for (auto i : p.clusters) zMean += c.z[i];
+  zMean /= double(p.clusters.size());
+  // One cluster: the flight from the origin. Otherwise flying away from the beam point through
+  // the clusters' mean z, the side most of them lie on.
+  TrackTime frame{0.f, (zMean >= 0 ? 1.f : -1.f) / kSpeedOfLight, 0.f};
+  if (l.valid) frame = lineFrame(float(l.x0 + l.tx * zMean), float(l.y0 + l.ty * zMean), float(zMean), float(l.tx), float(l.ty));
   std::vector<double> times;
   for (auto i : p.clusters) times.push_back(frame.beamTime(c.z[i], c.t[i]));
   std::nth_element(times.begin(), times.begin() + times.size() / 2, times.end());

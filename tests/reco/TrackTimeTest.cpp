@@ -53,10 +53,13 @@ const Sample& sample(Times mode) {
         const float dz = c.z[*hi] - c.z[*lo];
         if (dz < 1.f) continue;
         const float tx = (c.x[*hi] - c.x[*lo]) / dz, ty = (c.y[*hi] - c.y[*lo]) / dz;
-        const TrackTime tt{beamZ(c.x[*lo], c.y[*lo], c.z[*lo], tx, ty), flightPerZ(tx, ty), spread(rng)};
+        // Each particle flies one way, the way its momentum points (the sign of its eta), its
+        // times growing along its line from that line's beam point.
+        const float away = p.eta >= 0.f ? 1.f : -1.f;
+        const TrackTime tt{beamZ(c.x[*lo], c.y[*lo], c.z[*lo], tx, ty), away * flightPerZ(tx, ty), spread(rng)};
         for (auto k : p.clusters)
           if (!set[k]) {
-            c.t[k] = tt.t + std::abs(c.z[k] - tt.zBeam) * tt.flightPerZ;
+            c.t[k] = tt.t + (c.z[k] - tt.zBeam) * tt.flightPerZ;
             set[k] = true;
           }
       }
@@ -125,6 +128,32 @@ TEST(TrackTime, ConsistentTimesKeepTheTracksAndRandomOnesAreRefused) {
     }
     EXPECT_EQ(filled, timed.cut[int(Category::Velo)].reconstructible);
   }
+}
+
+TEST(TrackTime, ParticlesFarFromTheBeamLineKeepTheirEfficiency) {
+  // Secondaries (a closest approach to the beam of 1 mm or more): their lines may pass the beam
+  // between their hits or meet it beyond every collision, where flying away from the beam point
+  // would fold their flight time back (events/FlightTime.h). With their own times the window
+  // loses few of them.
+  const Backend b = defaultBackend().selected;
+  auto farEfficiency = [](const ValidationResult& r, std::uint64_t& n) {
+    std::uint64_t found = 0;
+    n = 0;
+    for (std::size_t i = 0; i < r.docazBins.reconstructible.size(); ++i)
+      if (r.docazBins.edges[i] >= 1.0) {
+        n += r.docazBins.reconstructible[i];
+        found += r.docazBins.reconstructed[i];
+      }
+    return n ? 100.0 * double(found) / double(n) : 0.0;
+  };
+  std::uint64_t n = 0, nTimed = 0;
+  const double untimed = farEfficiency(reconstruct(Times::None, b, HitSource::Raw, 0.1f).physics, n);
+  const double timed = farEfficiency(reconstruct(Times::Consistent, b, HitSource::Raw, 0.1f).physics, nTimed);
+  EXPECT_EQ(n, nTimed);
+  EXPECT_GT(n, 100u);
+  // 490 particles: 91.8% untimed, 91.4% timed; with a per-hit |z - zBeam| in the SIMD tracker's
+  // frames 88.2%.
+  EXPECT_GE(timed, untimed - 1.0) << n << " particles";
 }
 
 TEST(TrackTime, ATimeResolutionWellInsideTheWindowKeepsTheTracksAndOneBeyondItLosesThem) {
