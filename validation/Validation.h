@@ -77,8 +77,9 @@ struct ValidationResult {
 // Straight-line fit to the particle's clusters: distance of closest approach to the z axis, mm.
 double docaz(const McParticle& p, const ClusterList& clusters);
 // The particle's time at the beam line, ns: the median over its clusters of their time less the
-// flight time from the closest approach of that line to the z axis (reco/TrackTime.h). NaN when
-// the clusters have no times.
+// flight time from the closest approach of that line to the z axis, in its direction of flight
+// judged at the clusters' mean z (events/FlightTime.h, lineFrame). NaN when the clusters have no
+// times.
 double particleTime(const McParticle& p, const ClusterList& clusters);
 
 bool isReconstructible(const McParticle& p);
