@@ -4,10 +4,10 @@
 // is its line's closest approach to the beam axis, whichever way it flies (forward or backward);
 // its hits' times less that flight time, their beam times, agree. Subtracting |r|/c from the
 // origin instead fails for hits near the interaction region, where the vertex (sigma_z about
-// 50 mm) may lie on either side of the hit. The direction of flight is fixed once per line, away
-// from the beam point through a reference hit, so that the flight time grows one way along the
-// whole line: a secondary's line may pass closest to the beam between its own hits, where a
-// per-hit |z - zBeam| would fold its flight back (docs/4d-tracking.md). Units: mm, ns.
+// 50 mm) may lie on either side of the hit. The direction of flight is fixed once per line, at a
+// reference hit (fliesForward), so that the flight time grows one way along the whole line: a
+// secondary's line may pass closest to the beam between its own hits, where a per-hit
+// |z - zBeam| would fold its flight back (docs/4d-tracking.md). Units: mm, ns.
 #include <algorithm>
 #include <cmath>
 
@@ -48,5 +48,8 @@ inline TrackTime lineFrame(float x, float y, float z, float tx, float ty) {
   const float zb = beamZ(x, y, z, tx, ty);
   return {zb, fliesForward(z, zb) ? flightPerZ(tx, ty) : -flightPerZ(tx, ty), 0.f};
 }
+
+// The frame of a point at z with no line through it: the flight from the origin, away from it.
+inline TrackTime originFrame(float z) { return {0.f, (fliesForward(z, 0.f) ? 1.f : -1.f) / kSpeedOfLight, 0.f}; }
 
 }  // namespace velobench

@@ -36,9 +36,10 @@ inline TrackTime trackTimeOf(const EventHits& e, std::int32_t a, std::int32_t b,
 inline TrackTime trackTimeOf(const EventHits& e, const std::int32_t* hits, int n) {
   std::int32_t a = hits[0], b = hits[n - 1];
   if (std::abs(e.z[b] - e.z[a]) < 1.f) b = hits[n > 1 ? 1 : 0];
-  if (std::abs(e.z[b] - e.z[a]) < 1.f) {
-    const float away = e.z[a] >= 0.f ? 1.f : -1.f;  // one plane: the flight from the origin
-    return {0.f, away / kSpeedOfLight, e.t[a] - std::abs(e.z[a]) / kSpeedOfLight};
+  if (std::abs(e.z[b] - e.z[a]) < 1.f) {  // one plane
+    TrackTime tt = originFrame(e.z[a]);
+    tt.t = e.t[a] - std::abs(e.z[a]) / kSpeedOfLight;
+    return tt;
   }
   return trackTimeOf(e, a, b, hits, n);
 }

@@ -65,9 +65,9 @@ double particleTime(const McParticle& p, const ClusterList& c) {
   double zMean = 0;
   for (auto i : p.clusters) zMean += c.z[i];
   zMean /= double(p.clusters.size());
-  // One cluster: the flight from the origin. Otherwise flying away from the beam point through
-  // the clusters' mean z, the side most of them lie on.
-  TrackTime frame{0.f, (zMean >= 0 ? 1.f : -1.f) / kSpeedOfLight, 0.f};
+  // The direction judged at the clusters' mean z, the side most of them lie on; one cluster: the
+  // flight from the origin.
+  TrackTime frame = originFrame(float(zMean));
   if (l.valid) frame = lineFrame(float(l.x0 + l.tx * zMean), float(l.y0 + l.ty * zMean), float(zMean), float(l.tx), float(l.ty));
   std::vector<double> times;
   for (auto i : p.clusters) times.push_back(frame.beamTime(c.z[i], c.t[i]));
