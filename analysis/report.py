@@ -398,8 +398,8 @@ def per_core_ghz(data, cell):
 
 
 def comparison_rows(a, b):
-    ca = {c["id"]: c for c in results.ok_cells(a)}
-    cb = {c["id"]: c for c in results.ok_cells(b)}
+    ca = {c["id"]: c for c in results.ok_cells(a, every_input=True)}  # the ids name an --extra-inputs sample
+    cb = {c["id"]: c for c in results.ok_cells(b, every_input=True)}
     rows = []
     for cid in [i for i in ca if i in cb]:
         ra, pa, ga, fa = per_core_ghz(a, ca[cid])
@@ -432,16 +432,20 @@ def section_occupancy(page, datas):
     found = occupancy.curves(datas)
     if not found:
         page.missing("The occupancy curve needs instrumented cells at two or more occupancies: velobench matrix --pileup-mix 1,2,4,8 "
-                     "(and, for the Upgrade 2 sample, its own matrix given here too).")
+                     "(and, for the Upgrade 2 sample, --extra-inputs upgrade2.vpev in the same matrix, or its own matrix given here too).")
         return
     page.figure("occupancy", figures.occupancy(datas), "Each stage's time per event against the reconstructed hits per event, log-log; "
                 "the exponent is the slope of the least-squares line (1: linear in the hits, 2: every pair tested).")
     rows = []
     for key, c in found.items():
         pts = c["points"]
+        rounds = c["per_round"].get("total")
+        per_round = f"{statistics.median(rounds):.3f} ({min(rounds):.3f}-{max(rounds):.3f}, {len(rounds)})" if rounds else "-"
         rows.append([occupancy.label(key), f"{pts[0]['hits_per_event']:.0f}-{pts[-1]['hits_per_event']:.0f} ({len(pts)})"] +
-                    [fmt(c["exponents"].get(s, (None, None))[0]) for s in occupancy.STAGES_AND_TOTAL])
-    page.raw(table(("cell", "hits per event (points)") + occupancy.STAGES_AND_TOTAL, rows))
+                    [fmt(c["exponents"].get(s, (None, None))[0]) for s in occupancy.STAGES_AND_TOTAL] + [per_round])
+    page.p("The total's exponent is also fitted round by round where every point ran in one matrix (its --pileup-mix and --extra-inputs): "
+           "the median (min-max, rounds) of those, which a machine's noise lasting minutes moves less than it moves points run minutes apart.")
+    page.raw(table(("cell", "hits per event (points)") + occupancy.STAGES_AND_TOTAL + ("total, per round",), rows))
     for key, c in found.items():
         note = occupancy.short_note(c["points"])
         if note:

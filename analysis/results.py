@@ -37,8 +37,16 @@ def validate(data):
     jsonschema.validate(data, json.loads(SCHEMA_FILE.read_text()))
 
 
-def ok_cells(data):
-    return [c for c in data.get("cells", []) if c.get("status") in ("ok", "partial") and c.get("repetitions")]
+def ok_cells(data, every_input=False):
+    """The measured cells of the file's input, or also those of a matrix's --extra-inputs (the
+    occupancy curve's other samples: every other figure compares cells of one sample)."""
+    return [c for c in data.get("cells", []) if c.get("status") in ("ok", "partial") and c.get("repetitions")
+            and (every_input or "input" not in c.get("config", {}))]
+
+
+def sample_of(cell, data):
+    """The events' file a cell ran on."""
+    return cell.get("config", {}).get("input") or data.get("input", {}).get("file", "?")
 
 
 def tracker_of(cell):

@@ -1,5 +1,6 @@
 // `velobench matrix`: every combination of backends, threads, N, processes, sources and
-// instrumentation a cell, each measured by a `velobench run` of its own; repetitions
+// instrumentation a cell, on --input at each pile-up mix and on each --extra-inputs sample, each
+// measured by a `velobench run` of its own; repetitions
 // interleaved (round r of every cell, in a shuffled order recorded with its seed, before round
 // r+1); every finished repetition written to the results file at once (temporary name and
 // rename), so an interrupted matrix keeps them and --resume runs only what is missing.
@@ -8,6 +9,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -56,11 +58,13 @@ struct CellSpec {
   int pileupMix = 1;
   std::string search = "all";
   std::string timeWindow;  // ns as given, empty for the preset's
+  std::string sample;      // an --extra-inputs file's name, empty for --input
   std::string id() const {
     std::string s = (tracker == "simd" ? "" : tracker + "/") + backend + "/t" + std::to_string(threads) + "/N" + std::to_string(candidates) + "/p" + std::to_string(processes) + "/" + source;
     if (pileupMix > 1) s += "/mix" + std::to_string(pileupMix);
     if (search != "all") s += "/" + search;
     if (!timeWindow.empty()) s += "/tw" + timeWindow;
+    if (!sample.empty()) s += "/in:" + sample;
     return instrumentation ? s : s + "/uninstrumented";
   }
 };
@@ -68,7 +72,7 @@ struct CellSpec {
 struct MatrixOptions {
   std::string input, out, gbenchJson, backends = "all", threads = "1,2", candidates = "3", processes = "1", bind = "core", sources = "buffered",
                                         instrumentation = "on", tracker = "simd", preset = "default", gec = "0.07", kernels, pileupMix = "1",
-                                        searches, timeWindows;  // searches: empty for the preset's
+                                        searches, timeWindows, extraInputs;  // searches: empty for the preset's
   double timeResolution = 0;
   int repetitions = 3;
   std::size_t events = 0;
@@ -85,6 +89,7 @@ struct MatrixOptions {
                         {"cv_threshold", cvThreshold}, {"frequency_threshold", frequencyThreshold}, {"pileup_mix", pileupMix},
                         {"searches", searches}, {"time_windows", timeWindows}, {"time_resolution", timeResolution}};
     if (minTime > 0) j["min_time"] = minTime;  // only where given, so that older files resume
+    if (!extraInputs.empty()) j["extra_inputs"] = extraInputs;
     return j;
   }
 };
@@ -107,6 +112,9 @@ void addMatrixCommand(CLI::App& app, Common& common) {
   opt->input = defaultDataPath("minbias.vpev");
   auto* cmd = app.add_subcommand("matrix", "Benchmark matrix: every combination of the lists a cell, repetitions interleaved, resumable");
   cmd->add_option("--input", opt->input, "Events")->capture_default_str()->check(CLI::ExistingPath);
+  cmd->add_option("--extra-inputs", opt->extraInputs,
+                  "Further event files (comma-separated), each run at pile-up 1 with every other list of the matrix, in the same shuffled rounds as --input's "
+                  "cells: an occupancy curve over --input's --pileup-mix and samples such as the Upgrade 2 events in one interleaved run (cell ids end in /in:NAME)");
   cmd->add_option("--backends", opt->backends, "Backends (comma-separated) or all")->capture_default_str();
   cmd->add_option("--threads,-t", opt->threads, "Thread counts per process")->capture_default_str();
   cmd->add_option("--candidates,-N", opt->candidates, "N values")->capture_default_str();
@@ -197,9 +205,32 @@ void addMatrixCommand(CLI::App& app, Common& common) {
     for (const auto& s : instr)
       if (s != "on" && s != "off") throwInputError("--instrumentation", "'" + s + "' is not on or off");
 
+    // The events each cell runs on: --input at every --pileup-mix, then each --extra-inputs file
+    // at pile-up 1, named in the cell ids by its file name.
+    struct Sample {
+      std::string path, name;
+      int pileupMix;
+    };
+    std::vector<Sample> samples;
+    for (int k : mixes) samples.push_back({o.input, "", k});
+    std::vector<std::string> extraInputs = splitList(o.extraInputs);
+    for (auto& path : extraInputs) {
+      if (!std::filesystem::exists(path)) throwInputError("--extra-inputs", "'" + path + "': no such file or folder");
+      std::string name = std::filesystem::path(path).lexically_normal().filename().string();
+      if (name.empty()) name = std::filesystem::path(path).lexically_normal().parent_path().filename().string();
+      name = name.substr(0, name.find('.'));
+      for (char& ch : name)
+        if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '-' && ch != '_') ch = '_';
+      if (name.empty()) throwInputError("--extra-inputs", "'" + path + "': no file name to name its cells by");
+      for (const auto& other : samples)
+        if (other.name == name) throwInputError("--extra-inputs", "'" + path + "' and '" + other.path + "' both name their cells /in:" + name);
+      samples.push_back({path, name, 1});
+    }
+
     // The cells, in a fixed order; the skipped ones say why.
     nlohmann::json cells = nlohmann::json::array();
     std::vector<CellSpec> specs;
+    std::vector<std::string> cellInputs;
     for (const auto& tracker : trackers)
     for (const auto& b : backends)
       for (int t : threads)
@@ -207,13 +238,14 @@ void addMatrixCommand(CLI::App& app, Common& common) {
           for (int p : procs)
             for (const auto& s : sources)
               for (const auto& i : instr)
-              for (int k : mixes)
+              for (const auto& sample : samples)
               for (const auto& search : searches)
               for (const auto& window : timeWindows) {
                 // Search by Pair is scalar code without N, windows or times.
                 if (tracker != "simd" && (b != backends.front() || n != ns.front() || search != searches.front() || window != timeWindows.front())) continue;
                 const std::string backend = tracker == "simd" ? b : "scalar";
-                CellSpec c{tracker, backend, t, n, p, s, i == "on", k, tracker == "simd" ? search : "all", tracker == "simd" ? window : ""};
+                const int k = sample.pileupMix;
+                CellSpec c{tracker, backend, t, n, p, s, i == "on", k, tracker == "simd" ? search : "all", tracker == "simd" ? window : "", sample.name};
                 nlohmann::json cell = {{"id", c.id()},
                                        {"config",
                                         {{"backend", backend},
@@ -231,6 +263,7 @@ void addMatrixCommand(CLI::App& app, Common& common) {
                                        {"status", "pending"},
                                        {"repetitions", nlohmann::json::array()}};
                 cell["config"]["time_window"] = c.timeWindow.empty() ? double(trackingPreset(o.preset).timeWindow) : double(std::stof(c.timeWindow));
+                if (!sample.name.empty()) cell["config"]["input"] = sample.path;
                 if (!cpuSupports(*parseBackend(backend))) {
                   cell["status"] = "skipped";
                   cell["reason"] = "this CPU lacks " + missingCpuFeatures(*parseBackend(backend));
@@ -244,10 +277,13 @@ void addMatrixCommand(CLI::App& app, Common& common) {
                 }
                 cells.push_back(cell);
                 specs.push_back(c);
+                cellInputs.push_back(sample.path);
               }
 
     const std::string binaryChecksum = checksumPath(selfExecutable());
     const std::string inputChecksum = checksumPath(o.input);
+    std::vector<std::string> extraChecksums;
+    for (const auto& path : extraInputs) extraChecksums.push_back(checksumPath(path));
     nlohmann::json results;
     if (o.resume) {
       if (!std::filesystem::exists(o.out)) throwInputError(o.out, "--resume: no such results file");
@@ -257,6 +293,7 @@ void addMatrixCommand(CLI::App& app, Common& common) {
       std::vector<std::string> differs;
       if (m.value("binary_checksum", "") != binaryChecksum) differs.push_back("the velobench binary (checksum " + m.value("binary_checksum", "") + " there, " + binaryChecksum + " now)");
       if (m.value("input_checksum", "") != inputChecksum) differs.push_back("the input file's contents");
+      if (m.value("extra_input_checksums", nlohmann::json::array()) != nlohmann::json(extraChecksums)) differs.push_back("the --extra-inputs files' contents");
       const nlohmann::json now = o.canonical();
       for (const auto& [k, v] : now.items())
         if (m["options"].value(k, nlohmann::json()) != v) differs.push_back("--" + k + " (" + m["options"].value(k, nlohmann::json()).dump() + " there, " + v.dump() + " now)");
@@ -280,6 +317,7 @@ void addMatrixCommand(CLI::App& app, Common& common) {
       }
       results["input"] = {{"file", o.input}, {"checksum", inputChecksum}};
       results["matrix"] = {{"options", o.canonical()}, {"seed", o.seed}, {"binary_checksum", binaryChecksum}, {"input_checksum", inputChecksum}};
+      if (!extraChecksums.empty()) results["matrix"]["extra_input_checksums"] = extraChecksums;
     }
 
     // The work: (round, cell) pairs still missing, round by round, cells shuffled per round.
@@ -358,7 +396,7 @@ void addMatrixCommand(CLI::App& app, Common& common) {
                    std::string(width - filled, '.').c_str(), done, tasks.size(), t.round + 1, o.repetitions, c.id().c_str(), duration(eta).c_str(),
                    tty ? "" : "\n");
       const std::string json = (tmp / "cell.json").string(), log = (tmp / "cell.log").string();
-      std::vector<std::string> args = {exe,           "--geometry", common.geometryPath, "run",         "--input",  o.input,
+      std::vector<std::string> args = {exe,           "--geometry", common.geometryPath, "run",         "--input",  cellInputs[t.cell],
                                        "--backend",   c.backend,    "--threads",         std::to_string(c.threads), "--candidates", std::to_string(c.candidates),
                                        "--processes", std::to_string(c.processes), "--bind", o.bind, "--source", c.source,
                                        "--preset",    o.preset,     "--gec",             o.gec,         "--repetitions", "1",
@@ -397,7 +435,8 @@ void addMatrixCommand(CLI::App& app, Common& common) {
           if (measured["config"].contains(key)) cell["config"][key] = measured["config"][key];
         cell["status"] = cell["repetitions"].size() == static_cast<std::size_t>(o.repetitions) ? "ok" : "partial";
         if (!results.contains("parameters") && one.contains("parameters")) results["parameters"] = one["parameters"];
-        if (!results["input"].contains("events") && one.contains("input")) results["input"] = one["input"];
+        if (c.sample.empty() && !results["input"].contains("events") && one.contains("input")) results["input"] = one["input"];
+        if (!c.sample.empty() && one.contains("input")) cell["input"] = one["input"];
         summariseCell(cell, {o.cvThreshold, o.frequencyThreshold});
       }
       writeJsonFile(o.out, results);
@@ -442,16 +481,18 @@ void addMatrixCommand(CLI::App& app, Common& common) {
     if (!o.gbenchJson.empty()) writeJsonFile(o.gbenchJson, gbenchJson(results));
 
     // The summary: one line per cell.
-    std::printf("%-40s %10s %8s %7s %9s  %s\n", "cell", "events/s", "min", "cv", "x scalar", "flags");
+    int idWidth = 40;
+    for (const auto& cell : results["cells"]) idWidth = std::max(idWidth, static_cast<int>(cell["id"].get<std::string>().size()));
+    std::printf("%-*s %10s %8s %7s %9s  %s\n", idWidth, "cell", "events/s", "min", "cv", "x scalar", "flags");
     for (const auto& cell : results["cells"]) {
       if (cell["status"] == "skipped" || cell["status"] == "failed") {
-        std::printf("%-40s %s: %s\n", cell["id"].get<std::string>().c_str(), cell["status"].get<std::string>().c_str(), cell.value("reason", "").c_str());
+        std::printf("%-*s %s: %s\n", idWidth, cell["id"].get<std::string>().c_str(), cell["status"].get<std::string>().c_str(), cell.value("reason", "").c_str());
         continue;
       }
       const auto& s = cell["summary"];
       const std::string flags = joinList(cell["flags"].get<std::vector<std::string>>(), "; ");
       const std::string speedup = s.contains("speedup_vs_scalar") ? std::to_string(s["speedup_vs_scalar"]["median"].get<double>()).substr(0, 5) : "";
-      std::printf("%-40s %10.1f %8.1f %6.2f%% %9s  %s\n", cell["id"].get<std::string>().c_str(), s["median"].get<double>(), s["min"].get<double>(),
+      std::printf("%-*s %10.1f %8.1f %6.2f%% %9s  %s\n", idWidth, cell["id"].get<std::string>().c_str(), s["median"].get<double>(), s["min"].get<double>(),
                   100 * s["cv"].get<double>(), speedup.c_str(), flags.c_str());
     }
     std::printf("results: %s\n", o.out.c_str());

@@ -101,4 +101,49 @@ for c in mixes["cells"]:
 pts = next(iter(occupancy.curves([mixes, upgrade2]).values()))["points"]
 check("occupancy: the 0.1 s K = 1 point is short, the others not",
       [p["pileup_mix"] for p in occupancy.short_points(pts)] == [1] and "K=1 at 1800 hits/event (0.10 s)" in occupancy.short_note(pts))
+
+# A matrix of the mixes with the Upgrade 2 sample as an --extra-inputs cell (config.input): one
+# curve in one file, the sample named by the cell; the other figures see the file's input only.
+import results  # noqa: E402
+
+
+def drifted(c, slow_round, factor):
+    """The cell with every stage of one round `factor` slower, as a shared machine's noise that
+    lasts minutes makes a whole round."""
+    for r in c["repetitions"]:
+        if r["round"] == slow_round:
+            for p in r["processes"]:
+                p["stage_seconds"] = {s: v * factor for s, v in p["stage_seconds"].items()}
+    return c
+
+
+one_run = {"schema": "velobench-results", "schema_version": 1, "kind": "matrix", "input": {"file": "minbias.vpev"},
+           "cells": [drifted(occupancy_cell(k, 1800 * k), 1, 1.3) for k in (1, 2, 4)]}
+u2_cell = drifted(occupancy_cell(1, 13100), 1, 1.3)
+u2_cell["id"] += "/in:upgrade2"
+u2_cell["config"]["input"] = "upgrade2.vpev"
+one_run["cells"].append(u2_cell)
+c1 = occupancy.curves([one_run])
+pts = next(iter(c1.values()))["points"]
+check("occupancy: an --extra-inputs cell joins its matrix's curve, named by its own file",
+      len(c1) == 1 and [p["sample"] for p in pts] == ["minbias.vpev"] * 3 + ["upgrade2.vpev"])
+check("the other figures see the file's input only", len(results.ok_cells(one_run)) == 3 and len(results.ok_cells(one_run, every_input=True)) == 4
+      and u2_cell not in results.simd_cells(one_run) and len(model.groups(one_run)) == 3)
+per_round = next(iter(c1.values()))["per_round"]
+check("occupancy: a round slowed as a whole leaves every round's exponent exact",
+      len(per_round["seeding"]) == 3 and all(abs(x - e) < 1e-9 for s, e in EXPONENTS.items() for x in per_round[s]))
+# The same drift on the sample alone, as when the sample runs in a second matrix minutes later:
+# the fit of the medians moves (the median round of the sample is the slow one), and a curve
+# over two files has no rounds in common to fit.
+split = {"schema": "velobench-results", "schema_version": 1, "kind": "matrix", "input": {"file": "upgrade2.vpev"},
+         "cells": [drifted(occupancy_cell(1, 13100), 0, 1.3)]}
+for c in split["cells"]:
+    drifted(c, 2, 1.3)
+plain = {"schema": "velobench-results", "schema_version": 1, "kind": "matrix", "input": {"file": "minbias.vpev"},
+         "cells": [occupancy_cell(k, 1800 * k) for k in (1, 2, 4)]}
+c2 = next(iter(occupancy.curves([plain, split]).values()))
+check("occupancy: the sample slowed in its own run biases the fit; no per-round fit across files",
+      c2["exponents"]["total"][0] > exps["total"][0] + 0.05 and c2["per_round"] == {})
+check("occupancy: the per-round line gives each stage's median and range",
+      occupancy.per_round_note(per_round).startswith("per round (3 rounds, median (min-max)): preparation 1.000 (1.000-1.000), seeding 2.000"))
 finish()

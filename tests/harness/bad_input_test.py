@@ -226,6 +226,10 @@ def run(vb, src, tmp):
            "not a folder to write temporary files in", "no-such-folder", env={"TMPDIR": str(c.tmp / "no-such-folder")})
     c.case("matrix --searches not a search", ["matrix", "--dry-run", "--searches", "all,nearest"], 2, "'nearest' is not all or window", "--searches")
     c.case("matrix --time-windows negative", ["matrix", "--dry-run", "--time-windows", "0,-0.1"], 2, "'-0.1' ns is not a window", "--time-windows")
+    c.case("matrix --extra-inputs missing", ["matrix", "--dry-run", "--extra-inputs", str(c.tmp / "nope.vpev")], 2, "nope.vpev': no such file or folder",
+           "--extra-inputs")
+    c.case("matrix --extra-inputs of one name", ["matrix", "--dry-run", "--extra-inputs", f"{data / 'minbias.vpev'},{c.file('minbias.mdf', b'')}"], 2,
+           "both name their cells /in:minbias", "--extra-inputs")
 
     # Results files
     c.case("results file that is not JSON", ["report", c.file("bad-results.json", b"{ not json"), "--out", str(c.out / "r.html")], 2,

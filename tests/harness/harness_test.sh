@@ -117,6 +117,29 @@ check "trackers in one matrix" "valid $tmp/trackers.json && $py -c 'import json;
 "$vb" matrix --backends avx2 --threads 1 --pileup-mix 1,2,4 -r 1 --events 150 --gec off --out "$tmp/mix.json" >/dev/null 2>&1
 check "matrix --pileup-mix: cells per K, hits per event about K times" "valid $tmp/mix.json && $py -c 'import json; c={x[\"config\"][\"pileup_mix\"]: x for x in json.load(open(\"$tmp/mix.json\"))[\"cells\"]}; assert sorted(c)==[1,2,4] and c[2][\"id\"].endswith(\"/mix2/window\"); h={k: v[\"occupancy\"][\"hits_per_event\"] for k, v in c.items()}; assert 1.8 < h[2]/h[1] <= 2.0 and 3.5 < h[4]/h[1] <= 4.0, h'"
 check "the occupancy curve: an exponent per stage" "$py $src/analysis/occupancy.py $tmp/mix.json | grep -q 'exponents: preparation'"
+# Another sample in the same matrix (--extra-inputs): its cells at pile-up 1, in the same rounds,
+# run on its own events (the hits per event a run of that file alone gives), their speed-ups
+# paired with its own scalar cells; the curve joins it, fitted round by round too.
+x="$tmp/extra.json"
+"$vb" matrix --backends scalar,avx2 --threads 1 --pileup-mix 1,2 --extra-inputs "$src/data/bsphiphi.vpev" -r 2 --events 60 --gec off --seed 3 --out "$x" >/dev/null 2>&1
+"$vb" run --input "$src/data/bsphiphi.vpev" --backend avx2 --events 60 --gec off --no-probe --json "$tmp/bs-run.json" >/dev/null 2>&1
+check "matrix --extra-inputs: the sample's cells, run on its events" "valid $x && $py -c '
+import json; j=json.load(open(\"$x\")); c={x[\"id\"]: x for x in j[\"cells\"]}; p=\"avx2/t1/N3/p1/buffered\"
+assert sorted(c)==sorted(b+\"/t1/N3/p1/buffered/\"+s for b in (\"scalar\",\"avx2\") for s in (\"window\",\"mix2/window\",\"window/in:bsphiphi\")), sorted(c)
+bs=c[p+\"/window/in:bsphiphi\"]; mb=c[p+\"/window\"]
+assert j[\"input\"][\"file\"].endswith(\"minbias.vpev\") and bs[\"config\"][\"input\"].endswith(\"bsphiphi.vpev\") and bs[\"input\"][\"file\"]==bs[\"config\"][\"input\"] and \"input\" not in mb[\"config\"]
+alone=json.load(open(\"$tmp/bs-run.json\"))[\"cells\"][0][\"occupancy\"][\"hits_per_event\"]
+assert bs[\"occupancy\"][\"hits_per_event\"]==alone!=mb[\"occupancy\"][\"hits_per_event\"], (alone, bs[\"occupancy\"])
+sc={r[\"round\"]: r[\"events_per_s\"] for r in c[\"scalar/t1/N3/p1/buffered/window/in:bsphiphi\"][\"repetitions\"]}
+per=bs[\"summary\"][\"speedup_vs_scalar\"][\"per_round\"]
+mine={r[\"round\"]: r[\"events_per_s\"] for r in bs[\"repetitions\"]}
+assert len(per)==2 and all(abs(x[\"ratio\"]-mine[x[\"round\"]]/sc[x[\"round\"]])<1e-9*x[\"ratio\"] for x in per), per
+'"
+check "the curve over the mixes and the sample: a per-round fit" "$py $src/analysis/occupancy.py $x | grep -q 'K=1 .* bsphiphi.vpev' && $py $src/analysis/occupancy.py $x | grep -q 'per round (2 rounds'"
+check "report --compare: the sample's cells compared by their ids" "\"$vb\" report --compare $x $x | grep -q '^avx2/t1/N3/p1/buffered/window/in:bsphiphi .* 1.00 '"
+"$vb" matrix --backends scalar,avx2 --threads 1 --pileup-mix 1,2 --extra-inputs "$src/data/minbias.vpev" -r 2 --events 60 --gec off --seed 3 --out "$x" --resume >/dev/null 2>"$tmp/extra.err"
+rc=$?
+check "matrix --resume with other --extra-inputs: refused, exit 2" "[ $rc -eq 2 ] && grep -q 'resume refused.*extra_inputs' $tmp/extra.err"
 
 # The SIMD tracker's variants as matrix dimensions: each cell's run tracks with its own search and
 # time window (its config is what the run reports), and the report sets them side by side.
