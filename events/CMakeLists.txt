@@ -8,6 +8,7 @@ add_library(velobench_events
   MdfReader.cpp
   PileupMix.cpp
   RawBanks.cpp
+  SimulatedTimes.cpp
   ReferenceClustering.cpp
   SuperPixelMasks.cpp
   TimeResolution.cpp

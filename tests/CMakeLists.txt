@@ -9,6 +9,7 @@ add_executable(velobench_tests
   events/MdfReaderTest.cpp
   events/PileupMixTest.cpp
   events/SuperPixelTest.cpp
+  events/SimulatedTimesTest.cpp
   events/TimeResolutionTest.cpp
   events/VelopixJsonTest.cpp
   harness/CountersTest.cpp

@@ -6,10 +6,12 @@
 #include "events/Error.h"
 #include "events/EventFile.h"
 #include "events/PileupMix.h"
+#include "events/SimulatedTimes.h"
 #include "validation/LossBreakdown.h"
 #include "validation/TruthSelection.h"
 #include "validation/Validation.h"
 #include "harness/cli/Commands.h"
+#include "harness/cli/FiniteRange.h"
 #include "harness/cli/ListOption.h"
 #include "events/ByteReader.h"
 #include "kernels/CandidateCounts.h"
@@ -57,7 +59,8 @@ std::vector<int> parseList(const std::string& s) {
 
 void addValidateCommand(CLI::App& app, Common& common) {
   struct Options {
-    std::string input, json, dump, scan, scanTime;
+    std::string input, json, dump, scan, scanTime, simulateTimes;
+    SimulatedTimes simulated;
     std::size_t maxEvents = 0;
     int truthMinHits = 0, wholeTruthMinHits = 0;
     bool explain = false;
@@ -83,6 +86,16 @@ void addValidateCommand(CLI::App& app, Common& common) {
                   "instead of every particle (0), so that a sample listing only some can be compared with one listing all in the same "
                   "terms (Upgrade 2: --truth-min-hits 5 --whole-truth-min-hits 4)")
       ->check(CLI::Range(0, kNumModules));
+  cmd->add_option("--simulate-times", opt->simulateTimes,
+                  "Give events without hit times times from their truth (events/SimulatedTimes.h): every particle its own (particle), a "
+                  "collision's particles one (collision), or the crossing's one (crossing); each cluster that time plus its flight, then digitised "
+                  "again, before any --pileup-mix: the 4D tracking where the truth lists every particle")
+      ->check(CLI::IsMember({"particle", "collision", "crossing"}));
+  cmd->add_option("--simulate-times-sigma", opt->simulated.sigma, "With --simulate-times: the spread of the times, ns (the Upgrade 2 particles': 0.22)")
+      ->capture_default_str()
+      ->check(finiteRange(0.0, 1e3));
+  cmd->add_option("--simulate-times-seed", opt->simulated.seed, "With --simulate-times: the seed of the times (each event's depend on it and the event alone)")
+      ->capture_default_str();
   opt->pipeline.add(cmd, "", true);
   cmd->callback([opt, &common] {
     for (const auto& [name, value] : {std::pair<const char*, const std::string*>{"--scan-candidates", &opt->scan}, {"--scan-time-window", &opt->scanTime}})
@@ -104,6 +117,19 @@ void addValidateCommand(CLI::App& app, Common& common) {
     printInputNote(note);
     for (const auto& ev : events)
       if (!ev.hasTruth) throwInputError(opt->input, "event " + std::to_string(ev.number) + " has no Monte-Carlo truth to validate against");
+    if (!opt->simulateTimes.empty()) {
+      parseSimulatedTimesModel(opt->simulateTimes, &opt->simulated.model);
+      for (const auto& ev : events)
+        if (ev.banks.hasTimes() || !ev.truth.clusters.t.empty())
+          throwInputError(opt->input, "--simulate-times: event " + std::to_string(ev.number) + " has hit times of its own (the Upgrade 2 sample's)");
+      const Digitiser digitiser(VeloGeometry::load(common.geometryPath).withSensorOffsets(offsets));
+      double groups = 0;
+      for (auto& ev : events) groups += simulateHitTimes(ev, opt->simulated, digitiser);
+      std::printf("simulated hit times: %s model, sigma %.3g ns, seed %llu", simulatedTimesModelName(opt->simulated.model), double(opt->simulated.sigma),
+                  static_cast<unsigned long long>(opt->simulated.seed));
+      if (opt->simulated.model == SimulatedTimesModel::Collision) std::printf(", %.2f collisions per event", events.empty() ? 0.0 : groups / double(events.size()));
+      std::printf("\n");
+    }
     events = mixPileupChecked(std::move(events), opt->pipeline.pileupMix, opt->input);
     opt->pipeline.checkTimeResolution(opt->input, std::all_of(events.begin(), events.end(), [](const Event& ev) { return ev.banks.hasTimes(); }));
     smearSuperPixelTimes(events, opt->pipeline.timeResolution);
@@ -210,6 +236,8 @@ void addValidateCommand(CLI::App& app, Common& common) {
       j["pileup_mix"] = opt->pipeline.pileupMix;
       j["truth_min_hits"] = opt->truthMinHits;
       j["whole_truth_min_hits"] = opt->wholeTruthMinHits;
+      if (!opt->simulateTimes.empty())
+        j["simulated_times"] = {{"model", opt->simulateTimes}, {"sigma", opt->simulated.sigma}, {"seed", opt->simulated.seed}};
       if (opt->pipeline.tracker != "truth") {
         j["backend"] = backendName(choice.selected);
         j["backend_requested"] = backendName(choice.requested);

@@ -120,6 +120,8 @@ build = sys.argv[2] if len(sys.argv) > 2 else os.path.join(src, "build")
 shared = os.path.join(src, "..", "shared", "data")
 for name, args, words in (("--events 0", ["--events", "0"], "--events"),
                           ("a bad window list", ["--time-windows", "0.1;rm"], "--time-windows"),
+                          ("a bad mix list", ["--timed-mixes", "4,x"], "--timed-mixes"),
+                          ("a mix above the events", ["--events", "10", "--timed-mixes", "4,16"], "K = 16 needs as many events"),
                           ("no shared samples", ["--shared", str(tmp / "none")], "no such folder"),
                           ("an unknown argument", ["--frobnicate"], "unknown argument"),
                           ("no build", ["--shared", shared, "--build", str(tmp / "nobuild")], "not built")):
@@ -128,15 +130,19 @@ for name, args, words in (("--events 0", ["--events", "0"], "--events"),
     r = subprocess.run(["bash", script, *args], capture_output=True, text=True)
     check(f"scripts/unlisted-fakes, {name}: exit 2, one line", r.returncode == 2 and words in r.stderr and len(r.stderr.strip().splitlines()) == 1)
 if all(os.path.isdir(os.path.join(shared, "velopix", s)) for s in ("minbias", "bsphiphi", "upgrade2")):
-    r = subprocess.run(["bash", script, "--shared", shared, "--build", build, "--events", "10", "--time-windows", "0.1", "--out", str(tmp / "run")],
+    r = subprocess.run(["bash", script, "--shared", shared, "--build", build, "--events", "10", "--time-windows", "0.1", "--timed-mixes", "2,4",
+                        "--out", str(tmp / "run")],
                        capture_output=True, text=True)
     est = json.loads((tmp / "run" / "estimate.json").read_text()) if (tmp / "run" / "estimate.json").exists() else []
     closure = json.loads((tmp / "run" / "closure.json").read_text()) if (tmp / "run" / "closure.json").exists() else []
+    timed = json.loads((tmp / "run" / "timed.json").read_text()) if (tmp / "run" / "timed.json").exists() else []
     check("scripts/unlisted-fakes on 10 events: an estimate from each calibration", r.returncode == 0 and len(est) == 1 and len(est[0]["estimates"]) == 2)
     check("the estimate has nothing to be measured against; its closure on Upgrade 2 has",
           bool(est) and "measured" not in est[0] and len(closure) == 1 and 0 < closure[0].get("measured", 0) < 1)
     check("its estimate lies between the listed-cluster fake rate and the fake rate against the cut truth",
           bool(est) and all(0.0 < e["rate"] < 0.2 for e in est[0]["estimates"].values()))
+    check("the timed Upgrade 1 runs: each sample at each mix, measured against every particle, an estimate from each calibration",
+          len(timed) == 4 and all(0 <= t.get("measured", -1) < 1 and len(t["estimates"]) == 2 for t in timed))
 else:
     print("skip scripts/unlisted-fakes end to end: the shared samples (../shared/data/velopix) are absent")
 

@@ -200,6 +200,11 @@ def run(vb, src, tmp):
            "its events have no hit times", "bsphiphi.vpev")
     c.case("--time-resolution with --hits mc", ["validate", "--input", str(data / "bsphiphi.vpev"), "--max-events", "3", "--hits", "mc", "--time-resolution", "0.05"], 2,
            "give --hits raw", "--time-resolution")
+    c.case("--simulate-times on events with times of their own",
+           ["validate", "--input", str(data.parent / "tests" / "events" / "data" / "upgrade2-event0-every20th-particle.json"), "--simulate-times", "collision"], 2,
+           "has hit times of its own", "upgrade2-event0-every20th-particle.json")
+    c.case("--simulate-times not a model", ["validate", "--input", str(data / "bsphiphi.vpev"), "--simulate-times", "vertex"], 2,
+           "vertex not in {particle,collision,crossing}", "--simulate-times")
     c.case("--pileup-mix beyond the events", ["validate", "--input", str(data / "bsphiphi.vpev"), "--max-events", "3", "--pileup-mix", "4"], 2,
            "needs at least 4 events", "--pileup-mix")
     c.case("--scan-time-window on events without times", ["validate", "--input", str(data / "bsphiphi.vpev"), "--max-events", "2",
