@@ -12,6 +12,7 @@
 #include "events/Digitiser.h"
 #include "events/EventFile.h"
 #include "events/PileupMix.h"
+#include "events/SimulatedTimes.h"
 #include "events/TimeResolution.h"
 #include "reco/Pipeline.h"
 #include "reco/TrackTime.h"
@@ -31,43 +32,27 @@ struct Sample {
   VeloGeometry geometry;
 };
 
-// The bundled events with times: Consistent (per particle, the Upgrade 2 events' spread of about
-// +-0.35 ns, clusters of no particle at random), Random (every cluster at random), or None.
+// The bundled events with times: Consistent (every particle its own, events/SimulatedTimes.h:
+// the Upgrade 2 particles' spread, flying the way its eta points), Random (every cluster at
+// random over +-0.35 ns), or None.
 const Sample& sample(Times mode) {
   static std::map<Times, Sample> cache;
   if (auto it = cache.find(mode); it != cache.end()) return it->second;
   SensorOffsetMap offsets;
   auto events = loadEvents(dataPath("bsphiphi.vpev"), dataPath("velo_geometry.bin"), 40, &offsets);
   const auto geometry = VeloGeometry::load(dataPath("velo_geometry.bin")).withSensorOffsets(offsets);
-  std::mt19937 rng(12345);
-  std::uniform_real_distribution<float> spread(-0.35f, 0.35f);
   const Digitiser digitiser(geometry);
-  for (auto& ev : events) {
-    auto& c = ev.truth.clusters;
-    c.t.assign(c.size(), 0.f);
-    std::vector<bool> set(c.size(), false);
-    if (mode == Times::Consistent) {
-      for (const auto& p : ev.truth.particles) {
-        if (p.clusters.size() < 2) continue;
-        auto [lo, hi] = std::minmax_element(p.clusters.begin(), p.clusters.end(), [&](auto a, auto b) { return c.z[a] < c.z[b]; });
-        const float dz = c.z[*hi] - c.z[*lo];
-        if (dz < 1.f) continue;
-        const float tx = (c.x[*hi] - c.x[*lo]) / dz, ty = (c.y[*hi] - c.y[*lo]) / dz;
-        // Each particle flies one way, the way its momentum points (the sign of its eta), its
-        // times growing along its line from that line's beam point.
-        const float away = p.eta >= 0.f ? 1.f : -1.f;
-        const TrackTime tt{beamZ(c.x[*lo], c.y[*lo], c.z[*lo], tx, ty), away * flightPerZ(tx, ty), spread(rng)};
-        for (auto k : p.clusters)
-          if (!set[k]) {
-            c.t[k] = tt.t + (c.z[k] - tt.zBeam) * tt.flightPerZ;
-            set[k] = true;
-          }
-      }
+  if (mode == Times::Consistent)
+    for (auto& ev : events) simulateHitTimes(ev, {SimulatedTimesModel::Particle, 0.22f, 12345}, digitiser);
+  if (mode == Times::Random) {
+    std::mt19937 rng(12345);
+    std::uniform_real_distribution<float> spread(-0.35f, 0.35f);
+    for (auto& ev : events) {
+      auto& t = ev.truth.clusters.t;
+      t.resize(ev.truth.clusters.size());
+      for (auto& x : t) x = spread(rng);
+      digitiser.digitise(ev);
     }
-    for (std::size_t k = 0; k < c.size(); ++k)
-      if (!set[k]) c.t[k] = spread(rng);
-    if (mode == Times::None) c.t.clear();
-    digitiser.digitise(ev);
   }
   return cache.emplace(mode, Sample{std::move(events), geometry}).first->second;
 }
@@ -151,8 +136,9 @@ TEST(TrackTime, ParticlesFarFromTheBeamLineKeepTheirEfficiency) {
   const double timed = farEfficiency(reconstruct(Times::Consistent, b, HitSource::Raw, 0.1f).physics, nTimed);
   EXPECT_EQ(n, nTimed);
   EXPECT_GT(n, 100u);
-  // 490 particles: 91.8% untimed, 91.4% timed; with a per-hit |z - zBeam| in the SIMD tracker's
-  // frames 88.2%.
+  // 490 particles: 91.8% untimed and timed; with a per-hit |z - zBeam| in the SIMD tracker's
+  // frames 88.6% (times from events/SimulatedTimes.h; 91.4% and 88.2% with the uniform times
+  // this test drew itself until 2026-12-25).
   EXPECT_GE(timed, untimed - 1.0) << n << " particles";
 }
 
