@@ -110,16 +110,19 @@ def groups(data):
     return out
 
 
+def repetition_stage_times(rep):
+    """A repetition's seconds per event of each stage (summed over workers), or None where it was
+    not instrumented."""
+    procs = [p for p in rep.get("processes", []) if "stage_seconds" in p and p.get("events")]
+    if not procs:
+        return None
+    events = sum(p["events"] for p in procs)
+    return {s: sum(p["stage_seconds"][s] for p in procs) / events for s in STAGES}
+
+
 def stage_times(cell):
-    """Per repetition, each stage's seconds per event (summed over workers)."""
-    reps = []
-    for r in cell["repetitions"]:
-        procs = [p for p in r.get("processes", []) if "stage_seconds" in p and p.get("events")]
-        if not procs:
-            continue
-        events = sum(p["events"] for p in procs)
-        reps.append({s: sum(p["stage_seconds"][s] for p in procs) / events for s in STAGES})
-    return reps
+    """Per instrumented repetition, each stage's seconds per event (summed over workers)."""
+    return [st for st in map(repetition_stage_times, cell["repetitions"]) if st is not None]
 
 
 def tau_from_stages(scalar_cell):

@@ -44,11 +44,11 @@ def points(datas):
             walls = [r["wall_seconds"] for r in cell["repetitions"] if r.get("wall_seconds")]
             rounds = {}
             if data.get("kind") == "matrix":
-                timed = [r for r in cell["repetitions"] if any("stage_seconds" in p and p.get("events") for p in r.get("processes", []))]
-                for r, st in zip(timed, reps):
-                    if "round" in r:
+                for r in cell["repetitions"]:
+                    st = model.repetition_stage_times(r)
+                    if st is not None and "round" in r:
                         rounds[r["round"]] = {s: 1e6 * st[s] for s in model.STAGES}
-                        rounds[r["round"]]["total"] = sum(rounds[r["round"]][s] for s in model.STAGES)
+                        rounds[r["round"]]["total"] = sum(rounds[r["round"]].values())
             out.setdefault(curve_key(cell), []).append(
                 {"hits_per_event": occ["hits_per_event"], "pileup_mix": occ["pileup_mix"], "sample": results.sample_of(cell, data), "us": us,
                  "seconds": statistics.median(walls) if walls else None, "file": index, "rounds": rounds})

@@ -59,6 +59,7 @@ struct CellSpec {
   std::string search = "all";
   std::string timeWindow;  // ns as given, empty for the preset's
   std::string sample;      // an --extra-inputs file's name, empty for --input
+  std::string input;       // the events' path
   std::string id() const {
     std::string s = (tracker == "simd" ? "" : tracker + "/") + backend + "/t" + std::to_string(threads) + "/N" + std::to_string(candidates) + "/p" + std::to_string(processes) + "/" + source;
     if (pileupMix > 1) s += "/mix" + std::to_string(pileupMix);
@@ -230,7 +231,6 @@ void addMatrixCommand(CLI::App& app, Common& common) {
     // The cells, in a fixed order; the skipped ones say why.
     nlohmann::json cells = nlohmann::json::array();
     std::vector<CellSpec> specs;
-    std::vector<std::string> cellInputs;
     for (const auto& tracker : trackers)
     for (const auto& b : backends)
       for (int t : threads)
@@ -245,7 +245,7 @@ void addMatrixCommand(CLI::App& app, Common& common) {
                 if (tracker != "simd" && (b != backends.front() || n != ns.front() || search != searches.front() || window != timeWindows.front())) continue;
                 const std::string backend = tracker == "simd" ? b : "scalar";
                 const int k = sample.pileupMix;
-                CellSpec c{tracker, backend, t, n, p, s, i == "on", k, tracker == "simd" ? search : "all", tracker == "simd" ? window : "", sample.name};
+                CellSpec c{tracker, backend, t, n, p, s, i == "on", k, tracker == "simd" ? search : "all", tracker == "simd" ? window : "", sample.name, sample.path};
                 nlohmann::json cell = {{"id", c.id()},
                                        {"config",
                                         {{"backend", backend},
@@ -277,7 +277,6 @@ void addMatrixCommand(CLI::App& app, Common& common) {
                 }
                 cells.push_back(cell);
                 specs.push_back(c);
-                cellInputs.push_back(sample.path);
               }
 
     const std::string binaryChecksum = checksumPath(selfExecutable());
@@ -396,7 +395,7 @@ void addMatrixCommand(CLI::App& app, Common& common) {
                    std::string(width - filled, '.').c_str(), done, tasks.size(), t.round + 1, o.repetitions, c.id().c_str(), duration(eta).c_str(),
                    tty ? "" : "\n");
       const std::string json = (tmp / "cell.json").string(), log = (tmp / "cell.log").string();
-      std::vector<std::string> args = {exe,           "--geometry", common.geometryPath, "run",         "--input",  cellInputs[t.cell],
+      std::vector<std::string> args = {exe,           "--geometry", common.geometryPath, "run",         "--input",  c.input,
                                        "--backend",   c.backend,    "--threads",         std::to_string(c.threads), "--candidates", std::to_string(c.candidates),
                                        "--processes", std::to_string(c.processes), "--bind", o.bind, "--source", c.source,
                                        "--preset",    o.preset,     "--gec",             o.gec,         "--repetitions", "1",

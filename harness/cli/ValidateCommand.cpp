@@ -115,6 +115,7 @@ void addValidateCommand(CLI::App& app, Common& common) {
     std::string note;
     auto events = loadEvents(opt->input, common.geometryPath, opt->maxEvents, &offsets, &note);
     printInputNote(note);
+    const auto geometry = VeloGeometry::load(common.geometryPath).withSensorOffsets(offsets);
     for (const auto& ev : events)
       if (!ev.hasTruth) throwInputError(opt->input, "event " + std::to_string(ev.number) + " has no Monte-Carlo truth to validate against");
     if (!opt->simulateTimes.empty()) {
@@ -122,7 +123,7 @@ void addValidateCommand(CLI::App& app, Common& common) {
       for (const auto& ev : events)
         if (ev.banks.hasTimes() || !ev.truth.clusters.t.empty())
           throwInputError(opt->input, "--simulate-times: event " + std::to_string(ev.number) + " has hit times of its own (the Upgrade 2 sample's)");
-      const Digitiser digitiser(VeloGeometry::load(common.geometryPath).withSensorOffsets(offsets));
+      const Digitiser digitiser(geometry);
       double groups = 0;
       for (auto& ev : events) groups += simulateHitTimes(ev, opt->simulated, digitiser);
       std::printf("simulated hit times: %s model, sigma %.3g ns, seed %llu", simulatedTimesModelName(opt->simulated.model), double(opt->simulated.sigma),
@@ -143,7 +144,6 @@ void addValidateCommand(CLI::App& app, Common& common) {
       for (const auto& ev : events)
         if (ev.truth.pixelLinks.empty())
           throwInputError(opt->input, "--hits raw needs digitised events with pixel truth links; use --hits mc");
-    const auto geometry = VeloGeometry::load(common.geometryPath).withSensorOffsets(offsets);
     const BackendChoice choice = opt->pipeline.chooseBackend();
 
     // The truth validated against; with --truth-min-hits each event's is its particlesOfAtLeast
